@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(ryanrender VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(RYAN_WERROR "Treat warnings as errors (CI builds with it on)" ON)
+option(RYAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RYAN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(RYAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/Dependencies.cmake)
+
+add_library(ryan_warnings INTERFACE)
+target_compile_options(ryan_warnings INTERFACE -Wall -Wextra $<$<BOOL:${RYAN_WERROR}>:-Werror>)
+if(RYAN_SANITIZE)
+  target_compile_options(ryan_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                 -fno-sanitize-recover=undefined)
+  target_link_options(ryan_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Public headers (include/ryan/), one concept a header.
+add_library(ryan_headers INTERFACE)
+target_include_directories(ryan_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ryan_headers INTERFACE glm::glm fmt::fmt ryan_warnings)
+target_compile_definitions(ryan_headers INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL
+                                                  RYAN_VERSION="${PROJECT_VERSION}")
+
+# One static library per pipeline stage (DESIGN.md §4). Linking is the layering:
+# only ryan_trace sees Embree, only ryan_io sees OpenImageIO, only ryan_scene tinygltf.
+function(ryan_stage name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(NOT _src)  # a stage still being written
+    set(_src ${CMAKE_CURRENT_SOURCE_DIR}/cmake/empty.cpp)
+  endif()
+  add_library(ryan_${name} STATIC ${_src})
+  target_include_directories(ryan_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(ryan_${name} PUBLIC ryan_headers ${ARG_DEPS})
+endfunction()
+
+ryan_stage(scene DEPS TinyGLTF::TinyGLTF)
+ryan_stage(shot DEPS ryan_scene yaml-cpp)
+ryan_stage(projection DEPS ryan_scene)
+ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
+ryan_stage(shade DEPS ryan_scene)
+ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
+ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_trace ryan_shade ryan_io
+                       OpenMP::OpenMP_CXX)
+
+add_executable(ryanrender src/cli/main.cpp)
+target_link_libraries(ryanrender PRIVATE ryan_render CLI11::CLI11)
+install(TARGETS ryanrender RUNTIME DESTINATION bin)
+
+if(RYAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RYAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(tools)

@@ -1,0 +1,7 @@
+file(GLOB _bench CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(_src IN LISTS _bench)
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  target_link_libraries(${_name} PRIVATE ryan_render benchmark::benchmark)
+  target_include_directories(${_name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+endforeach()

@@ -1,0 +1,27 @@
+// The rendered frame: beauty plus arbitrary output variables, row 0 at the top.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace ryan {
+
+struct Film {
+  int width = 0;
+  int height = 0;
+  // Linear RGB, premultiplied by alpha; alpha 0 where only background is seen. Background
+  // colour is composited in (so RGB is the final colour) while alpha records coverage.
+  std::vector<glm::vec4> color;
+  // AOVs: empty unless asked for. Values are those of the first sample's nearest hit that
+  // is not fully transparent, averaged over samples for normal and albedo.
+  std::vector<float> depth;        // eye-space distance along the optical axis; +inf: none
+  std::vector<glm::vec3> normal;   // world-space shading normal
+  std::vector<glm::vec3> albedo;   // base colour (linear)
+  std::vector<float> objectId;     // Mesh::objectId of the first sample's hit; 0: none
+
+  std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }
+};
+
+}  // namespace ryan

@@ -1,0 +1,64 @@
+// Rendering one frame of a (for now linear) boss camera with Embree.
+#pragma once
+
+#include <ryan/camera.h>
+#include <ryan/film.h>
+#include <ryan/scene.h>
+#include <ryan/shot.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace ryan {
+
+struct RenderStats {
+  std::size_t triangles = 0;
+  double bvhBuildMs = 0.0;
+  std::uint64_t primaryRays = 0;
+  std::uint64_t shadowRays = 0;
+  double renderSeconds = 0.0;  // trace + shade of the frame, not BVH build or output
+  double mraysPerSecond() const {
+    return renderSeconds > 0 ? double(primaryRays + shadowRays) / renderSeconds * 1e-6 : 0.0;
+  }
+};
+
+// Called from the rendering threads (serialised by the renderer) as tiles complete.
+using ProgressFn = std::function<void(int tilesDone, int tilesTotal)>;
+
+struct RenderOptions {
+  RenderSettings settings;
+  int threads = 0;  // 0: all cores
+  ProgressFn progress;
+};
+
+// Owns the acceleration structures of one scene. Build once, render many frames.
+class Renderer {
+ public:
+  // Builds the BVH (timed into stats().bvhBuildMs). `lights` are world space and complete
+  // (scene lights + shot lights + default rig, as the caller decided).
+  Renderer(const Scene& scene, std::vector<Light> lights);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  double bvhBuildMs() const;
+
+  // Renders the boss view. Deterministic: the same image for any thread count.
+  Film render(const Camera& boss, const RenderOptions& options, RenderStats& stats);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The documented default rig for scenes without lights: a key and a fill light, placed from
+// the scene bounds and the boss camera (docs/rendering.md).
+std::vector<Light> defaultLightRig(const Bounds& bounds, const Camera& boss);
+
+// Bytes the frame buffers of this resolution, sample count and AOV set need; the CLI refuses
+// a render whose estimate does not fit in memory.
+std::size_t estimateFrameBytes(const RenderSettings& settings);
+
+}  // namespace ryan

@@ -1,0 +1,67 @@
+// The shot file (YAML): what to render, from where, and how. Every key is documented in
+// docs/shot-format.md. The next issue adds `lackeys:` beside `camera:`.
+#pragma once
+
+#include <ryan/error.h>
+#include <ryan/scene.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ryan {
+
+// A linear camera as the shot names it: a glTF camera node, or an explicit pose, or neither
+// (then the scene's first camera, else one framed on the scene bounds).
+struct CameraSpec {
+  std::string node;  // glTF node name carrying a camera; empty when not given
+  bool explicitPose = false;  // eye/target given
+  glm::vec3 eye{0.0f, 0.0f, 5.0f};
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  std::optional<float> fovDegrees;  // vertical field of view; default: the node's, else 40
+  std::optional<float> near;        // default: the node's, else framed on the scene
+  std::optional<float> far;         // default: the node's, else framed on the scene
+  SourceLocation where;             // of the camera's key, for errors found later
+};
+
+enum class Aov { Depth, Normal, Albedo, ObjectId };
+
+struct RenderSettings {
+  int width = 640;
+  int height = 360;
+  int samples = 16;   // per pixel, stratified
+  int tileSize = 16;  // pixels
+  std::string output = "{shot}.{frame:04}";  // file name pattern without extension
+  bool writeExr = true;
+  bool writePng = true;
+  std::vector<Aov> aovs;
+  glm::vec3 background{0.0f};  // linear RGB behind the scene (alpha 0 there)
+  glm::vec3 ambient{0.03f};    // constant ambient radiance, times albedo and occlusion
+};
+
+enum class DefaultLights { Auto, On, Off };  // Auto: the rig only when there is no light
+
+struct Shot {
+  std::filesystem::path file;   // the shot file ("" for a bare glTF)
+  std::filesystem::path scene;  // resolved: relative to the shot file's folder
+  std::string name;             // output file names use it
+  int frameStart = 1;
+  int frameEnd = 1;
+  double fps = 24.0;
+  RenderSettings render;
+  CameraSpec camera;  // the boss
+  std::vector<Light> lights;  // extra lights, world space
+  DefaultLights defaultLights = DefaultLights::Auto;
+};
+
+// Parses a shot file. Throws InputError "shot.yaml:LINE:COL: key 'a.b': message" for a YAML
+// syntax error, an unknown key (with "did you mean"), a wrong type, a value out of range or a
+// missing scene file.
+Shot loadShot(const std::filesystem::path& file);
+
+// The shot for a bare glTF on the command line: every default, name from the file's stem.
+Shot shotForScene(const std::filesystem::path& gltf);
+
+}  // namespace ryan

@@ -1,0 +1,47 @@
+include(GoogleTest)
+
+# Paths the tests read. The shared glTF samples sit beside the checkout
+# (../shared/gltf-samples); a user's clone has none and those tests skip.
+set(RYAN_GLTF_SAMPLES "${CMAKE_SOURCE_DIR}/../shared/gltf-samples" CACHE PATH
+    "Folder of the Khronos glTF sample models used by the tests")
+
+add_library(ryan_test_support INTERFACE)
+target_include_directories(ryan_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(ryan_test_support INTERFACE
+  RYAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  RYAN_GLTF_SAMPLES="${RYAN_GLTF_SAMPLES}"
+  RYAN_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  RYAN_CLI="$<TARGET_FILE:ryanrender>")
+target_link_libraries(ryan_test_support INTERFACE GTest::gtest_main GTest::gmock)
+
+# One unit-test binary per stage: tests/unit/<stage>/*.cpp, labelled "unit".
+function(ryan_unit_tests stage)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${stage}/*.cpp)
+  if(NOT _src)
+    return()
+  endif()
+  add_executable(ryan_${stage}_tests ${_src})
+  target_link_libraries(ryan_${stage}_tests PRIVATE ryan_${stage} ryan_test_support ${ARGN})
+  target_include_directories(ryan_${stage}_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  gtest_discover_tests(ryan_${stage}_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+ryan_unit_tests(scene)
+ryan_unit_tests(shot)
+ryan_unit_tests(projection)
+ryan_unit_tests(trace)
+ryan_unit_tests(shade)
+ryan_unit_tests(io)
+ryan_unit_tests(render)
+
+# Golden images and end-to-end runs of the CLI: release build only.
+foreach(_kind golden e2e)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_kind}/*.cpp)
+  if(_src)
+    add_executable(ryan_${_kind}_tests ${_src})
+    target_link_libraries(ryan_${_kind}_tests PRIVATE ryan_render ryan_test_support)
+    target_include_directories(ryan_${_kind}_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+    add_dependencies(ryan_${_kind}_tests ryanrender)
+    gtest_discover_tests(ryan_${_kind}_tests PROPERTIES LABELS ${_kind} DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()

@@ -1,0 +1,12 @@
+# Scene generators: small C++ programs that write glTF with tinygltf.
+file(GLOB _tools CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(_tools)
+  add_library(ryan_gltf_writer STATIC ${CMAKE_CURRENT_SOURCE_DIR}/gltf_builder/gltf_builder.cpp)
+  target_include_directories(ryan_gltf_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gltf_builder)
+  target_link_libraries(ryan_gltf_writer PUBLIC ryan_headers TinyGLTF::TinyGLTF)
+  foreach(_src IN LISTS _tools)
+    get_filename_component(_name ${_src} NAME_WE)
+    add_executable(${_name} ${_src})
+    target_link_libraries(${_name} PRIVATE ryan_gltf_writer)
+  endforeach()
+endif()
