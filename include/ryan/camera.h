@@ -7,6 +7,8 @@
 
 #include <glm/glm.hpp>
 
+#include <string>
+
 namespace ryan {
 
 struct Ray {
@@ -41,17 +43,19 @@ class Camera {
   // M C: world -> clip (for the EXR worldToNDC attribute).
   glm::mat4 worldToClip() const { return projection_ * view_; }
 
-  // [x0, y0, width, height] in the boss image; default the whole image.
-  void setFilmbox(const glm::vec4& filmbox);
-  // [d0, d1]: canonical depth 0..1 maps linearly to d0..d1. Default [0, 1].
-  void setDepthRange(const glm::vec2& range);
+  // [x0, y0, width, height] in the boss image; default the whole image. Throws InputError
+  // (prefixed by `what`) for a width or height <= 0 or non-finite values.
+  void setFilmbox(const glm::vec4& filmbox, const std::string& what = "camera");
+  // [d0, d1]: canonical depth 0..1 maps linearly to d0..d1. Default [0, 1]. d0 > d1 is
+  // allowed (reversed depth); d0 == d1 or non-finite values throw InputError.
+  void setDepthRange(const glm::vec2& range, const std::string& what = "camera");
   const glm::vec4& filmbox() const { return filmbox_; }
   const glm::vec2& depthRange() const { return depthRange_; }
 
   glm::vec3 eye() const { return eye_; }
   glm::vec3 forward() const { return forward_; }  // unit optical axis
   CameraType type() const { return type_; }
-  float yfov() const { return yfov_; }
+  float yfov() const { return yfov_; }  // perspective; 0 for orthographic
   float aspect() const { return aspect_; }
   float near() const { return near_; }
   float far() const { return far_; }
@@ -73,5 +77,11 @@ class Camera {
   glm::mat4 view_{1.0f}, projection_{1.0f}, viewport_{1.0f};
   glm::mat4 worldToScreen_{1.0f}, screenToWorld_{1.0f};
 };
+
+// A perspective camera that frames `bounds` (e.g. Scene::bounds) from the front-above
+// diagonal: the bounding sphere fits both the vertical and the horizontal fov with a 10%
+// margin. Throws InputError "<what>: scene has no geometry to frame" for empty bounds.
+Camera frameBounds(const Bounds& bounds, float aspect, float yfovRadians,
+                   const std::string& what = "camera");
 
 }  // namespace ryan
