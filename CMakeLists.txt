@@ -49,7 +49,7 @@ ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
 ryan_stage(shade DEPS ryan_scene)
 ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
 ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_trace ryan_shade ryan_io
-                       OpenMP::OpenMP_CXX)
+                       OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
 add_executable(ryanrender src/cli/main.cpp)
 target_link_libraries(ryanrender PRIVATE ryan_render CLI11::CLI11)

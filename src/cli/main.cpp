@@ -1,1 +1,190 @@
-int main() { return 0; }
+// ryanrender: the command line. Parses arguments into RunOptions, runs the job, reports
+// progress, and maps errors to exit codes (0 ok, 2 bad input or usage, 1 anything else).
+#include <ryan/error.h>
+#include <ryan/log.h>
+#include <ryan/session.h>
+
+#include <fmt/format.h>
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <new>
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+void printError(const std::string& message) {
+  std::fprintf(stderr, "ryanrender: error: %s\n", message.c_str());
+}
+
+// Progress on stderr: a redrawn bar with ETA on a terminal, one line per frame otherwise.
+class Progress {
+ public:
+  Progress(bool quiet, bool terminal) : quiet_(quiet), terminal_(terminal) {}
+
+  void frameStarted(int frame, int index, int count) {
+    frame_ = frame;
+    index_ = index;
+    count_ = count;
+    frameStart_ = Clock::now();
+    if (index == 0) jobStart_ = frameStart_;
+  }
+
+  void tiles(int done, int total) {
+    if (quiet_ || !terminal_) return;
+    auto now = Clock::now();
+    if (done < total && now - lastDraw_ < std::chrono::milliseconds(100)) return;
+    lastDraw_ = now;
+    double frac = (index_ + double(done) / total) / count_;
+    double elapsed = std::chrono::duration<double>(now - jobStart_).count();
+    double eta = frac > 0 ? elapsed * (1 - frac) / frac : 0;
+    constexpr int kWidth = 30;
+    int filled = int(frac * kWidth);
+    std::fprintf(stderr, "\r  frame %d (%d/%d) [%s%s] %3d%%  ETA %s ", frame_, index_ + 1, count_,
+                 std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(),
+                 int(frac * 100), formatSeconds(eta).c_str());
+    std::fflush(stderr);
+  }
+
+  void frameFinished(const ryan::FrameReport& f) {
+    if (quiet_) return;
+    if (terminal_) std::fprintf(stderr, "\r\033[K");
+    std::string files;
+    for (const auto& p : f.files) files += (files.empty() ? "" : ", ") + p.string();
+    if (f.skipped) {
+      std::fprintf(stderr, "frame %d (%d/%d): skipped, exists: %s\n", f.frame, index_ + 1, count_,
+                   files.c_str());
+    } else {
+      std::fprintf(stderr, "frame %d (%d/%d): %.2f s, %.1f Mrays/s -> %s\n", f.frame, index_ + 1,
+                   count_, f.stats.renderSeconds, f.stats.mraysPerSecond(), files.c_str());
+    }
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static std::string formatSeconds(double s) {
+    if (s < 60) return fmt::format("{:.0f}s", s);
+    if (s < 3600) return fmt::format("{}m{:02}s", int(s) / 60, int(s) % 60);
+    return fmt::format("{}h{:02}m", int(s) / 3600, (int(s) % 3600) / 60);
+  }
+  bool quiet_, terminal_;
+  int frame_ = 0, index_ = 0, count_ = 1;
+  Clock::time_point jobStart_, frameStart_, lastDraw_;
+};
+
+void printSummary(const ryan::RunReport& r) {
+  std::uint64_t rays = 0;
+  double seconds = 0;
+  int rendered = 0;
+  for (const auto& f : r.frames) {
+    if (f.skipped) continue;
+    ++rendered;
+    rays += f.stats.primaryRays + f.stats.shadowRays;
+    seconds += f.stats.renderSeconds;
+  }
+  std::fprintf(stderr,
+               "ryanrender: %d frame(s) rendered, %zu skipped; %zu triangles, BVH build %.1f ms, "
+               "%llu rays traced, %.1f Mrays/s, render %.2f s\n",
+               rendered, r.frames.size() - rendered, r.triangles, r.bvhBuildMs,
+               static_cast<unsigned long long>(rays), seconds > 0 ? rays / seconds * 1e-6 : 0.0,
+               seconds);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ryanrender: batch ray tracer for non-linear projections (Coleman & Singh, RYAN)",
+               "ryanrender"};
+  ryan::RunOptions opt;
+  std::string input, outDir, frames, frame, resolution, format, aovs, stats;
+  int spp = 0;
+  bool quiet = false;
+  app.add_option("input", input, "Shot file (.yaml) or glTF scene (.gltf, .glb)")->required();
+  app.add_option("-o,--output", outDir, "Output folder (created if missing)")->required();
+  auto* framesOpt = app.add_option("--frames", frames, "Frame range: A-B or A-B:STEP");
+  app.add_option("--frame", frame, "A single frame")->excludes(framesOpt);
+  app.add_option("--resolution", resolution, "Image size WxH, e.g. 1280x720");
+  app.add_option("--spp", spp, "Samples per pixel")->check(CLI::Range(1, 65536));
+  app.add_option("--threads", opt.threads, "Render threads (0: all cores)")
+      ->check(CLI::Range(0, 4096));
+  app.add_option("--format", format, "Output format")->check(CLI::IsMember({"exr", "png", "both"}));
+  app.add_option("--aov", aovs, "AOVs for the EXR: depth,normal,albedo,object_id");
+  app.add_flag("--skip-existing", opt.skipExisting, "Skip frames whose every output file exists");
+  app.add_option("--stats", stats, "Write per-frame statistics to FILE.json");
+  app.add_flag("-q,--quiet", quiet, "No progress or summary (warnings and errors still shown)");
+  app.set_version_flag("--version", std::string("ryanrender ") + RYAN_VERSION);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    printError(e.what());
+    std::fprintf(stderr, "Run with --help for usage.\n");
+    return kExitBadInput;
+  }
+
+  ryan::setLogSink([quiet](ryan::LogLevel level, const std::string& msg) {
+    if (level == ryan::LogLevel::Warning)
+      std::fprintf(stderr, "ryanrender: warning: %s\n", msg.c_str());
+    else if (!quiet)
+      std::fprintf(stderr, "ryanrender: %s\n", msg.c_str());
+  });
+
+  try {
+    opt.input = input;
+    opt.outputDir = outDir;
+    if (!frames.empty()) opt.frames = ryan::parseFrameRange(frames, "--frames");
+    if (!frame.empty()) {
+      opt.frames = ryan::parseFrameRange(frame, "--frame");
+      if (opt.frames->first != opt.frames->last)
+        throw ryan::InputError("--frame: expected one frame number; use --frames for a range");
+    }
+    if (!resolution.empty()) {
+      int w = 0, h = 0;
+      char x = 0, extra = 0;
+      if (std::sscanf(resolution.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' ||
+          w < 1 || h < 1 || w > 65536 || h > 65536)
+        throw ryan::InputError(fmt::format(
+            "--resolution: expected WxH with 1 <= W, H <= 65536, got '{}'", resolution));
+      opt.width = w;
+      opt.height = h;
+    }
+    if (spp > 0) opt.samples = spp;
+    if (format == "exr") opt.writeExr = true, opt.writePng = false;
+    if (format == "png") opt.writeExr = false, opt.writePng = true;
+    if (format == "both") opt.writeExr = true, opt.writePng = true;
+    if (!aovs.empty()) opt.aovs = ryan::parseAovList(aovs, "--aov");
+    opt.statsFile = stats;
+
+    Progress progress(quiet, ::isatty(STDERR_FILENO));
+    ryan::RunCallbacks cb;
+    cb.frameStarted = [&](int f, int i, int n) { progress.frameStarted(f, i, n); };
+    cb.tileProgress = [&](int done, int total) { progress.tiles(done, total); };
+    cb.frameFinished = [&](const ryan::FrameReport& f) { progress.frameFinished(f); };
+    ryan::RunReport report = ryan::runJob(opt, cb);
+    if (!quiet) printSummary(report);
+    return kExitOk;
+  } catch (const ryan::InputError& e) {
+    printError(e.what());
+    return kExitBadInput;
+  } catch (const ryan::RenderError& e) {
+    printError(e.what());
+    return kExitFailure;
+  } catch (const std::bad_alloc&) {
+    printError("out of memory");
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    printError(fmt::format("internal error: {}", e.what()));
+    return kExitFailure;
+  }
+}

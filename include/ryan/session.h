@@ -1,0 +1,80 @@
+// A render job as the CLI (or a farm task) runs it: a shot file or a bare glTF, a frame
+// range and overrides in; frames on disk and a report out. The CLI stays a thin layer on it.
+#pragma once
+
+#include <ryan/render.h>
+#include <ryan/shot.h>
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ryan {
+
+struct FrameRange {
+  int first = 1;
+  int last = 1;
+  int step = 1;
+};
+
+// "12", "1-24", "1-240:4". Throws InputError naming `what` (e.g. "--frames").
+FrameRange parseFrameRange(const std::string& text, const std::string& what);
+
+struct RunOptions {
+  std::filesystem::path input;       // SHOT.yaml or SCENE.gltf/.glb
+  std::filesystem::path outputDir;   // created if missing
+  std::optional<FrameRange> frames;  // default: the shot's
+  std::optional<int> width, height;
+  std::optional<int> samples;
+  int threads = 0;                         // 0: all cores
+  std::optional<bool> writeExr, writePng;  // --format
+  std::optional<std::vector<Aov>> aovs;    // --aov
+  bool skipExisting = false;
+  std::filesystem::path statsFile;  // --stats; empty: none
+};
+
+// Parses "depth,normal,albedo,object_id" (also "Z", "N", "id"). Throws InputError.
+std::vector<Aov> parseAovList(const std::string& text, const std::string& what);
+
+struct CameraReport {
+  std::string name;               // "boss" (later: lackey names)
+  glm::mat4 worldToScreen{1.0f};  // S
+};
+
+struct FrameReport {
+  int frame = 0;
+  bool skipped = false;  // --skip-existing found every output
+  RenderStats stats;
+  double writeSeconds = 0.0;
+  std::size_t peakRssBytes = 0;
+  std::vector<std::filesystem::path> files;
+  std::vector<CameraReport> cameras;
+};
+
+struct RunReport {
+  std::string shot;
+  std::size_t triangles = 0;
+  double loadSeconds = 0.0;
+  double bvhBuildMs = 0.0;
+  std::vector<FrameReport> frames;
+};
+
+struct RunCallbacks {
+  // Before each frame: its number, its position in the job (0-based) and the job's size.
+  std::function<void(int frame, int index, int count)> frameStarted;
+  ProgressFn tileProgress;
+  std::function<void(const FrameReport&)> frameFinished;
+};
+
+// Loads, validates everything (output folder writable, memory estimate) before the first
+// frame, then renders and writes each frame. Throws InputError (bad input, exit 2) or
+// RenderError (exit 1).
+RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks = {});
+
+// The boss camera of a shot in a scene: the shot's node or pose, else the scene's first
+// camera, else one framed on the scene bounds. Near/far left open are fitted to the scene.
+Camera resolveBossCamera(const Shot& shot, const Scene& scene);
+
+}  // namespace ryan

@@ -1,0 +1,356 @@
+// The render job: shot + scene in, frames on disk out. Everything that can be checked is
+// checked before the first frame, so a bad job fails in a second, not after an hour.
+#include <ryan/error.h>
+#include <ryan/image_io.h>
+#include <ryan/log.h>
+#include <ryan/session.h>
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <system_error>
+
+namespace ryan {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool parseInt(std::string_view s, int& out) {
+  if (s.empty()) return false;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && p == s.data() + s.size();
+}
+
+bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
+}
+
+std::size_t peakRssBytes() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return std::size_t(ru.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+// MemAvailable from /proc/meminfo, or 0 if unknown.
+std::size_t availableMemoryBytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  std::size_t kib = 0;
+  std::string unit;
+  while (in >> key >> kib >> unit) {
+    if (key == "MemAvailable:") return kib * 1024;
+  }
+  return 0;
+}
+
+// Fits near/far to the scene as seen from `eye`: far beyond the farthest bounding-box corner.
+std::pair<float, float> fittedClipRange(const Bounds& b, const glm::vec3& eye) {
+  float maxDist = 1.0f;
+  if (!b.empty()) {
+    for (int i = 0; i < 8; ++i) {
+      glm::vec3 c((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                  (i & 4) ? b.max.z : b.min.z);
+      maxDist = std::max(maxDist, glm::length(c - eye));
+    }
+  }
+  float far = 2.0f * maxDist;
+  return {far * 1e-4f, far};
+}
+
+void checkOutputFolder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw InputError(
+        fmt::format("{}: cannot create output folder: {}", dir.string(), ec.message()));
+  if (!fs::is_directory(dir, ec))
+    throw InputError(fmt::format("{}: output path is not a folder", dir.string()));
+  fs::path probe = dir / fmt::format(".ryanrender-probe-{}", ::getpid());
+  {
+    std::ofstream out(probe);
+    if (!out)
+      throw InputError(fmt::format("{}: output folder is not writable: {}", dir.string(),
+                                   std::generic_category().message(errno)));
+  }
+  fs::remove(probe, ec);
+}
+
+std::string formatOutputName(const std::string& pattern, const std::string& shot, int frame) {
+  try {
+    return fmt::format(fmt::runtime(pattern), fmt::arg("shot", shot), fmt::arg("frame", frame));
+  } catch (const fmt::format_error& e) {
+    throw InputError(fmt::format("output pattern '{}': {}", pattern, e.what()));
+  }
+}
+
+nlohmann::json matrixJson(const glm::mat4& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) a.push_back(m[c][r]);  // column-major
+  return a;
+}
+
+void writeStats(const fs::path& file, const RunReport& report) {
+  nlohmann::json j;
+  j["shot"] = report.shot;
+  j["triangles"] = report.triangles;
+  j["load_seconds"] = report.loadSeconds;
+  j["bvh_build_ms"] = report.bvhBuildMs;
+  j["frames"] = nlohmann::json::array();
+  for (const auto& f : report.frames) {
+    nlohmann::json jf;
+    jf["frame"] = f.frame;
+    jf["skipped"] = f.skipped;
+    jf["triangles"] = f.stats.triangles;
+    jf["bvh_build_ms"] = f.stats.bvhBuildMs;
+    jf["primary_rays"] = f.stats.primaryRays;
+    jf["shadow_rays"] = f.stats.shadowRays;
+    jf["rays"] = f.stats.primaryRays + f.stats.shadowRays;
+    jf["mrays_per_second"] = f.stats.mraysPerSecond();
+    jf["render_seconds"] = f.stats.renderSeconds;
+    jf["write_seconds"] = f.writeSeconds;
+    jf["peak_rss_bytes"] = f.peakRssBytes;
+    nlohmann::json files = nlohmann::json::array();
+    for (const auto& p : f.files) files.push_back(p.string());
+    jf["files"] = files;
+    nlohmann::json cams = nlohmann::json::array();
+    for (const auto& c : f.cameras)
+      cams.push_back({{"name", c.name}, {"S", matrixJson(c.worldToScreen)}});
+    jf["cameras"] = cams;
+    j["frames"].push_back(jf);
+  }
+  writeAtomically(file, [&](const fs::path& tmp) {
+    std::ofstream out(tmp);
+    out << j.dump(2) << "\n";
+    out.close();
+    if (!out) throw RenderError(fmt::format("{}: cannot write statistics", file.string()));
+  });
+}
+
+}  // namespace
+
+FrameRange parseFrameRange(const std::string& text, const std::string& what) {
+  auto bad = [&]() {
+    return InputError(fmt::format(
+        "{}: expected N, A-B or A-B:STEP with A <= B and STEP >= 1, got '{}'", what, text));
+  };
+  FrameRange r;
+  std::string_view s = text;
+  std::string_view stepPart;
+  if (auto colon = s.find(':'); colon != std::string_view::npos) {
+    stepPart = s.substr(colon + 1);
+    s = s.substr(0, colon);
+    if (!parseInt(stepPart, r.step) || r.step < 1) throw bad();
+  }
+  // A leading '-' is a negative frame number, not a range separator.
+  auto dash = s.find('-', 1);
+  if (dash == std::string_view::npos) {
+    if (!stepPart.empty() || !parseInt(s, r.first)) throw bad();
+    r.last = r.first;
+  } else {
+    if (!parseInt(s.substr(0, dash), r.first) || !parseInt(s.substr(dash + 1), r.last)) throw bad();
+  }
+  if (r.last < r.first) throw bad();
+  return r;
+}
+
+std::vector<Aov> parseAovList(const std::string& text, const std::string& what) {
+  std::vector<Aov> aovs;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    std::string name = text.substr(start, end - start);
+    Aov a;
+    if (name == "depth" || name == "Z")
+      a = Aov::Depth;
+    else if (name == "normal" || name == "N")
+      a = Aov::Normal;
+    else if (name == "albedo")
+      a = Aov::Albedo;
+    else if (name == "object_id" || name == "id")
+      a = Aov::ObjectId;
+    else
+      throw InputError(fmt::format("{}: unknown AOV '{}' (known: depth, normal, albedo, object_id)",
+                                   what, name));
+    if (std::find(aovs.begin(), aovs.end(), a) == aovs.end()) aovs.push_back(a);
+    start = end + 1;
+  }
+  return aovs;
+}
+
+Camera resolveBossCamera(const Shot& shot, const Scene& scene) {
+  const RenderSettings& rs = shot.render;
+  const float aspect = float(rs.width) / float(rs.height);
+  const CameraSpec& spec = shot.camera;
+  const std::string what = spec.where.file.empty() ? "boss camera" : spec.where.str();
+  constexpr float kDefaultFovDegrees = 40.0f;
+
+  const SceneCamera* node = nullptr;
+  if (!spec.node.empty()) {
+    for (const auto& c : scene.cameras)
+      if (c.name == spec.node) node = &c;
+    if (!node) {
+      std::string names;
+      for (const auto& c : scene.cameras)
+        names += (names.empty() ? "" : ", ") + ("'" + c.name + "'");
+      throw InputError(fmt::format("{}: no camera node named '{}' in {} (cameras: {})", what,
+                                   spec.node, scene.source.string(),
+                                   names.empty() ? "none" : names));
+    }
+  } else if (!spec.explicitPose && !scene.cameras.empty()) {
+    node = &scene.cameras.front();
+  }
+
+  if (node) {
+    SceneCamera cam = *node;
+    if (spec.fovDegrees) cam.yfov = glm::radians(*spec.fovDegrees);
+    if (spec.near) cam.znear = *spec.near;
+    glm::vec3 eye(cam.cameraToWorld[3]);
+    float far = spec.far       ? *spec.far
+                : cam.zfar > 0 ? cam.zfar
+                               : fittedClipRange(scene.bounds, eye).second;
+    cam.zfar = far;
+    return Camera::fromSceneCamera(cam, aspect, far, what);
+  }
+  if (spec.explicitPose) {
+    auto [autoNear, autoFar] = fittedClipRange(scene.bounds, spec.eye);
+    return Camera::lookAt(spec.eye, spec.target, spec.up,
+                          glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)), aspect,
+                          spec.near.value_or(autoNear), spec.far.value_or(autoFar), what);
+  }
+  Camera framed =
+      frameBounds(scene.bounds, aspect, glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)));
+  if (spec.near || spec.far) {
+    framed = Camera::lookAt(framed.eye(), framed.eye() + framed.forward(), glm::vec3(0, 1, 0),
+                            framed.yfov(), aspect, spec.near.value_or(framed.near()),
+                            spec.far.value_or(framed.far()), what);
+  }
+  return framed;
+}
+
+RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
+  const auto t0 = Clock::now();
+  RunReport report;
+
+  const fs::path& input = options.input;
+  std::error_code ec;
+  if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
+  Shot shot;
+  if (hasExtension(input, {".gltf", ".glb"})) {
+    shot = shotForScene(input);
+  } else if (hasExtension(input, {".yaml", ".yml"})) {
+    shot = loadShot(input);
+  } else {
+    throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
+                                 input.string()));
+  }
+  report.shot = shot.name;
+
+  // Command-line overrides.
+  RenderSettings& rs = shot.render;
+  if (options.width) rs.width = *options.width;
+  if (options.height) rs.height = *options.height;
+  if (options.samples) rs.samples = *options.samples;
+  if (options.writeExr) rs.writeExr = *options.writeExr;
+  if (options.writePng) rs.writePng = *options.writePng;
+  if (options.aovs) rs.aovs = *options.aovs;
+  FrameRange frames = options.frames.value_or(FrameRange{shot.frameStart, shot.frameEnd, 1});
+
+  // Checks that need no scene: memory and the output folder.
+  if (std::size_t avail = availableMemoryBytes()) {
+    std::size_t need = estimateFrameBytes(rs);
+    if (need > avail * 0.8) {
+      throw InputError(fmt::format(
+          "{}x{} at {} samples per pixel needs about {:.1f} GiB of frame buffers; only {:.1f} GiB "
+          "of memory is available",
+          rs.width, rs.height, rs.samples, double(need) / (1 << 30), double(avail) / (1 << 30)));
+    }
+  }
+  checkOutputFolder(options.outputDir);
+  // Validate the name pattern once, before rendering.
+  (void)formatOutputName(rs.output, shot.name, frames.first);
+
+  Scene scene = loadScene(shot.scene);
+  report.triangles = scene.triangleCount();
+  if (scene.meshes.empty())
+    warn(fmt::format("{}: the scene has no triangles", shot.scene.string()));
+  Camera boss = resolveBossCamera(shot, scene);
+
+  std::vector<Light> lights = scene.lights;
+  lights.insert(lights.end(), shot.lights.begin(), shot.lights.end());
+  if (shot.defaultLights == DefaultLights::On ||
+      (shot.defaultLights == DefaultLights::Auto && lights.empty())) {
+    auto rig = defaultLightRig(scene.bounds, boss);
+    lights.insert(lights.end(), rig.begin(), rig.end());
+  }
+  report.loadSeconds = secondsSince(t0);
+
+  std::unique_ptr<Renderer> renderer;  // built on the first frame that is not skipped
+  const int count = (frames.last - frames.first) / frames.step + 1;
+  for (int index = 0; index < count; ++index) {
+    const int frame = frames.first + index * frames.step;
+    if (callbacks.frameStarted) callbacks.frameStarted(frame, index, count);
+    FrameReport fr;
+    fr.frame = frame;
+    const std::string base = formatOutputName(rs.output, shot.name, frame);
+    std::vector<fs::path> targets;
+    if (rs.writeExr) targets.push_back(options.outputDir / (base + ".exr"));
+    if (rs.writePng) targets.push_back(options.outputDir / (base + ".png"));
+    fr.files = targets;
+    fr.cameras.push_back({"boss", boss.worldToScreen()});
+
+    if (options.skipExisting && std::all_of(targets.begin(), targets.end(),
+                                            [](const fs::path& p) { return fs::exists(p); })) {
+      fr.skipped = true;
+    } else {
+      if (!renderer) {
+        renderer = std::make_unique<Renderer>(scene, lights);
+        report.bvhBuildMs = renderer->bvhBuildMs();
+      }
+      RenderOptions ro;
+      ro.settings = rs;
+      ro.threads = options.threads;
+      ro.progress = callbacks.tileProgress;
+      Film film = renderer->render(boss, ro, fr.stats);
+      fr.stats.triangles = report.triangles;
+      fr.stats.bvhBuildMs = index == 0 ? report.bvhBuildMs : 0.0;
+
+      const auto tw = Clock::now();
+      FrameMetadata meta;
+      meta.worldToCamera = boss.view();
+      meta.worldToNDC = boss.worldToClip();
+      meta.shot = shot.name;
+      meta.frame = frame;
+      for (const auto& path : targets) {
+        if (path.extension() == ".exr")
+          writeExr(path, film, rs.aovs, meta);
+        else
+          writePng(path, film);
+      }
+      fr.writeSeconds = secondsSince(tw);
+    }
+    fr.peakRssBytes = peakRssBytes();
+    report.frames.push_back(fr);
+    if (!options.statsFile.empty()) writeStats(options.statsFile, report);
+    if (callbacks.frameFinished) callbacks.frameFinished(report.frames.back());
+  }
+  return report;
+}
+
+}  // namespace ryan
