@@ -34,7 +34,12 @@ ryan_unit_tests(shade)
 ryan_unit_tests(io)
 ryan_unit_tests(render)
 
-# Golden images and end-to-end runs of the CLI: release build only.
+# Golden images and end-to-end runs of the CLI: the release build runs them; the
+# sanitizer build (RYAN_BUILD_SYSTEM_TESTS=OFF) runs only the unit tests.
+option(RYAN_BUILD_SYSTEM_TESTS "Build the golden-image and end-to-end tests" ON)
+if(NOT RYAN_BUILD_SYSTEM_TESTS)
+  return()
+endif()
 foreach(_kind golden e2e)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_kind}/*.cpp)
   if(_src)

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  g++ cmake ninja-build make
+  g++ cmake ninja-build
   libembree-dev libtbb-dev
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
   libglm-dev libtinygltf-dev nlohmann-json3-dev libosd-dev libyaml-cpp-dev
