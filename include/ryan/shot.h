@@ -24,6 +24,7 @@ struct CameraSpec {
   std::optional<float> near;        // default: the node's, else framed on the scene
   std::optional<float> far;         // default: the node's, else framed on the scene
   SourceLocation where;             // of the camera's key, for errors found later
+  SourceLocation nodeWhere;         // of `node`'s value ("no camera node named ..." errors)
 };
 
 enum class Aov { Depth, Normal, Albedo, ObjectId };
@@ -63,5 +64,9 @@ Shot loadShot(const std::filesystem::path& file);
 
 // The shot for a bare glTF on the command line: every default, name from the file's stem.
 Shot shotForScene(const std::filesystem::path& gltf);
+
+// render.output expanded for one frame, without extension: "{shot}.{frame:04}" with shot
+// "hallway" and frame 7 gives "hallway.0007". Throws InputError for a malformed pattern.
+std::string outputName(const Shot& shot, int frame);
 
 }  // namespace ryan

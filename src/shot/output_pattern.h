@@ -1,0 +1,16 @@
+// The render.output file-name pattern: {shot}, {frame} or {frame:0N}, and {{ / }} for braces.
+// It is a strict subset of fmt's syntax, so fmt::format with named arguments expands it.
+#pragma once
+
+#include <string>
+
+namespace ryan::shot {
+
+struct PatternInfo {
+  std::string error;  // empty: valid
+  bool hasFrame = false;
+};
+
+PatternInfo checkOutputPattern(const std::string& pattern);
+
+}  // namespace ryan::shot

@@ -1,0 +1,284 @@
+// The shot-file parser: docs/shot-format.md is the reference for every key read here.
+#include <ryan/shot.h>
+
+#include "shot/camera_spec.h"
+#include "shot/output_pattern.h"
+#include "shot/schema.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+#include <glm/geometric.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <system_error>
+
+namespace ryan {
+
+namespace {
+
+using shot::Field;
+using shot::IntRange;
+using shot::Map;
+using shot::NumberRange;
+
+constexpr float kDegrees = 0.017453292519943295f;  // radians per degree
+
+SourceLocation location(const std::string& file, int line = 0, int column = 0) {
+  SourceLocation where;
+  where.file = file;
+  where.line = line;
+  where.column = column;
+  return where;
+}
+
+// A yaml-cpp mark (0-based, or null) as a 1-based location.
+SourceLocation location(const std::string& file, const YAML::Mark& mark) {
+  return mark.is_null() ? location(file) : location(file, mark.line + 1, mark.column + 1);
+}
+
+std::string readFile(const std::filesystem::path& file) {
+  const SourceLocation where = location(file.string());
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "rb"), &std::fclose);
+  if (!f) throw InputError(where, fmt::format("cannot open: {}", std::strerror(errno)));
+  std::string text;
+  char buffer[65536];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
+  if (std::ferror(f.get()))  // e.g. a folder: fopen succeeds, reading fails
+    throw InputError(where, fmt::format("cannot read: {}", std::strerror(errno)));
+  return text;
+}
+
+void readFrames(const Field& f, Shot& s) {
+  if (!f) return;
+  if (f.isScalar()) {  // `frames: 12`: that one frame
+    s.frameStart = s.frameEnd = f.asInt();
+    return;
+  }
+  if (!f.isMap() && !f.isNull())
+    f.fail(fmt::format("expected an integer or a map of start, end, fps, got {}", f.describe()));
+  const Map m = f.asMap({"start", "end", "fps"});
+  if (const Field start = m["start"]) s.frameStart = start.asInt();
+  s.frameEnd = s.frameStart;  // a lone start renders that frame
+  if (const Field end = m["end"]) {
+    s.frameEnd = end.asInt();
+    if (s.frameEnd < s.frameStart)
+      end.fail(fmt::format("expected an integer >= {} ('{}'), got {}", s.frameStart,
+                           m["start"].key(), end.describe()));
+  }
+  if (const Field fps = m["fps"]) s.fps = fps.asNumber(NumberRange::above(0));
+}
+
+// A list of distinct names from `choices`, as their indices.
+std::vector<std::size_t> readChoiceSet(const Field& f,
+                                       const std::vector<std::string_view>& choices) {
+  std::vector<std::size_t> out;
+  for (const Field& item : f.asList()) {
+    const std::size_t c = item.asChoice(choices);
+    for (std::size_t earlier : out)
+      if (earlier == c) item.fail(fmt::format("'{}' is listed twice", choices[c]));
+    out.push_back(c);
+  }
+  return out;
+}
+
+void readRender(const Field& f, const Shot& s, RenderSettings& r) {
+  const Map m = f.asMap(
+      {"resolution", "samples", "tile_size", "output", "formats", "aovs", "background", "ambient"});
+  if (const Field res = m["resolution"]) {
+    const std::vector<int> wh = res.asInts(2, IntRange{1, 16384});
+    r.width = wh[0];
+    r.height = wh[1];
+  }
+  if (const Field v = m["samples"]) r.samples = v.asInt(IntRange{1, 4096});
+  if (const Field v = m["tile_size"]) r.tileSize = v.asInt(IntRange{4, 256});
+  const Field output = m["output"];
+  if (output) r.output = output.asString();
+  const shot::PatternInfo pattern = shot::checkOutputPattern(r.output);
+  if (!pattern.error.empty()) output.fail(pattern.error);
+  if (!pattern.hasFrame && s.frameEnd > s.frameStart)
+    (output ? output : f)
+        .fail(fmt::format("the pattern \"{}\" has no {{frame}}, so frames {}..{} would overwrite "
+                          "each other",
+                          r.output, s.frameStart, s.frameEnd));
+  if (const Field v = m["formats"]) {
+    r.writeExr = r.writePng = false;
+    for (std::size_t c : readChoiceSet(v, {"exr", "png"}))
+      (c == 0 ? r.writeExr : r.writePng) = true;
+    if (!r.writeExr && !r.writePng) v.fail("expected at least one of 'exr', 'png', got none");
+  }
+  if (const Field v = m["aovs"]) {
+    static const Aov aovs[] = {Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId};
+    r.aovs.clear();
+    for (std::size_t c : readChoiceSet(v, {"depth", "normal", "albedo", "object_id"}))
+      r.aovs.push_back(aovs[c]);
+  }
+  if (const Field v = m["background"]) r.background = v.asVec3OrSplat(NumberRange::atLeast(0));
+  if (const Field v = m["ambient"]) r.ambient = v.asVec3OrSplat(NumberRange::atLeast(0));
+}
+
+Light readLight(const Field& item, std::size_t index) {
+  const Map m = item.asMap({"name", "type", "position", "direction", "target", "color", "intensity",
+                            "range", "inner_cone", "outer_cone"});
+  Light light;
+  light.name = fmt::format("lights[{}]", index);
+  if (const Field v = m["name"]) light.name = v.asString();
+  const Field type = m.require("type", " (one of 'point', 'spot', 'directional')");
+  static const LightType types[] = {LightType::Point, LightType::Spot, LightType::Directional};
+  light.type = types[type.asChoice({"point", "spot", "directional"})];
+  const bool point = light.type == LightType::Point;
+  const bool spot = light.type == LightType::Spot;
+  const bool directional = light.type == LightType::Directional;
+
+  const Field position = m["position"];
+  const Field direction = m["direction"];
+  const Field target = m["target"];
+  if (direction && target)
+    target.failAtKey(fmt::format("conflicts with '{}': give a direction or a target, not both",
+                                 direction.key()));
+  if (point && (direction || target))
+    (direction ? direction : target).failAtKey("a point light has no direction");
+  if (directional && position && !target)
+    position.failAtKey("a directional light has no position (it may only aim with 'target')");
+  if (!directional && !position)
+    m.require("position", fmt::format(" (a {} light needs one)", spot ? "spot" : "point"));
+  if (!point && !direction && !target)
+    direction.fail(fmt::format("missing required key (or give '{}')", target.key()));
+
+  if (position) light.position = position.asVec3();
+  if (direction) {
+    const glm::vec3 d = direction.asVec3();
+    if (glm::length(d) == 0.0f) direction.fail("expected a non-zero direction, got [0, 0, 0]");
+    light.direction = glm::normalize(d);
+  }
+  if (target) {
+    const glm::vec3 d = target.asVec3() - light.position;
+    if (glm::length(d) == 0.0f)
+      target.fail(fmt::format("the light cannot aim at its own position"));
+    light.direction = glm::normalize(d);
+  }
+  if (const Field v = m["color"]) light.color = v.asVec3(NumberRange::atLeast(0));
+  if (const Field v = m["intensity"]) light.intensity = v.asFloat(NumberRange::atLeast(0));
+  if (const Field v = m["range"]) light.range = v.asFloat(NumberRange::atLeast(0));
+
+  const Field inner = m["inner_cone"];
+  const Field outer = m["outer_cone"];
+  for (const Field* cone : {&inner, &outer})
+    if (*cone && !spot) cone->failAtKey("only a spot light has a cone");
+  double innerDeg = 0.0, outerDeg = 45.0;
+  if (inner) innerDeg = inner.asNumber(NumberRange::between(0, 90, false, true));
+  if (outer) outerDeg = outer.asNumber(NumberRange::between(0, 90, true, false));
+  if (outerDeg <= innerDeg) {
+    if (outer)
+      outer.fail(fmt::format("expected a number > {} ('{}'), got {}", innerDeg, inner.key(),
+                             outer.describe()));
+    inner.fail(fmt::format("expected a number < {} (the default '{}'), got {}", outerDeg,
+                           outer.key(), inner.describe()));
+  }
+  light.innerConeAngle = static_cast<float>(innerDeg) * kDegrees;
+  light.outerConeAngle = static_cast<float>(outerDeg) * kDegrees;
+  return light;
+}
+
+Shot parse(const std::filesystem::path& file, const std::string& text) {
+  const std::string name = file.string();
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(location(name, e.mark), "YAML syntax error: " + e.msg);
+  }
+  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+    throw InputError(location(name, 1, 1), "the shot file is empty; it needs at least 'scene'");
+  if (docs.size() > 1) {
+    throw InputError(location(name, docs[1].Mark()),
+                     "a second YAML document: a shot file holds one");
+  }
+  const Field root = Field::root(docs[0], name);
+  if (!root.isMap())
+    root.fail(fmt::format("expected a map of shot keys at the top, got {}", root.describe()));
+  const Map top = root.asMap(
+      {"scene", "shot", "frames", "render", "camera", "boss", "lights", "default_lights"});
+
+  Shot s;
+  s.file = file;
+  const Field scene = top.require("scene");
+  std::filesystem::path scenePath = scene.asString();
+  if (scenePath.is_relative()) scenePath = file.parent_path() / scenePath;
+  scenePath = scenePath.lexically_normal();
+  std::error_code ec;
+  const auto status = std::filesystem::status(scenePath, ec);
+  if (!std::filesystem::exists(status)) scene.fail("file not found: " + scenePath.string());
+  if (std::filesystem::is_directory(status))
+    scene.fail("is a folder, not a glTF file: " + scenePath.string());
+  s.scene = scenePath;
+
+  s.name = file.stem().string();
+  if (const Field v = top["shot"]) {
+    s.name = v.asString();
+    if (s.name.find_first_of("/\\") != std::string::npos)
+      v.fail(fmt::format("expected a name without '/' or '\\' (it names output files), got {}",
+                         v.describe()));
+  }
+
+  readFrames(top["frames"], s);
+  readRender(top["render"], s, s.render);
+
+  // `boss:` is the paper's name for the same camera (DESIGN.md §2).
+  const Field camera = top["camera"];
+  const Field boss = top["boss"];
+  if (camera && boss)
+    boss.failAtKey(
+        fmt::format("is an alias of 'camera' (line {}): give one of them", camera.keyWhere().line));
+  const Field& cam = boss ? boss : camera;
+  s.camera = shot::readCameraSpec(cam.asMap(shot::cameraKeys()));
+  if (!cam) s.camera.where = SourceLocation{name, 0, 0, "camera"};
+
+  std::size_t index = 0;
+  for (const Field& item : top["lights"].present() ? top["lights"].asList() : std::vector<Field>{})
+    s.lights.push_back(readLight(item, index++));
+
+  if (const Field v = top["default_lights"]) {
+    static const DefaultLights modes[] = {DefaultLights::Auto, DefaultLights::On,
+                                          DefaultLights::Off};
+    s.defaultLights = modes[v.asChoice({"auto", "on", "off"})];
+  }
+  return s;
+}
+
+}  // namespace
+
+Shot loadShot(const std::filesystem::path& file) {
+  const std::string text = readFile(file);
+  try {
+    return parse(file, text);
+  } catch (const YAML::Exception& e) {
+    // Should not happen (the schema layer checks types before yaml-cpp could throw), but a
+    // yaml-cpp message must never escape without the file name.
+    throw InputError(location(file.string(), e.mark), "YAML error: " + e.msg);
+  }
+}
+
+Shot shotForScene(const std::filesystem::path& gltf) {
+  Shot s;
+  s.file.clear();
+  s.scene = gltf;
+  s.name = gltf.stem().string();
+  if (s.name.empty()) s.name = "shot";
+  s.camera.where = location(gltf.string());
+  return s;
+}
+
+std::string outputName(const Shot& shot, int frame) {
+  const shot::PatternInfo info = shot::checkOutputPattern(shot.render.output);
+  if (!info.error.empty())
+    throw InputError(SourceLocation{shot.file.string(), 0, 0, "render.output"}, info.error);
+  return fmt::format(fmt::runtime(shot.render.output), fmt::arg("shot", shot.name),
+                     fmt::arg("frame", frame));
+}
+
+}  // namespace ryan
