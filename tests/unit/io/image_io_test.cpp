@@ -1,0 +1,248 @@
+#include <ryan/error.h>
+#include <ryan/image_io.h>
+
+#include "io/srgb.h"
+#include "io_test_util.h"
+
+#include <OpenImageIO/imageio.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ryan {
+namespace {
+
+using test::ScratchDir;
+using ::testing::HasSubstr;
+using ::testing::UnorderedElementsAre;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// A 16x8 film whose every value is a known function of (x, y).
+Film makeFilm(int w = 16, int h = 8) {
+  Film f;
+  f.width = w;
+  f.height = h;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float a = (x % 4) / 3.0f;
+      f.color.push_back({0.1f + x / 16.0f, 0.2f + y / 8.0f, 3.5f, a});
+      f.depth.push_back(x == 0 ? kInf : 1.0f + x * 100.0f + y * 0.001f);
+      f.normal.push_back(glm::normalize(glm::vec3(x - 7.5f, y - 3.5f, 2.0f)));
+      f.albedo.push_back({x / 15.0f, y / 7.0f, 0.5f});
+      f.objectId.push_back(float(1 + x + y * w));  // exact integers well past half's 2048
+    }
+  return f;
+}
+
+struct ReadImage {
+  OIIO::ImageSpec spec;
+  std::vector<float> pixels;
+  float at(int x, int y, const std::string& channel) const {
+    const int c = spec.channelindex(channel);
+    EXPECT_GE(c, 0) << channel;
+    return pixels[(std::size_t(y) * spec.width + x) * spec.nchannels + c];
+  }
+};
+
+ReadImage readBack(const std::filesystem::path& file, const OIIO::ImageSpec* config = nullptr) {
+  auto in = OIIO::ImageInput::open(file.string(), config);
+  EXPECT_TRUE(in) << OIIO::geterror();
+  ReadImage r;
+  if (!in) return r;
+  r.spec = in->spec();
+  r.pixels.resize(std::size_t(r.spec.width) * r.spec.height * r.spec.nchannels);
+  EXPECT_TRUE(in->read_image(0, 0, 0, r.spec.nchannels, OIIO::TypeDesc::FLOAT, r.pixels.data()))
+      << in->geterror();
+  return r;
+}
+
+// Half has an 11-bit significand: relative error at most 2^-11.
+void expectHalf(float got, float want, const std::string& what) {
+  EXPECT_NEAR(got, want, std::abs(want) * 4.9e-4f + 1e-7f) << what;
+}
+
+TEST(WriteExr, ChannelsValuesAndTypesRoundTrip) {
+  ScratchDir dir;
+  const Film film = makeFilm();
+  const auto file = dir / "frame.exr";
+  writeExr(file, film, {Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId}, {});
+
+  const ReadImage img = readBack(file);
+  ASSERT_EQ(img.spec.width, 16);
+  ASSERT_EQ(img.spec.height, 8);
+  EXPECT_THAT(img.spec.channelnames,
+              UnorderedElementsAre("R", "G", "B", "A", "Z", "N.x", "N.y", "N.z", "albedo.R",
+                                   "albedo.G", "albedo.B", "id"));
+  EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("R")), OIIO::TypeDesc::HALF);
+  EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("N.y")), OIIO::TypeDesc::HALF);
+  EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("albedo.B")), OIIO::TypeDesc::HALF);
+  EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("Z")), OIIO::TypeDesc::FLOAT);
+  EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("id")), OIIO::TypeDesc::FLOAT);
+
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const std::size_t i = film.index(x, y);
+      const std::string at = fmt::format(" at ({}, {})", x, y);
+      const char* rgba[] = {"R", "G", "B", "A"};
+      for (int c = 0; c < 4; ++c) expectHalf(img.at(x, y, rgba[c]), film.color[i][c], rgba[c] + at);
+      // Float channels are exact, +inf included.
+      EXPECT_EQ(img.at(x, y, "Z"), film.depth[i]) << at;
+      EXPECT_EQ(img.at(x, y, "id"), film.objectId[i]) << at;
+      const char* n[] = {"N.x", "N.y", "N.z"};
+      const char* alb[] = {"albedo.R", "albedo.G", "albedo.B"};
+      for (int c = 0; c < 3; ++c) {
+        expectHalf(img.at(x, y, n[c]), film.normal[i][c], n[c] + at);
+        expectHalf(img.at(x, y, alb[c]), film.albedo[i][c], alb[c] + at);
+      }
+    }
+  // Row 0 is the top of the image: G grows with y, so the first scanline has the smallest.
+  EXPECT_LT(img.at(0, 0, "G"), img.at(0, 7, "G"));
+}
+
+TEST(WriteExr, OnlyTheAovsAskedFor) {
+  ScratchDir dir;
+  const auto file = dir / "beauty.exr";
+  writeExr(file, makeFilm(), {Aov::Normal}, {});
+  EXPECT_THAT(readBack(file).spec.channelnames,
+              UnorderedElementsAre("R", "G", "B", "A", "N.x", "N.y", "N.z"));
+  writeExr(file, makeFilm(), {}, {});
+  EXPECT_THAT(readBack(file).spec.channelnames, UnorderedElementsAre("R", "G", "B", "A"));
+}
+
+TEST(WriteExr, AttributesAndMatrixConvention) {
+  ScratchDir dir;
+  FrameMetadata meta;
+  const glm::vec3 eye(1.0f, 2.0f, 5.0f), target(0.5f, 0.0f, -1.0f);
+  meta.worldToCamera = glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+  const glm::mat4 projection = glm::perspective(glm::radians(40.0f), 2.0f, 0.1f, 100.0f);
+  meta.worldToNDC = projection * meta.worldToCamera;
+  meta.shot = "boss_test";
+  meta.frame = 42;
+  const auto file = dir / "attrs.exr";
+  writeExr(file, makeFilm(), {}, meta);
+
+  const ReadImage img = readBack(file);
+  EXPECT_EQ(img.spec.get_string_attribute("compression"), "zip");
+  EXPECT_EQ(img.spec.get_string_attribute("Software"), "ryanrender " RYAN_VERSION);
+  EXPECT_EQ(img.spec.get_string_attribute("ryanrender:shot"), "boss_test");
+  EXPECT_EQ(img.spec.get_int_attribute("ryanrender:frame", -1), 42);
+
+  // EXR matrices act on row vectors: p' = p M. Reading the file's matrix that way must map
+  // points exactly as our column-vector GLM matrix does.
+  auto rowVectorTimes = [](const float m[16], glm::vec4 p) {
+    glm::vec4 q(0.0f);
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) q[c] += p[r] * m[r * 4 + c];
+    return q;
+  };
+  float w2c[16], w2ndc[16];
+  ASSERT_TRUE(img.spec.getattribute("worldToCamera", OIIO::TypeMatrix44, w2c));
+  ASSERT_TRUE(img.spec.getattribute("worldToNDC", OIIO::TypeMatrix44, w2ndc));
+  // The eye goes to the camera origin and the target onto the -Z axis (lookAt's definition).
+  const glm::vec4 eyeCam = rowVectorTimes(w2c, glm::vec4(eye, 1.0f));
+  EXPECT_NEAR(glm::length(glm::vec3(eyeCam)), 0.0f, 1e-5f);
+  const glm::vec4 targetCam = rowVectorTimes(w2c, glm::vec4(target, 1.0f));
+  EXPECT_NEAR(targetCam.x, 0.0f, 1e-5f);
+  EXPECT_NEAR(targetCam.y, 0.0f, 1e-5f);
+  EXPECT_NEAR(targetCam.z, -glm::length(target - eye), 1e-5f);
+  const glm::vec4 p(3.0f, -2.0f, 0.5f, 1.0f);
+  const glm::vec4 fromGlm = meta.worldToCamera * p;
+  const glm::vec4 fromFile = rowVectorTimes(w2c, p);
+  const glm::vec4 ndcGlm = meta.worldToNDC * p;
+  const glm::vec4 ndcFile = rowVectorTimes(w2ndc, p);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_NEAR(fromFile[c], fromGlm[c], 1e-5f) << c;
+    EXPECT_NEAR(ndcFile[c], ndcGlm[c], 1e-5f) << c;
+  }
+}
+
+TEST(WriteExr, MissingAovIsARenderErrorAndLeavesNothing) {
+  ScratchDir dir;
+  Film film = makeFilm();
+  film.albedo.clear();
+  const auto file = dir / "frame.exr";
+  try {
+    writeExr(file, film, {Aov::Albedo}, {});
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(file.string()));
+    EXPECT_THAT(e.what(), HasSubstr("albedo"));
+  }
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+// Independent of the code under test: the sRGB decode, used to check the encode inverts it.
+float srgbToLinear(float s) {
+  return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
+}
+
+TEST(Srgb, PiecewiseCurveIsContinuousAndInvertsEveryCode) {
+  const float knee = 0.0031308f;
+  EXPECT_NEAR(12.92f * knee, 1.055f * std::pow(knee, 1.0f / 2.4f) - 0.055f, 1e-6f);
+  EXPECT_EQ(io::linearToSrgb(0.0f), 0.0f);
+  EXPECT_EQ(io::linearToSrgb(1.0f), 1.0f);
+  for (int code = 0; code < 256; ++code)
+    EXPECT_EQ(io::encodeSrgb8(srgbToLinear(code / 255.0f)), code) << code;
+}
+
+TEST(WritePng, SrgbCodesAndStraightAlpha) {
+  ScratchDir dir;
+  Film film;
+  film.width = 4;
+  film.height = 2;
+  film.color = {
+      {0.5f, 0.0f, 1.0f, 1.0f},     // 0.5 linear -> 0.7354 sRGB -> 188
+      {0.18f, 2.0f, -1.0f, 1.0f},   // 18% grey -> 118; clamped above and below
+      {0.25f, 0.09f, 0.0f, 0.5f},   // premultiplied by 0.5: straight 0.5, 0.18, 0
+      {0.002f, 0.0f, 0.0f, 0.25f},  // straight 0.008 -> 0.0861 -> 22 (above the knee)
+      {0.0015f, 0.0f, 0.0f, 1.0f},  // linear segment: 12.92 * 0.0015 * 255 = 4.94 -> 5
+      {0.5f, 0.5f, 0.5f, 0.0f},     // background only: colour kept, alpha 0
+      {0.0f, 0.0f, 0.0f, 0.0f},    {1.0f, 1.0f, 1.0f, 1.0f},
+  };
+  const auto file = dir / "preview.png";
+  writePng(file, film);
+
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // the raw stored codes, please
+  auto in = OIIO::ImageInput::open(file.string(), &config);
+  ASSERT_TRUE(in) << OIIO::geterror();
+  ASSERT_EQ(in->spec().nchannels, 4);
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT8);
+  std::vector<unsigned char> px(4 * 2 * 4);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, px.data()));
+  const std::vector<unsigned char> want = {
+      188, 0,   255, 255,  //
+      118, 255, 0,   255,  //
+      188, 118, 0,   128,  //
+      22,  0,   0,   64,   //
+      5,   0,   0,   255,  //
+      188, 188, 188, 0,    //
+      0,   0,   0,   0,    //
+      255, 255, 255, 255,
+  };
+  EXPECT_EQ(px, want);
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"preview.png"});
+}
+
+TEST(WritePng, UnwritableFolderNamesTheFile) {
+  ScratchDir dir;
+  test::writeText(dir / "plain_file", "not a folder");
+  const auto file = dir / "plain_file" / "preview.png";
+  try {
+    writePng(file, makeFilm());
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cannot write " + file.string()));
+    EXPECT_THAT(e.what(), HasSubstr("Not a directory"));
+  }
+}
+
+}  // namespace
+}  // namespace ryan
