@@ -1,0 +1,393 @@
+// The tile renderer (DESIGN.md §2 "Speed"; docs/rendering.md): OpenMP tiles, coherent
+// packets of 8 camera rays (4x2 pixels, one sample), packets of shadow rays per light,
+// front-to-back compositing through BLEND surfaces.
+#include <ryan/error.h>
+#include <ryan/render.h>
+
+#include "render/sampling.h"
+#include "shade/shading.h"
+#include "trace/trace.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace ryan {
+
+namespace {
+
+constexpr int kMaxLayers = 16;              // BLEND layers a camera ray passes through
+constexpr float kOpaque = 0.999f;           // accumulated alpha at which a ray stops
+constexpr float kBlendShadowCutoff = 0.5f;  // BLEND surfaces cast shadows where alpha >= this
+constexpr int kBlockW = 4, kBlockH = 2;     // a packet: 4x2 pixels
+
+const Material& materialOf(const Scene& scene, const Mesh& mesh) {
+  if (mesh.material >= 0 && std::size_t(mesh.material) < scene.materials.size())
+    return scene.materials[std::size_t(mesh.material)];
+  return shade::defaultMaterial();
+}
+
+// Only what evaluateAlpha reads (texture coordinates and COLOR_0): filter functions run
+// inside traversal, so they skip the rest.
+shade::SurfaceInputs alphaInputs(const Mesh& m, unsigned prim, float u, float v) {
+  shade::SurfaceInputs in;
+  const glm::uvec3 t = m.triangles[prim];
+  const float w = 1.0f - u - v;
+  for (int k = 0; k < 2; ++k)
+    if (!m.texcoords[k].empty())
+      in.uv[k] = w * m.texcoords[k][t.x] + u * m.texcoords[k][t.y] + v * m.texcoords[k][t.z];
+  if (!m.colors.empty()) in.color = w * m.colors[t.x] + u * m.colors[t.y] + v * m.colors[t.z];
+  return in;
+}
+
+// Everything shading needs at (prim, u, v), interpolated from the mesh's vertices.
+shade::SurfaceInputs surfaceInputs(const Mesh& m, unsigned prim, float u, float v) {
+  shade::SurfaceInputs in = alphaInputs(m, prim, u, v);
+  const glm::uvec3 t = m.triangles[prim];
+  const float w = 1.0f - u - v;
+  const glm::vec3 &p0 = m.positions[t.x], &p1 = m.positions[t.y], &p2 = m.positions[t.z];
+  in.position = w * p0 + u * p1 + v * p2;
+  const glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);  // CCW front side
+  const float len = glm::length(ng);
+  in.geometricNormal = len > 0.0f ? ng / len : glm::vec3(0.0f, 0.0f, 1.0f);
+  in.shadingNormal = in.geometricNormal;
+  if (!m.normals.empty()) {
+    const glm::vec3 n = w * m.normals[t.x] + u * m.normals[t.y] + v * m.normals[t.z];
+    const float nl = glm::length(n);
+    if (nl > 0.0f) in.shadingNormal = n / nl;
+  }
+  if (!m.tangents.empty()) {
+    const glm::vec3 tg = w * glm::vec3(m.tangents[t.x]) + u * glm::vec3(m.tangents[t.y]) +
+                         v * glm::vec3(m.tangents[t.z]);
+    const float tl = glm::length(tg);
+    if (tl > 0.0f) in.tangent = glm::vec4(tg / tl, m.tangents[t.x].w < 0.0f ? -1.0f : 1.0f);
+  }
+  return in;
+}
+
+// Per-lane shading state of one layer of a packet.
+struct LaneShade {
+  shade::SurfaceSample s;
+  glm::vec3 position{0.0f};
+  glm::vec3 geometricNormal{0.0f};
+  glm::vec3 toViewer{0.0f};
+  glm::vec3 radiance{0.0f};  // emission + ambient + direct light
+  float t = 0.0f;            // hit distance along the camera ray
+  float alpha = 1.0f;        // coverage of this layer
+  bool blend = false;
+};
+
+// What one pixel accumulates over its samples.
+struct PixelAccum {
+  glm::vec4 color{0.0f};
+  glm::vec3 normal{0.0f};
+  glm::vec3 albedo{0.0f};
+  float depth = std::numeric_limits<float>::infinity();
+  float objectId = 0.0f;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  const Scene* scene = nullptr;
+  std::vector<Light> lights;
+  std::vector<const Material*> materials;  // per mesh
+  std::unique_ptr<trace::Accel> accel;
+  Bounds bounds;
+
+  static float alphaAt(const void* user, unsigned geom, unsigned prim, float u, float v) {
+    const auto* im = static_cast<const Impl*>(user);
+    const Mesh& m = im->scene->meshes[geom];
+    return shade::evaluateAlpha(*im->scene, *im->materials[geom], alphaInputs(m, prim, u, v));
+  }
+
+  struct Frame {  // what every tile of one render() reads
+    const Camera* camera;
+    const RenderSettings* settings;
+    Film* film;
+    int strata;
+    bool wantDepth, wantNormal, wantAlbedo, wantId;
+  };
+  struct Counters {
+    std::uint64_t primary = 0, shadow = 0;
+  };
+
+  void renderTile(const Frame& f, int x0, int y0, int x1, int y1, Counters& c) const;
+  void tracePacket(const Frame& f, const int px[8], const int py[8], int sample,
+                   const trace::Valid8& valid, PixelAccum acc[8], Counters& c) const;
+  void shadeLayer(const Frame& f, const trace::RayHit8& rh, const trace::Valid8& hits,
+                  LaneShade st[8], Counters& c) const;
+};
+
+Renderer::Renderer(const Scene& scene, std::vector<Light> lights)
+    : impl_(std::make_unique<Impl>()) {
+  auto& im = *impl_;
+  im.scene = &scene;
+  im.lights = std::move(lights);
+  trace::AlphaFilter alpha;
+  alpha.alpha = &Impl::alphaAt;
+  alpha.user = &im;
+  for (const Mesh& m : scene.meshes) {
+    const Material& mat = materialOf(scene, m);
+    im.materials.push_back(&mat);
+    // MASK: cut out for camera and shadow rays alike. BLEND: composited for camera rays
+    // (no filter), a binary shadow at alpha 0.5 (docs/rendering.md).
+    alpha.intersectCutoff.push_back(mat.alphaMode == AlphaMode::Mask ? mat.alphaCutoff : 0.0f);
+    alpha.occludeCutoff.push_back(mat.alphaMode == AlphaMode::Mask    ? mat.alphaCutoff
+                                  : mat.alphaMode == AlphaMode::Blend ? kBlendShadowCutoff
+                                                                      : 0.0f);
+  }
+  // A MASK cutoff of 0 keeps everything (glTF): no filter needed, which the 0 above means.
+  im.accel = std::make_unique<trace::Accel>(scene, trace::AccelOptions{}, std::move(alpha));
+  im.bounds = im.accel->bounds();
+}
+
+Renderer::~Renderer() = default;
+
+double Renderer::bvhBuildMs() const { return impl_->accel->buildMs(); }
+
+void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const trace::Valid8& hits,
+                                LaneShade st[8], Counters& c) const {
+  const RenderSettings& rs = *f.settings;
+  for (int k = 0; k < 8; ++k) {
+    if (!hits.lane[k]) continue;
+    const Mesh& mesh = scene->meshes[rh.geomID[k]];
+    const Material& mat = *materials[rh.geomID[k]];
+    const shade::SurfaceInputs in = surfaceInputs(mesh, rh.primID[k], rh.u[k], rh.v[k]);
+    LaneShade& l = st[k];
+    l.toViewer = -glm::vec3(rh.ray.dirX[k], rh.ray.dirY[k], rh.ray.dirZ[k]);
+    l.s = shade::evaluateMaterial(*scene, mat, in, l.toViewer);
+    l.position = in.position;
+    l.geometricNormal = in.geometricNormal;
+    l.t = rh.ray.tfar[k];
+    l.blend = mat.alphaMode == AlphaMode::Blend;
+    l.alpha = l.blend ? std::clamp(l.s.alpha, 0.0f, 1.0f) : 1.0f;
+    // Ambient: constant radiance times albedo and occlusion; metals keep half (they have no
+    // diffuse lobe, but a constant environment would still reflect off them).
+    l.radiance =
+        l.s.emission + rs.ambient * l.s.baseColor * l.s.occlusion * (1.0f - 0.5f * l.s.metallic);
+  }
+
+  trace::Ray8 sr;
+  glm::vec3 contribution[8];
+  for (const Light& light : lights) {
+    trace::Valid8 sv;
+    for (int k = 0; k < 8; ++k) {
+      if (!hits.lane[k]) continue;
+      LaneShade& l = st[k];
+      if (l.alpha <= 0.0f) continue;
+      const shade::LightSample ls = shade::sampleLight(light, l.position);
+      if (glm::dot(l.s.normal, ls.toLight) <= 0.0f) continue;
+      if (ls.radiance.x <= 0.0f && ls.radiance.y <= 0.0f && ls.radiance.z <= 0.0f) continue;
+      contribution[k] = shade::bsdfCos(l.s, l.toViewer, ls.toLight) * ls.radiance;
+      // Leave from the light's side of the triangle, far enough not to hit it again.
+      const glm::vec3 n =
+          glm::dot(l.geometricNormal, ls.toLight) >= 0.0f ? l.geometricNormal : -l.geometricNormal;
+      const float eps = trace::rayEpsilon(bounds, l.position, l.t);
+      sr.set(k, l.position + eps * n, ls.toLight, 0.0f,
+             std::isfinite(ls.distance) ? ls.distance - eps : trace::kInfinity);
+      sv.lane[k] = -1;
+    }
+    const int n = sv.count();
+    if (n == 0) continue;
+    accel->occluded8(sv, sr, true);
+    c.shadow += std::uint64_t(n);
+    for (int k = 0; k < 8; ++k)
+      if (sv.lane[k] && !sr.occluded(k)) st[k].radiance += contribution[k];
+  }
+}
+
+void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8], int sample,
+                                 const trace::Valid8& valid, PixelAccum acc[8], Counters& c) const {
+  const Film& film = *f.film;
+  trace::RayHit8 rh;
+  float tfar0[8];
+  for (int k = 0; k < 8; ++k) {
+    if (!valid.lane[k]) {
+      rh.ray.set(k, glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, -1.0f), 0.0f, -1.0f);
+      continue;
+    }
+    const glm::vec2 o = render::pixelSample(px[k], py[k], sample, f.strata);
+    // Row 0 is the top of the image; screen y goes up.
+    const Ray r = f.camera->generateRay((float(px[k]) + o.x) / float(film.width),
+                                        1.0f - (float(py[k]) + o.y) / float(film.height));
+    rh.ray.set(k, r.origin, r.direction, r.tnear, r.tfar);
+    tfar0[k] = r.tfar;
+  }
+
+  glm::vec3 color[8];
+  float coverage[8];
+  bool aovDone[8];
+  for (int k = 0; k < 8; ++k) color[k] = glm::vec3(0.0f), coverage[k] = 0.0f, aovDone[k] = false;
+
+  trace::Valid8 active = valid;
+  LaneShade st[8];
+  for (int layer = 0; layer < kMaxLayers; ++layer) {
+    const int n = active.count();
+    if (n == 0) break;
+    rh.clearHit();
+    accel->intersect8(active, rh, true);
+    c.primary += std::uint64_t(n);
+
+    trace::Valid8 hits;
+    for (int k = 0; k < 8; ++k) {
+      if (!active.lane[k]) continue;
+      if (rh.hit(k))
+        hits.lane[k] = -1;
+      else
+        active.lane[k] = 0;  // background from here on
+    }
+    if (hits.count() == 0) break;
+    shadeLayer(f, rh, hits, st, c);
+
+    // Front-to-back "over": this layer covers what the layers before it left uncovered.
+    for (int k = 0; k < 8; ++k) {
+      if (!hits.lane[k]) continue;
+      const LaneShade& l = st[k];
+      const float w = (1.0f - coverage[k]) * l.alpha;
+      color[k] += w * l.radiance;
+      coverage[k] += w;
+      if (!aovDone[k] && l.alpha > 0.0f) {
+        aovDone[k] = true;
+        PixelAccum& a = acc[k];
+        if (f.wantNormal) a.normal += l.s.normal;
+        if (f.wantAlbedo) a.albedo += l.s.baseColor;
+        if (sample == 0) {
+          if (f.wantDepth) a.depth = glm::dot(l.position - f.camera->eye(), f.camera->forward());
+          if (f.wantId) a.objectId = float(scene->meshes[rh.geomID[k]].objectId);
+        }
+      }
+      if (!l.blend || coverage[k] >= kOpaque) {
+        active.lane[k] = 0;
+      } else {  // continue the same ray just past this hit
+        rh.ray.tnear[k] = l.t * (1.0f + 1e-5f) + trace::rayEpsilon(bounds, l.position, 0.0f);
+        rh.ray.tfar[k] = tfar0[k];
+      }
+    }
+  }
+
+  const glm::vec3 bg = f.settings->background;
+  for (int k = 0; k < 8; ++k)
+    if (valid.lane[k]) acc[k].color += glm::vec4(color[k] + (1.0f - coverage[k]) * bg, coverage[k]);
+}
+
+void Renderer::Impl::renderTile(const Frame& f, int x0, int y0, int x1, int y1, Counters& c) const {
+  Film& film = *f.film;
+  const int spp = f.settings->samples;
+  const float inv = 1.0f / float(spp);
+  for (int by = y0; by < y1; by += kBlockH) {
+    for (int bx = x0; bx < x1; bx += kBlockW) {
+      int px[8], py[8];
+      trace::Valid8 valid;
+      for (int k = 0; k < 8; ++k) {
+        px[k] = bx + k % kBlockW;
+        py[k] = by + k / kBlockW;
+        valid.lane[k] = px[k] < x1 && py[k] < y1 ? -1 : 0;
+      }
+      PixelAccum acc[8];
+      for (int s = 0; s < spp; ++s) tracePacket(f, px, py, s, valid, acc, c);
+      for (int k = 0; k < 8; ++k) {
+        if (!valid.lane[k]) continue;
+        const std::size_t i = film.index(px[k], py[k]);
+        film.color[i] = acc[k].color * inv;
+        if (f.wantDepth) film.depth[i] = acc[k].depth;
+        if (f.wantNormal) film.normal[i] = acc[k].normal * inv;
+        if (f.wantAlbedo) film.albedo[i] = acc[k].albedo * inv;
+        if (f.wantId) film.objectId[i] = acc[k].objectId;
+      }
+    }
+  }
+}
+
+Film Renderer::render(const Camera& boss, const RenderOptions& options, RenderStats& stats) {
+  const RenderSettings& rs = options.settings;
+  if (rs.width <= 0 || rs.height <= 0 || rs.samples <= 0 || rs.tileSize <= 0)
+    throw InputError(fmt::format(
+        "render settings: width, height, samples and tile size must be positive (got {}x{}, "
+        "{} samples, tile {})",
+        rs.width, rs.height, rs.samples, rs.tileSize));
+  auto wants = [&](Aov a) { return std::find(rs.aovs.begin(), rs.aovs.end(), a) != rs.aovs.end(); };
+
+  Film film;
+  film.width = rs.width;
+  film.height = rs.height;
+  const std::size_t pixels = std::size_t(rs.width) * std::size_t(rs.height);
+  film.color.assign(pixels, glm::vec4(0.0f));
+  Impl::Frame f{&boss,
+                &rs,
+                &film,
+                render::strataPerSide(rs.samples),
+                wants(Aov::Depth),
+                wants(Aov::Normal),
+                wants(Aov::Albedo),
+                wants(Aov::ObjectId)};
+  if (f.wantDepth) film.depth.assign(pixels, std::numeric_limits<float>::infinity());
+  if (f.wantNormal) film.normal.assign(pixels, glm::vec3(0.0f));
+  if (f.wantAlbedo) film.albedo.assign(pixels, glm::vec3(0.0f));
+  if (f.wantId) film.objectId.assign(pixels, 0.0f);
+
+  const int ts = rs.tileSize;
+  const int tilesX = (rs.width + ts - 1) / ts, tilesY = (rs.height + ts - 1) / ts;
+  const int tiles = tilesX * tilesY;
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  int done = 0;
+  std::uint64_t primary = 0, shadow = 0;
+
+  const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel num_threads(threads) reduction(+ : primary, shadow)
+  {
+    trace::setFlushToZero();
+    Impl::Counters c;
+#pragma omp for schedule(dynamic, 1)
+    for (int tile = 0; tile < tiles; ++tile) {
+      const int x0 = (tile % tilesX) * ts, y0 = (tile / tilesX) * ts;
+      impl_->renderTile(f, x0, y0, std::min(x0 + ts, rs.width), std::min(y0 + ts, rs.height), c);
+      if (options.progress) {
+#pragma omp critical(ryan_render_progress)
+        options.progress(++done, tiles);
+      }
+    }
+    primary += c.primary;
+    shadow += c.shadow;
+  }
+  stats.renderSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats.primaryRays = primary;
+  stats.shadowRays = shadow;
+  stats.triangles = impl_->accel->triangles();
+  stats.bvhBuildMs = impl_->accel->buildMs();
+  return film;
+}
+
+std::size_t estimateFrameBytes(const RenderSettings& settings) {
+  std::size_t perPixel = sizeof(glm::vec4);
+  for (Aov a : settings.aovs) {
+    switch (a) {
+      case Aov::Depth:
+        perPixel += sizeof(float);
+        break;
+      case Aov::Normal:
+        perPixel += sizeof(glm::vec3);
+        break;
+      case Aov::Albedo:
+        perPixel += sizeof(glm::vec3);
+        break;
+      case Aov::ObjectId:
+        perPixel += sizeof(float);
+        break;
+    }
+  }
+  const std::size_t pixels =
+      std::size_t(std::max(settings.width, 0)) * std::size_t(std::max(settings.height, 0));
+  // Per render thread: one packet's state and accumulators (a few KiB, on the stack) and a
+  // tile-sized margin for the image writer's conversion of finished tiles.
+  const std::size_t tile = std::size_t(std::max(settings.tileSize, 1));
+  const std::size_t perThread = 64 * 1024 + tile * tile * perPixel;
+  return pixels * perPixel + std::size_t(std::max(omp_get_max_threads(), 1)) * perThread;
+}
+
+}  // namespace ryan
