@@ -84,7 +84,8 @@ Camera Camera::fromSceneCamera(const SceneCamera& cam, float imageAspect, float 
   for (int i = 0; i < 4; ++i)
     if (!finite(m[i])) fail(what, "camera matrix has non-finite entries");
   // glTF says camera nodes should not be scaled, but files do: keep the rotation only,
-  // orthonormalised from the -Z (view) and +Y (up) axes.
+  // orthonormalised from the -Z (view) and +Y (up) axes. A mirrored node (det < 0) loses
+  // its mirror: right = up x back.
   const glm::vec3 x(m[0]), y(m[1]), z(m[2]);
   const float lengths = glm::length(x) * glm::length(y) * glm::length(z);
   const float det = glm::determinant(glm::mat3(m));
@@ -98,11 +99,18 @@ Camera Camera::fromSceneCamera(const SceneCamera& cam, float imageAspect, float 
   const float aspect = cam.aspectRatio > 0.0f ? cam.aspectRatio : imageAspect;
   const float zfar = cam.zfar > 0.0f ? cam.zfar : far;
   if (cam.type == CameraType::Perspective) {
-    // The same checks and matrices as lookAt: one way to build a camera.
-    Camera c = lookAt(eye, eye - back, up, cam.yfov, aspect, cam.znear, zfar, what);
-    // Exact axes, not re-derived from eye - target (which loses bits far from the origin).
+    checkPerspective(cam.yfov, aspect, what);
+    checkClip(cam.znear, zfar, false, what);
+    Camera c;
+    c.type_ = CameraType::Perspective;
+    c.eye_ = eye;
     c.forward_ = -back;
+    c.yfov_ = cam.yfov;
+    c.aspect_ = aspect;
+    c.near_ = cam.znear;
+    c.far_ = zfar;
     c.view_ = rigidView(eye, right, up, back);
+    c.projection_ = glm::perspectiveRH_ZO(cam.yfov, aspect, cam.znear, zfar);
     c.update();
     return c;
   }

@@ -179,6 +179,27 @@ TEST(Camera, ScaledSceneCameraGivesTheSameRays) {
   EXPECT_LT(glm::length(plain.forward() - glm::vec3(rigid * glm::vec4(0, 0, -1, 0))), 1e-5f);
 }
 
+TEST(Camera, SceneCameraMatchesLookAt) {
+  // A node at eye, turned so that -Z looks at target: the same C and S as lookAt, also far
+  // from the origin (where eye - target loses bits).
+  for (float offset : {0.0f, 1.0e6f}) {
+    const glm::vec3 eye(offset + 3.0f, 2.0f, -offset), target(offset, 0.5f, -offset - 4.0f);
+    const Camera a = Camera::lookAt(eye, target, {0, 1, 0}, 0.9f, 1.25f, 0.5f, 200.0f);
+    SceneCamera sc;
+    sc.yfov = 0.9f;
+    sc.znear = 0.5f;
+    sc.zfar = 200.0f;
+    sc.cameraToWorld = glm::inverse(glm::lookAtRH(eye, target, glm::vec3(0, 1, 0)));
+    const Camera b = Camera::fromSceneCamera(sc, 1.25f, 1000.0f);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) EXPECT_NEAR(a.view()[i][j], b.view()[i][j], 1e-5f) << offset;
+    EXPECT_LT(glm::length(a.forward() - b.forward()), 1e-5f) << offset;
+    if (offset != 0.0f) continue;  // float world coordinates at 1e6 have ulp 0.06
+    const glm::vec3 p = eye + 10.0f * a.forward();
+    EXPECT_LT(glm::length(project(a.worldToScreen(), p) - project(b.worldToScreen(), p)), 1e-3f);
+  }
+}
+
 TEST(Camera, SceneCameraAspectRatioOverridesImage) {
   SceneCamera sc;
   sc.aspectRatio = 2.0f;
