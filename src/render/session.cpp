@@ -234,8 +234,9 @@ Camera resolveBossCamera(const Shot& shot, const Scene& scene) {
                           glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)), aspect,
                           spec.near.value_or(autoNear), spec.far.value_or(autoFar), what);
   }
-  Camera framed =
-      frameBounds(scene.bounds, aspect, glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)));
+  Camera framed = frameBounds(scene.bounds, aspect,
+                              glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)),
+                              scene.source.string());
   if (spec.near || spec.far) {
     framed = Camera::lookAt(framed.eye(), framed.eye() + framed.forward(), glm::vec3(0, 1, 0),
                             framed.yfov(), aspect, spec.near.value_or(framed.near()),
