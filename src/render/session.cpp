@@ -90,14 +90,6 @@ void checkOutputFolder(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
-std::string formatOutputName(const std::string& pattern, const std::string& shot, int frame) {
-  try {
-    return fmt::format(fmt::runtime(pattern), fmt::arg("shot", shot), fmt::arg("frame", frame));
-  } catch (const fmt::format_error& e) {
-    throw InputError(fmt::format("output pattern '{}': {}", pattern, e.what()));
-  }
-}
-
 nlohmann::json matrixJson(const glm::mat4& m) {
   nlohmann::json a = nlohmann::json::array();
   for (int c = 0; c < 4; ++c)
@@ -199,6 +191,7 @@ Camera resolveBossCamera(const Shot& shot, const Scene& scene) {
   const float aspect = float(rs.width) / float(rs.height);
   const CameraSpec& spec = shot.camera;
   const std::string what = spec.where.file.empty() ? "boss camera" : spec.where.str();
+  const std::string nodeWhat = spec.nodeWhere.file.empty() ? what : spec.nodeWhere.str();
   constexpr float kDefaultFovDegrees = 40.0f;
 
   const SceneCamera* node = nullptr;
@@ -209,7 +202,7 @@ Camera resolveBossCamera(const Shot& shot, const Scene& scene) {
       std::string names;
       for (const auto& c : scene.cameras)
         names += (names.empty() ? "" : ", ") + ("'" + c.name + "'");
-      throw InputError(fmt::format("{}: no camera node named '{}' in {} (cameras: {})", what,
+      throw InputError(fmt::format("{}: no camera node named '{}' in {} (cameras: {})", nodeWhat,
                                    spec.node, scene.source.string(),
                                    names.empty() ? "none" : names));
     }
@@ -284,8 +277,12 @@ RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
     }
   }
   checkOutputFolder(options.outputDir);
-  // Validate the name pattern once, before rendering.
-  (void)formatOutputName(rs.output, shot.name, frames.first);
+  // Validate the name pattern once, before rendering; frames must not overwrite each other.
+  if (frames.last > frames.first &&
+      outputName(shot, frames.first) == outputName(shot, frames.first + frames.step))
+    throw InputError(fmt::format("{}: key 'render.output': pattern '{}' has no {{frame}}, so the "
+                                 "frames of {}-{} would overwrite each other",
+                                 shot.file.string(), rs.output, frames.first, frames.last));
 
   Scene scene = loadScene(shot.scene);
   report.triangles = scene.triangleCount();
@@ -309,7 +306,7 @@ RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
     if (callbacks.frameStarted) callbacks.frameStarted(frame, index, count);
     FrameReport fr;
     fr.frame = frame;
-    const std::string base = formatOutputName(rs.output, shot.name, frame);
+    const std::string base = outputName(shot, frame);
     std::vector<fs::path> targets;
     if (rs.writeExr) targets.push_back(options.outputDir / (base + ".exr"));
     if (rs.writePng) targets.push_back(options.outputDir / (base + ".png"));
