@@ -44,7 +44,7 @@ endfunction()
 
 ryan_stage(scene DEPS TinyGLTF::TinyGLTF)
 ryan_stage(shot DEPS ryan_scene yaml-cpp)
-ryan_stage(projection DEPS ryan_scene)
+ryan_stage(projection DEPS ryan_scene Eigen3::Eigen OpenMP::OpenMP_CXX)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
 ryan_stage(shade DEPS ryan_scene)
 ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
