@@ -31,6 +31,7 @@ ryan_unit_tests(shot)
 ryan_unit_tests(projection)
 ryan_unit_tests(trace)
 ryan_unit_tests(shade)
+ryan_unit_tests(geometry)
 ryan_unit_tests(io)
 ryan_unit_tests(render)
 
