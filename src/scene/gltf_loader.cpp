@@ -13,6 +13,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <iterator>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -34,6 +35,16 @@ const std::set<std::string> kImplemented = {"KHR_lights_punctual", "KHR_texture_
 // More elements than this in one accessor is refused (an accessor without a buffer view
 // would otherwise make us allocate whatever count the file claims).
 constexpr std::size_t kMaxCount = std::size_t(1) << 28;
+constexpr std::size_t kMaxZeroCount = std::size_t(1) << 24;  // no buffer view: all zeros
+
+// double -> float without the undefined behaviour of an out-of-range conversion: values
+// beyond float's range become +-inf, which the finiteness checks then report.
+float f32(double d) {
+  if (d > double(std::numeric_limits<float>::max())) return std::numeric_limits<float>::infinity();
+  if (d < -double(std::numeric_limits<float>::max()))
+    return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(d);  // NaN stays NaN
+}
 
 bool finite(const glm::mat4& m) {
   for (int c = 0; c < 4; ++c)
@@ -293,7 +304,8 @@ class Loader {
     if (acc.normalized && acc.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
       fail(fmt::format("{}: normalized FLOAT is not allowed", who));
     if (acc.count == 0) fail(fmt::format("{}: count is 0", who));
-    if (acc.count > kMaxCount) fail(fmt::format("{}: count {} is too large", who, acc.count));
+    if (acc.count > kMaxCount || (acc.bufferView < 0 && acc.count > kMaxZeroCount))
+      fail(fmt::format("{}: count {} is too large", who, acc.count));
     if (componentsOut) *componentsOut = comps;
 
     const std::size_t elementSize = csize * std::size_t(comps);
@@ -551,11 +563,12 @@ class Loader {
       const auto& t = it->second;
       glm::vec2 offset(0.0f), scale(1.0f);
       if (t.Has("offset") && t.Get("offset").IsArray() && t.Get("offset").ArrayLen() == 2)
-        offset = {number(t.Get("offset").Get(0), 0.0), number(t.Get("offset").Get(1), 0.0)};
+        offset = {f32(number(t.Get("offset").Get(0), 0.0)),
+                  f32(number(t.Get("offset").Get(1), 0.0))};
       if (t.Has("scale") && t.Get("scale").IsArray() && t.Get("scale").ArrayLen() == 2)
-        scale = {number(t.Get("scale").Get(0), 1.0), number(t.Get("scale").Get(1), 1.0)};
-      const float rotation = t.Has("rotation") ? float(number(t.Get("rotation"), 0.0)) : 0.0f;
-      if (t.Has("texCoord") && t.Get("texCoord").IsNumber())
+        scale = {f32(number(t.Get("scale").Get(0), 1.0)), f32(number(t.Get("scale").Get(1), 1.0))};
+      const float rotation = t.Has("rotation") ? f32(number(t.Get("rotation"), 0.0)) : 0.0f;
+      if (t.Has("texCoord") && t.Get("texCoord").IsInt())
         ref.texCoord = t.Get("texCoord").GetNumberAsInt();
       ref.transform = textureTransform(offset, rotation, scale);
       for (int c = 0; c < 3; ++c)
@@ -579,35 +592,36 @@ class Loader {
       out.name = m.name;
       const auto& pbr = m.pbrMetallicRoughness;
       if (pbr.baseColorFactor.size() == 4)
-        out.baseColorFactor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1],
-                               pbr.baseColorFactor[2], pbr.baseColorFactor[3]};
+        out.baseColorFactor = {f32(pbr.baseColorFactor[0]), f32(pbr.baseColorFactor[1]),
+                               f32(pbr.baseColorFactor[2]), f32(pbr.baseColorFactor[3])};
       out.baseColorTexture = textureRef(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                                         pbr.baseColorTexture.extensions, who + " baseColor");
-      out.metallicFactor = float(pbr.metallicFactor);
-      out.roughnessFactor = float(pbr.roughnessFactor);
+      out.metallicFactor = f32(pbr.metallicFactor);
+      out.roughnessFactor = f32(pbr.roughnessFactor);
       out.metallicRoughnessTexture =
           textureRef(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
                      pbr.metallicRoughnessTexture.extensions, who + " metallicRoughness");
       out.normalTexture = textureRef(m.normalTexture.index, m.normalTexture.texCoord,
                                      m.normalTexture.extensions, who + " normal");
-      out.normalTexture.scale = float(m.normalTexture.scale);
+      out.normalTexture.scale = f32(m.normalTexture.scale);
       out.occlusionTexture = textureRef(m.occlusionTexture.index, m.occlusionTexture.texCoord,
                                         m.occlusionTexture.extensions, who + " occlusion");
-      out.occlusionTexture.scale = float(m.occlusionTexture.strength);
+      out.occlusionTexture.scale = f32(m.occlusionTexture.strength);
       if (m.emissiveFactor.size() == 3)
-        out.emissiveFactor = {m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]};
+        out.emissiveFactor = {f32(m.emissiveFactor[0]), f32(m.emissiveFactor[1]),
+                              f32(m.emissiveFactor[2])};
       out.emissiveTexture = textureRef(m.emissiveTexture.index, m.emissiveTexture.texCoord,
                                        m.emissiveTexture.extensions, who + " emissive");
       if (auto it = m.extensions.find("KHR_materials_emissive_strength");
           it != m.extensions.end() && it->second.Has("emissiveStrength"))
-        out.emissiveStrength = float(number(it->second.Get("emissiveStrength"), 1.0));
+        out.emissiveStrength = f32(number(it->second.Get("emissiveStrength"), 1.0));
       if (m.alphaMode == "MASK")
         out.alphaMode = AlphaMode::Mask;
       else if (m.alphaMode == "BLEND")
         out.alphaMode = AlphaMode::Blend;
       else if (m.alphaMode != "OPAQUE")
         fail(fmt::format("{}: unknown alphaMode '{}'", who, m.alphaMode));
-      out.alphaCutoff = float(m.alphaCutoff);
+      out.alphaCutoff = f32(m.alphaCutoff);
       out.doubleSided = m.doubleSided;
       const float values[] = {
           out.baseColorFactor.x,     out.baseColorFactor.y, out.baseColorFactor.z,
@@ -636,27 +650,26 @@ class Loader {
       if (n.matrix.size() != 16)
         fail(fmt::format("{}: matrix has {} numbers, not 16", who, n.matrix.size()));
       glm::mat4 m;
-      for (int k = 0; k < 16; ++k) glm::value_ptr(m)[k] = float(n.matrix[std::size_t(k)]);
+      for (int k = 0; k < 16; ++k) glm::value_ptr(m)[k] = f32(n.matrix[std::size_t(k)]);
       return m;  // glTF matrices are column-major, like GLM
     }
     glm::vec3 t(0.0f), s(1.0f);
     glm::quat q(1.0f, 0.0f, 0.0f, 0.0f);
     if (!n.translation.empty()) {
       if (n.translation.size() != 3) fail(fmt::format("{}: translation needs 3 numbers", who));
-      t = {n.translation[0], n.translation[1], n.translation[2]};
+      t = {f32(n.translation[0]), f32(n.translation[1]), f32(n.translation[2])};
     }
     if (!n.rotation.empty()) {
       if (n.rotation.size() != 4) fail(fmt::format("{}: rotation needs 4 numbers", who));
       // glTF quaternions are (x, y, z, w); glm::quat's constructor takes w first.
-      q = glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]),
-                    float(n.rotation[2]));
+      q = glm::quat(f32(n.rotation[3]), f32(n.rotation[0]), f32(n.rotation[1]), f32(n.rotation[2]));
       const float len = glm::length(q);
       if (!(len > 1e-6f)) fail(fmt::format("{}: rotation is a zero quaternion", who));
       q = q / len;
     }
     if (!n.scale.empty()) {
       if (n.scale.size() != 3) fail(fmt::format("{}: scale needs 3 numbers", who));
-      s = {n.scale[0], n.scale[1], n.scale[2]};
+      s = {f32(n.scale[0]), f32(n.scale[1]), f32(n.scale[2])};
     }
     return glm::translate(glm::mat4(1.0f), t) * glm::mat4_cast(q) * glm::scale(glm::mat4(1.0f), s);
   }
@@ -669,6 +682,8 @@ class Loader {
       auto& out = scene_.nodes[i];
       out.name = n.name;
       out.local = localMatrix(i);
+      if (!finite(out.local))
+        fail(fmt::format("node {} ('{}'): transform is not finite", i, n.name));
       if (n.mesh >= 0 && std::size_t(n.mesh) >= model_.meshes.size())
         fail(fmt::format("node {} ('{}'): mesh {} does not exist (the file has {})", i, n.name,
                          n.mesh, model_.meshes.size()));
@@ -962,20 +977,21 @@ class Loader {
     out.node = int(node);
     if (c.type == "perspective") {
       out.type = CameraType::Perspective;
-      out.yfov = float(c.perspective.yfov);
-      out.aspectRatio = float(c.perspective.aspectRatio);
-      out.znear = float(c.perspective.znear);
-      out.zfar = float(c.perspective.zfar);
+      out.yfov = f32(c.perspective.yfov);
+      out.aspectRatio = f32(c.perspective.aspectRatio);
+      out.znear = f32(c.perspective.znear);
+      out.zfar = f32(c.perspective.zfar);
       if (!(out.yfov > 0.0f && out.yfov < 3.14159f) || !(out.znear > 0.0f) ||
-          !(out.aspectRatio >= 0.0f) || !(out.zfar >= 0.0f) || !std::isfinite(out.zfar) ||
-          !std::isfinite(out.aspectRatio) || (out.zfar > 0.0f && out.zfar <= out.znear))
+          !std::isfinite(out.znear) || !(out.aspectRatio >= 0.0f) || !(out.zfar >= 0.0f) ||
+          !std::isfinite(out.zfar) || !std::isfinite(out.aspectRatio) ||
+          (out.zfar > 0.0f && out.zfar <= out.znear))
         fail(fmt::format("{}: invalid perspective parameters", who));
     } else if (c.type == "orthographic") {
       out.type = CameraType::Orthographic;
-      out.xmag = float(c.orthographic.xmag);
-      out.ymag = float(c.orthographic.ymag);
-      out.znear = float(c.orthographic.znear);
-      out.zfar = float(c.orthographic.zfar);
+      out.xmag = f32(c.orthographic.xmag);
+      out.ymag = f32(c.orthographic.ymag);
+      out.znear = f32(c.orthographic.znear);
+      out.zfar = f32(c.orthographic.zfar);
       if (!(out.xmag != 0.0f) || !(out.ymag != 0.0f) || !std::isfinite(out.xmag) ||
           !std::isfinite(out.ymag) || !(out.znear >= 0.0f) || !(out.zfar > out.znear) ||
           !std::isfinite(out.zfar))
@@ -1010,11 +1026,11 @@ class Loader {
       out.type = LightType::Directional;
     else
       fail(fmt::format("light {} ('{}'): unknown type '{}'", index, l.name, l.type));
-    if (l.color.size() == 3) out.color = {l.color[0], l.color[1], l.color[2]};
-    out.intensity = float(l.intensity);
-    out.range = float(l.range);
-    out.innerConeAngle = float(l.spot.innerConeAngle);
-    out.outerConeAngle = float(l.spot.outerConeAngle);
+    if (l.color.size() == 3) out.color = {f32(l.color[0]), f32(l.color[1]), f32(l.color[2])};
+    out.intensity = f32(l.intensity);
+    out.range = f32(l.range);
+    out.innerConeAngle = f32(l.spot.innerConeAngle);
+    out.outerConeAngle = f32(l.spot.outerConeAngle);
     const glm::mat4& w = scene_.nodes[node].world;
     out.position = glm::vec3(w[3]);
     const glm::vec3 dir = glm::mat3(w) * glm::vec3(0.0f, 0.0f, -1.0f);

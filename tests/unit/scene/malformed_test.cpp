@@ -159,7 +159,16 @@ TEST(Malformed, BadValues) {
       {[](GltfBuilder& b) {
          b.j["nodes"][0]["translation"] = {1e39, 0, 0};
        },
-       "world transform is not finite"},
+       "transform is not finite"},
+      {[](GltfBuilder& b) {
+         b.j["nodes"][0]["scale"] = {1, -1e300, 1};
+       },
+       "transform is not finite"},
+      {[](GltfBuilder& b) {
+         b.j["accessors"][0].erase("bufferView");
+         b.j["accessors"][0]["count"] = 1u << 30;
+       },
+       "count 1073741824 is too large"},
       {[](GltfBuilder& b) {
          b.j["nodes"][0]["matrix"] = {1, 0, 0, 0, 1};
        },
