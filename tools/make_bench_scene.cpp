@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
 
     // Framed so the whole grid fits a 16:9 image with a 40° vertical field of view.
     const float yfov = glm::radians(40.0f);
-    const float distance = 0.5f * std::max(width, depth * 16.0f / 9.0f) / std::tan(0.5f * yfov);
+    const float distance = 0.4f * std::max(width, depth * 16.0f / 9.0f) / std::tan(0.5f * yfov);
     b.addCamera("BenchCam", {0.0f, 0.6f * distance, 0.8f * distance}, {0.0f, 0.0f, 0.0f}, {0, 1, 0},
                 yfov, 16.0f / 9.0f, 0.1f, 4.0f * distance);
     b.write(out);

@@ -143,17 +143,18 @@ int main(int argc, char** argv) {
     b.addNode("ChairFront", chair, {0.1f, 0.0f, -0.3f}, aboutY(-10.0f));
     b.addNode("ChairBack", chair, {-0.2f, 0.0f, -1.75f}, aboutY(180.0f));
 
-    // Standing lamp in the corner. The point light sits just under the bulb, not inside it:
-    // an emissive sphere around the light would shadow the whole room.
+    // Standing lamp in the corner. The point light sits in the gap between the pole's top
+    // (1.42 m) and the small bulb (1.55 to 1.69 m): inside the bulb it would be shadowed by it, and
+    // beside it the bulb would throw a dark blot on the walls.
     MeshData lamp;
     appendMesh(lamp, makeCylinder(0.16f, 0.03f, 24), trs({0.0f, 0.015f, 0.0f}));
-    appendMesh(lamp, makeCylinder(0.015f, 1.5f, 12), trs({0.0f, 0.78f, 0.0f}));
+    appendMesh(lamp, makeCylinder(0.015f, 1.39f, 12), trs({0.0f, 0.725f, 0.0f}));
     const glm::vec3 lampAt(-1.9f, 0.0f, -1.9f);
     b.addNode("Lamp", b.addMesh("Lamp", lamp, metalMat), lampAt);
-    b.addNode("LampBulb", b.addMesh("LampBulb", makeUvSphere(0.1f, 12, 24), bulbMat),
-              lampAt + glm::vec3(0.0f, 1.63f, 0.0f));
+    b.addNode("LampBulb", b.addMesh("LampBulb", makeUvSphere(0.07f, 12, 24), bulbMat),
+              lampAt + glm::vec3(0.0f, 1.62f, 0.0f));
     LightDesc bulb{"LampLight", LightType::Point, {1.0f, 0.85f, 0.6f}, 12.0f};
-    b.addLight(bulb, lampAt + glm::vec3(0.25f, 1.5f, 0.25f));
+    b.addLight(bulb, lampAt + glm::vec3(0.0f, 1.47f, 0.0f));
     // Daylight from the open side of the room.
     LightDesc sun{"Window", LightType::Directional, {0.95f, 0.97f, 1.0f}, 1.5f};
     b.addLight(sun, {3.0f, 4.0f, 3.0f}, {-0.5f, -0.8f, -0.35f});
