@@ -227,13 +227,18 @@ class Loader {
       std::string msg = err;
       while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
       std::replace(msg.begin(), msg.end(), '\n', ';');
+      if (msg.find("File not found") != std::string::npos ||
+          msg.find("File read error") != std::string::npos)
+        fail("cannot read an external buffer: " + msg);
       fail(fmt::format("not a valid glTF 2.0 {} file: {}", binary ? "binary (.glb)" : "JSON",
                        msg.empty() ? "parse error" : msg));
     }
     std::istringstream lines(warnings);
     for (std::string line; std::getline(lines, line);) {
       // Image problems are reported below as errors; the rest passes on.
-      if (!line.empty() && line.find("for image[") == std::string::npos) warn(file_ + ": " + line);
+      if (!line.empty() && line.find("for image[") == std::string::npos &&
+          line.rfind("File not found", 0) == std::string::npos)
+        warn(file_ + ": " + line);
     }
   }
 

@@ -234,6 +234,7 @@ TEST(Malformed, MissingExternalBufferAndImage) {
   writeFile(dir / "model.gltf", b.text("absent.bin"));
   const std::string msg = loadError(dir / "model.gltf");
   EXPECT_THAT(msg, StartsWith((dir / "model.gltf").string() + ": "));
+  EXPECT_THAT(msg, HasSubstr("cannot read an external buffer"));
   EXPECT_THAT(msg, HasSubstr("absent.bin"));
 
   b.add("images", {{"uri", "absent.png"}});
