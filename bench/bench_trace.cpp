@@ -176,7 +176,10 @@ void makePacket(const void* user, std::size_t i, trace::Ray8& rays, trace::Valid
 }
 
 void BM_Baseline(benchmark::State& state) {
-  static trace::Accel accel(benchScene());
+  // range(1): BVH quality, to weigh HIGH's trace speed against its build time.
+  static trace::Accel high(benchScene(), {trace::BuildQuality::High, false});
+  static trace::Accel medium(benchScene(), {trace::BuildQuality::Medium, false});
+  const trace::Accel& accel = state.range(1) ? high : medium;
   static_assert(kWidth % kTile == 0 && kHeight % kTile == 0, "full packets only");
   const PacketMaker pm{&benchCamera(), kWidth / kTile, render::strataPerSide(kSpp)};
   const std::size_t packets = std::size_t(kWidth) * kHeight * kSpp / 8;
@@ -189,7 +192,8 @@ void BM_Baseline(benchmark::State& state) {
   }
   const double mrays =
       double(r.primaryRays + r.shadowRays) * double(state.iterations()) / seconds * 1e-6;
-  baselineMrays[int(state.range(0))] = mrays;
+  if (state.range(1)) baselineMrays[int(state.range(0))] = mrays;  // the renderer's quality
+  state.SetLabel(state.range(1) ? "HIGH" : "MEDIUM");
   state.counters["Mrays/s"] = mrays;
   state.counters["primary"] = double(r.primaryRays);
   state.counters["shadow"] = double(r.shadowRays);
