@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -320,8 +321,15 @@ Mesh plane(int n) {
     for (int i = 0; i < n; ++i) {
       const std::uint32_t a = std::uint32_t(j * (n + 1) + i), b = a + 1,
                           c = a + std::uint32_t(n + 1), d = c + 1;
-      m.triangles.emplace_back(a, b, d);
-      m.triangles.emplace_back(a, d, c);
+      // Alternating diagonals: each of the 4 grid corners lies in one triangle only, the
+      // topological corner that "edges and corners" keeps fixed.
+      if ((i + j) % 2 == 1) {
+        m.triangles.emplace_back(a, b, d);
+        m.triangles.emplace_back(a, d, c);
+      } else {
+        m.triangles.emplace_back(a, b, c);
+        m.triangles.emplace_back(b, d, c);
+      }
     }
   return m;
 }
@@ -341,9 +349,14 @@ TEST(Subdivision, FlatPlaneStaysFlat) {
       EXPECT_NEAR(r.custom.at("_RAMP").values[2 * i], r.texcoords[1][i].x, 1e-6f);
       EXPECT_NEAR(r.custom.at("_RAMP").values[2 * i + 1], 3.0f * r.texcoords[1][i].y, 1e-6f);
     }
-    // Boundary interpolation "edges and corners": the corners stay where they are.
+    // Boundary interpolation "edges and corners": the corners stay where they are ("edges
+    // only" would round them off).
     EXPECT_EQ(b.min, glm::vec3(0, 0, 0));
     EXPECT_EQ(b.max, glm::vec3(1, 1, 0));
+    for (const glm::vec3 corner :
+         {glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(1, 1, 0)})
+      EXPECT_NE(std::find(r.positions.begin(), r.positions.end(), corner), r.positions.end())
+          << subdivisionSchemeName(scheme);
   }
 }
 
