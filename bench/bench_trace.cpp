@@ -192,15 +192,17 @@ void BM_Baseline(benchmark::State& state) {
   }
   const double mrays =
       double(r.primaryRays + r.shadowRays) * double(state.iterations()) / seconds * 1e-6;
-  if (state.range(1)) baselineMrays[int(state.range(0))] = mrays;  // the renderer's quality
+  if (!state.range(1)) baselineMrays[int(state.range(0))] = mrays;  // the renderer's quality
   state.SetLabel(state.range(1) ? "HIGH" : "MEDIUM");
   state.counters["Mrays/s"] = mrays;
   state.counters["primary"] = double(r.primaryRays);
   state.counters["shadow"] = double(r.shadowRays);
 }
 BENCHMARK(BM_Baseline)
-    ->Arg(1)
-    ->Arg(2)
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({1, 0})
+    ->Args({2, 0})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);

@@ -77,6 +77,7 @@ struct LaneShade {
   glm::vec3 toViewer{0.0f};
   glm::vec3 radiance{0.0f};  // emission + ambient + direct light
   float t = 0.0f;            // hit distance along the camera ray
+  float eps = 0.0f;          // ray offset at this hit (trace::rayEpsilon)
   float alpha = 1.0f;        // coverage of this layer
   bool blend = false;
 };
@@ -118,7 +119,8 @@ struct Renderer::Impl {
 
   void renderTile(const Frame& f, int x0, int y0, int x1, int y1, Counters& c) const;
   void tracePacket(const Frame& f, const int px[8], const int py[8], int sample,
-                   const trace::Valid8& valid, PixelAccum acc[8], Counters& c) const;
+                   const trace::Valid8& valid, PixelAccum acc[8], LaneShade st[8],
+                   Counters& c) const;
   void shadeLayer(const Frame& f, const trace::RayHit8& rh, const trace::Valid8& hits,
                   LaneShade st[8], Counters& c) const;
 };
@@ -142,7 +144,9 @@ Renderer::Renderer(const Scene& scene, std::vector<Light> lights)
                                                                       : 0.0f);
   }
   // A MASK cutoff of 0 keeps everything (glTF): no filter needed, which the 0 above means.
-  im.accel = std::make_unique<trace::Accel>(scene, trace::AccelOptions{}, std::move(alpha));
+  trace::AccelOptions accelOptions;
+  accelOptions.quality = trace::BuildQuality::Medium;  // measured: docs/rendering.md "Speed"
+  im.accel = std::make_unique<trace::Accel>(scene, accelOptions, std::move(alpha));
   im.bounds = im.accel->bounds();
 }
 
@@ -164,6 +168,7 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
     l.position = in.position;
     l.geometricNormal = in.geometricNormal;
     l.t = rh.ray.tfar[k];
+    l.eps = trace::rayEpsilon(bounds, l.position, l.t);
     l.blend = mat.alphaMode == AlphaMode::Blend;
     l.alpha = l.blend ? std::clamp(l.s.alpha, 0.0f, 1.0f) : 1.0f;
     // Ambient: constant radiance times albedo and occlusion; metals keep half (they have no
@@ -189,9 +194,8 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
       // Leave from the light's side of the triangle, far enough not to hit it again.
       const glm::vec3 n =
           glm::dot(l.geometricNormal, ls.toLight) >= 0.0f ? l.geometricNormal : -l.geometricNormal;
-      const float eps = trace::rayEpsilon(bounds, l.position, l.t);
-      sr.set(k, l.position + eps * n, ls.toLight, 0.0f,
-             std::isfinite(ls.distance) ? ls.distance - eps : trace::kInfinity);
+      sr.set(k, l.position + l.eps * n, ls.toLight, 0.0f,
+             std::isfinite(ls.distance) ? ls.distance - l.eps : trace::kInfinity);
       sv.lane[k] = -1;
     }
     const int n = sv.count();
@@ -204,7 +208,8 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
 }
 
 void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8], int sample,
-                                 const trace::Valid8& valid, PixelAccum acc[8], Counters& c) const {
+                                 const trace::Valid8& valid, PixelAccum acc[8], LaneShade st[8],
+                                 Counters& c) const {
   const Film& film = *f.film;
   trace::RayHit8 rh;
   float tfar0[8];
@@ -227,7 +232,6 @@ void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8
   for (int k = 0; k < 8; ++k) color[k] = glm::vec3(0.0f), coverage[k] = 0.0f, aovDone[k] = false;
 
   trace::Valid8 active = valid;
-  LaneShade st[8];
   for (int layer = 0; layer < kMaxLayers; ++layer) {
     const int n = active.count();
     if (n == 0) break;
@@ -266,7 +270,7 @@ void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8
       if (!l.blend || coverage[k] >= kOpaque) {
         active.lane[k] = 0;
       } else {  // continue the same ray just past this hit
-        rh.ray.tnear[k] = l.t * (1.0f + 1e-5f) + trace::rayEpsilon(bounds, l.position, 0.0f);
+        rh.ray.tnear[k] = l.t * (1.0f + 1e-5f) + l.eps;
         rh.ray.tfar[k] = tfar0[k];
       }
     }
@@ -281,6 +285,7 @@ void Renderer::Impl::renderTile(const Frame& f, int x0, int y0, int x1, int y1, 
   Film& film = *f.film;
   const int spp = f.settings->samples;
   const float inv = 1.0f / float(spp);
+  LaneShade st[8];  // scratch, reused by every packet of the tile
   for (int by = y0; by < y1; by += kBlockH) {
     for (int bx = x0; bx < x1; bx += kBlockW) {
       int px[8], py[8];
@@ -291,7 +296,7 @@ void Renderer::Impl::renderTile(const Frame& f, int x0, int y0, int x1, int y1, 
         valid.lane[k] = px[k] < x1 && py[k] < y1 ? -1 : 0;
       }
       PixelAccum acc[8];
-      for (int s = 0; s < spp; ++s) tracePacket(f, px, py, s, valid, acc, c);
+      for (int s = 0; s < spp; ++s) tracePacket(f, px, py, s, valid, acc, st, c);
       for (int k = 0; k < 8; ++k) {
         if (!valid.lane[k]) continue;
         const std::size_t i = film.index(px[k], py[k]);

@@ -71,7 +71,9 @@ struct alignas(32) Valid8 {
 enum class BuildQuality { Medium, High };
 
 struct AccelOptions {
-  BuildQuality quality = BuildQuality::High;
+  // MEDIUM by default: on 2 M triangles HIGH (spatial splits) took 2.5x the build time for
+  // no measurable gain in trace speed (docs/rendering.md "Speed").
+  BuildQuality quality = BuildQuality::Medium;
   // A dynamic scene with refit geometries: updateVertices() + commit() refit the BVH in
   // place instead of rebuilding (the deformed scene of a frame sequence, DESIGN.md §2).
   bool refittable = false;
