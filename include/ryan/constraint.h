@@ -1,0 +1,63 @@
+// Spatial constraints (paper §2.1, DESIGN.md §1 "Constraints"): make a frame F_f, seen through
+// a lackey, appear with the position, size and orientation of a frame F_t seen through the boss.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace ryan {
+
+// A reference frame, local -> world = translation * rotation * scale (no shear).
+struct ConstraintFrame {
+  glm::dvec3 translation{0.0};
+  glm::dquat rotation{1.0, 0.0, 0.0, 0.0};  // w, x, y, z; normalised when used
+  glm::dvec3 scale{1.0};
+
+  glm::dmat4 matrix() const;
+};
+
+// Con = Cart(S_b F_t) Cart(S_i F_f)^-1. Where it applies (its scope):
+// - in ProjectionSetup::constraints with `objects` empty: every object, every lackey (global);
+// - in ProjectionSetup::constraints with `objects`: those objects, every lackey (per object,
+//   the paper's default);
+// - in Lackey::constraints: that lackey only (per object per lackey; `objects` empty: all).
+// For one (object, lackey) the most specific scope that has a match wins (see
+// constraintsFor in projection.h); several matches of that scope are blended per vertex.
+struct Constraint {
+  std::string name;                  // for messages
+  ConstraintFrame from;              // F_f, seen through the lackey
+  ConstraintFrame to;                // F_t, seen through the boss
+  std::vector<std::string> objects;  // glTF node names or glob patterns; empty: all objects
+};
+
+// Cart(S F) (DESIGN.md §1): the affine map sending the local origin o to dehom(S F o) and each
+// unit axis e_k to dehom(S F (o + e_k)) - dehom(S F o). Finite differences: the axis tips land
+// exactly. Returns false (and leaves `out` alone) when clip w <= 0 at o or any o + e_k, or a
+// value is not finite.
+bool cartesianize(const glm::dmat4& s, const glm::dmat4& frame, glm::dmat4& out);
+
+// Con = Cart(S_b F_t) * Cart(S_i F_f)^-1 (paper §2.1, in column-vector order). Throws
+// InputError "<what>: ..." when a frame is behind a camera (clip w <= 0 at o or o + e_k),
+// Cart(S_i F_f) is singular, or the result is not finite.
+glm::dmat4 constraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, const Constraint& c,
+                            const std::string& what);
+
+// The same without throwing (per-vertex use): false where it would throw.
+bool tryConstraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey,
+                         const glm::dmat4& frameTo, const glm::dmat4& frameFrom, glm::dmat4& out);
+
+// Several constraints on one object (§2.1 end): the frames blended for point p with weights
+// proportional to 1 / |p - origin(F_f j)|, normalised; translation and scale linearly,
+// rotation as the normalised quaternion mean, each quaternion sign-aligned to the first. A
+// point on an origin takes that frame. Writes F_f(p) and F_t(p). `constraints` is not empty.
+void blendConstraintFrames(std::span<const Constraint* const> constraints, const glm::dvec3& p,
+                           ConstraintFrame& from, ConstraintFrame& to);
+
+// Index of the constraint whose F_f origin is exactly p, or -1.
+int constraintAtOrigin(std::span<const Constraint* const> constraints, const glm::dvec3& p);
+
+}  // namespace ryan

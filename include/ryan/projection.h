@@ -1,0 +1,114 @@
+// The non-linear projection (paper §2, DESIGN.md §1): per frame, the lackey transforms
+// A_i = S_b^-1 Con S_i and the chains; per vertex, weights and the deformed point
+// P' = P + sum_i w_i (P_i - P) (Eq. 2, 4), or the log blend. Never NaN or Inf.
+#pragma once
+
+#include <ryan/camera.h>
+#include <ryan/constraint.h>
+#include <ryan/lackey.h>
+#include <ryan/scene.h>
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ryan {
+
+// Everything the projection needs for one frame (the shot parser fills it in at time t).
+struct ProjectionSetup {
+  Camera boss;
+  std::vector<Lackey> lackeys;
+  std::vector<Constraint> constraints;  // shared by every lackey: per object or global
+  bool normalize = false;               // where sum w > 1, scale the weights to sum to 1
+};
+
+// A camera on a lackey's path with its matrices: S = V M C and A = S_b^-1 Con S for Con = I
+// and for each constraint that can apply to the term (index into ProjectionFrame::constraints).
+struct PathCamera {
+  Camera camera;
+  glm::dmat4 s{1.0};                     // S (the paper's Apre, Eq. 4)
+  glm::dmat4 a{1.0};                     // A with Con = identity
+  std::vector<glm::dmat4> constrainedA;  // by constraint table index; identity where n/a
+  // Log blend (unchained lackeys): log(A / |det A|^(1/4)), the same indexing.
+  glm::dmat4 logA{0.0};
+  std::vector<glm::dmat4> constrainedLogA;
+};
+
+// One contribution to the blend: a lackey, or a chain boss = c0, c1 .. cm ending at its
+// terminal lackey (c1 .. c(m-1) are generated in-betweens or parent lackeys).
+struct ProjectionTerm {
+  int lackey = -1;               // the terminal lackey, index into ProjectionSetup::lackeys
+  std::vector<PathCamera> path;  // c1 .. cm; path.back() is the terminal lackey's camera
+  std::vector<int> constraints;  // constraint table indices that may apply to this term
+};
+
+struct ConstraintEntry {
+  Constraint constraint;
+  int lackey = -1;  // -1: shared (ProjectionSetup::constraints), else that lackey's own
+};
+
+class ProjectionFrame {
+ public:
+  // Precomputes every matrix. Throws InputError naming the lackey (and frame when given) for a
+  // bad camera, an unknown parent or a cycle, a constraint frame behind a camera, a singular or
+  // non-finite matrix, or a log blend where no real logarithm exists. Warns (ryan::warn) when a
+  // lackey's mapped depth at infinity exceeds the boss's (its singular plane is in front).
+  static ProjectionFrame build(const ProjectionSetup& setup, std::optional<int> frame = {},
+                               bool warnings = true);
+
+  const ProjectionSetup& setup() const { return setup_; }
+  const Camera& boss() const { return setup_.boss; }
+  const glm::dmat4& bossS() const { return sBoss_; }
+  const glm::dmat4& bossSInverse() const { return sBossInv_; }  // the paper's Apost
+  const std::vector<ProjectionTerm>& terms() const { return terms_; }
+  const std::vector<ConstraintEntry>& constraints() const { return constraints_; }
+  std::size_t lackeyCount() const { return setup_.lackeys.size(); }
+  // Whether lackey i is only a point on some chain's path (it then has no weight of its own).
+  bool pathOnly(int lackey) const { return pathOnly_[static_cast<std::size_t>(lackey)] != 0; }
+
+  // The constraints that apply to `term` on the object `nodeName`: the most specific scope
+  // with a match wins: the lackey's own naming the object, the lackey's own for all objects,
+  // shared naming the object, shared global. Table indices.
+  std::vector<int> constraintsFor(int term, std::string_view nodeName) const;
+
+ private:
+  ProjectionSetup setup_;
+  glm::dmat4 sBoss_{1.0}, sBossInv_{1.0};
+  std::vector<ProjectionTerm> terms_;
+  std::vector<ConstraintEntry> constraints_;
+  std::vector<char> pathOnly_;
+};
+
+// Where a chain of m segments is at weight w: s = w m, k = min(floor(s), m - 1), f = s - k.
+void chainSegment(double w, int m, int& k, double& f);
+
+// The vertices of one mesh, undeformed, world space.
+struct MeshView {
+  std::string_view name;  // the glTF node's name (selection and constraint scopes)
+  std::span<const glm::vec3> positions;
+  std::span<const glm::vec3> normals;  // same count, or empty (facing terms then give 0)
+  std::span<const glm::vec4> colors;   // COLOR_0 or empty
+  const std::map<std::string, CustomAttribute>* custom = nullptr;
+
+  static MeshView of(const Mesh& mesh);
+};
+
+struct DeformStats {
+  std::size_t skippedInvalid = 0;  // (vertex, term) pairs skipped by the validity rule
+  std::size_t logRejected = 0;     // vertices whose log-blended point had w <= 0
+};
+
+// Deforms every vertex (OpenMP over vertices). `deformed` has positions.size() entries;
+// `weights` is empty or positions.size() * lackeyCount(): the effective weight of each lackey
+// per vertex (after the validity rule and normalisation; 0 for path-only lackeys). Output is
+// always finite: where every term is skipped, P' = P.
+DeformStats deformMesh(const ProjectionFrame& frame, const MeshView& mesh,
+                       std::span<glm::vec3> deformed, std::span<float> weights = {});
+
+}  // namespace ryan

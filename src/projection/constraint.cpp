@@ -1,0 +1,136 @@
+// Constraints (paper §2.1, DESIGN.md §1): Cart by finite differences, Con, frame blending.
+#include <ryan/constraint.h>
+#include <ryan/error.h>
+
+#include "projection/matrix_util.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace ryan {
+
+glm::dmat4 ConstraintFrame::matrix() const {
+  glm::dmat4 m = glm::dmat4(glm::mat3_cast(detail::unitQuat(rotation)));
+  m[0] *= scale.x;
+  m[1] *= scale.y;
+  m[2] *= scale.z;
+  m[3] = glm::dvec4(translation, 1.0);
+  return m;
+}
+
+bool cartesianize(const glm::dmat4& s, const glm::dmat4& frame, glm::dmat4& out) {
+  const glm::dmat4 sf = s * frame;
+  // Clip-space images of o and o + e_k: columns of S F.
+  const glm::dvec4 o = sf[3];
+  if (!(o.w > 0.0)) return false;
+  const glm::dvec3 origin = glm::dvec3(o) / o.w;
+  glm::dmat4 cart(1.0);
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec4 tip = sf[k] + sf[3];
+    if (!(tip.w > 0.0)) return false;
+    cart[k] = glm::dvec4(glm::dvec3(tip) / tip.w - origin, 0.0);
+  }
+  cart[3] = glm::dvec4(origin, 1.0);
+  if (!detail::finite(cart)) return false;
+  out = cart;
+  return true;
+}
+
+namespace {
+
+// Inverse of an affine 4x4 (last row 0 0 0 1); false when the linear part is singular.
+bool invertAffine(const glm::dmat4& m, glm::dmat4& out) {
+  const glm::dmat3 l(m);
+  const double det = glm::determinant(l);
+  const double scale = glm::length(l[0]) * glm::length(l[1]) * glm::length(l[2]);
+  if (!(scale > 0.0) || !(std::abs(det) > 1e-12 * scale) || !std::isfinite(det)) return false;
+  const glm::dmat3 inv = glm::inverse(l);
+  out = glm::dmat4(inv);
+  out[3] = glm::dvec4(-(inv * glm::dvec3(m[3])), 1.0);
+  return detail::finite(out);
+}
+
+}  // namespace
+
+bool tryConstraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey,
+                         const glm::dmat4& frameTo, const glm::dmat4& frameFrom, glm::dmat4& out) {
+  glm::dmat4 cartTo, cartFrom, cartFromInv;
+  if (!cartesianize(sBoss, frameTo, cartTo) || !cartesianize(sLackey, frameFrom, cartFrom))
+    return false;
+  if (!invertAffine(cartFrom, cartFromInv)) return false;
+  out = cartTo * cartFromInv;
+  return detail::finite(out);
+}
+
+glm::dmat4 constraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, const Constraint& c,
+                            const std::string& what) {
+  const std::string who = what + ": constraint '" + c.name + "'";
+  glm::dmat4 cartTo, cartFrom, cartFromInv;
+  if (!cartesianize(sBoss, c.to.matrix(), cartTo))
+    throw InputError(who +
+                     ": frame 'to' has clip w <= 0 (behind or on the boss's eye plane) at "
+                     "its origin or an axis tip");
+  if (!cartesianize(sLackey, c.from.matrix(), cartFrom))
+    throw InputError(who +
+                     ": frame 'from' has clip w <= 0 (behind or on the lackey's eye "
+                     "plane) at its origin or an axis tip");
+  if (!invertAffine(cartFrom, cartFromInv))
+    throw InputError(who + ": frame 'from' projects to a singular frame (Cart(S_i F_f))");
+  const glm::dmat4 con = cartTo * cartFromInv;
+  if (!detail::finite(con)) throw InputError(who + ": constraint matrix is not finite");
+  return con;
+}
+
+int constraintAtOrigin(std::span<const Constraint* const> constraints, const glm::dvec3& p) {
+  for (std::size_t j = 0; j < constraints.size(); ++j)
+    if (constraints[j]->from.translation == p) return static_cast<int>(j);
+  return -1;
+}
+
+void blendConstraintFrames(std::span<const Constraint* const> constraints, const glm::dvec3& p,
+                           ConstraintFrame& from, ConstraintFrame& to) {
+  const int at = constraintAtOrigin(constraints, p);
+  if (at >= 0 || constraints.size() == 1) {
+    const Constraint& c = *constraints[at >= 0 ? static_cast<std::size_t>(at) : 0];
+    from = c.from;
+    to = c.to;
+    return;
+  }
+  // Inverse-distance weights; a huge 1/d (p a hair from an origin) is fine, Inf is not.
+  double total = 0.0;
+  for (const Constraint* c : constraints) {
+    const double inv = 1.0 / glm::length(p - c->from.translation);
+    if (!std::isfinite(inv)) {  // p on an origin within rounding: take that frame
+      from = c->from;
+      to = c->to;
+      return;
+    }
+    total += inv;
+  }
+  const glm::dquat qf0 = detail::unitQuat(constraints[0]->from.rotation);
+  const glm::dquat qt0 = detail::unitQuat(constraints[0]->to.rotation);
+  glm::dvec3 tf(0.0), sf(0.0), tt(0.0), st(0.0);
+  glm::dquat qf(0.0, 0.0, 0.0, 0.0), qt(0.0, 0.0, 0.0, 0.0);
+  for (const Constraint* c : constraints) {
+    const double a = (1.0 / glm::length(p - c->from.translation)) / total;
+    tf += a * c->from.translation;
+    sf += a * c->from.scale;
+    tt += a * c->to.translation;
+    st += a * c->to.scale;
+    // Sign-aligned to the first constraint's quaternion: q and -q are the same rotation.
+    glm::dquat rf = detail::unitQuat(c->from.rotation), rt = detail::unitQuat(c->to.rotation);
+    if (glm::dot(rf, qf0) < 0.0) rf = -rf;
+    if (glm::dot(rt, qt0) < 0.0) rt = -rt;
+    qf = qf + a * rf;
+    qt = qt + a * rt;
+  }
+  from.translation = tf;
+  from.scale = sf;
+  from.rotation = glm::normalize(qf);
+  to.translation = tt;
+  to.scale = st;
+  to.rotation = glm::normalize(qt);
+}
+
+}  // namespace ryan

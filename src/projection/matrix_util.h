@@ -1,0 +1,25 @@
+// Small helpers shared by the projection sources (not a public interface).
+#pragma once
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+
+namespace ryan::detail {
+
+inline bool finite(const glm::dvec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+inline bool finite(const glm::dvec4& v) { return finite(glm::dvec3(v)) && std::isfinite(v.w); }
+inline bool finite(const glm::dmat4& m) {
+  return finite(m[0]) && finite(m[1]) && finite(m[2]) && finite(m[3]);
+}
+
+// A unit quaternion (identity for a zero one).
+inline glm::dquat unitQuat(const glm::dquat& q) {
+  const double len = glm::length(q);
+  return len > 0.0 && std::isfinite(len) ? q / len : glm::dquat(1.0, 0.0, 0.0, 0.0);
+}
+
+}  // namespace ryan::detail

@@ -1,0 +1,177 @@
+// Chains (paper §2.3) and the log blend (Alexa; DESIGN.md §1): endpoints, continuity at the
+// in-betweens, agreement with the linear blend where they must agree, and the log's limits.
+#include "projection_fixture.h"
+
+#include <ryan/error.h>
+#include <ryan/projection.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace ryan {
+namespace {
+
+using test::deformPoints;
+using test::testBoss;
+using test::testLackey;
+
+ProjectionSetup chainSetup(float gain) {
+  ProjectionSetup s;
+  s.boss = testBoss();
+  s.lackeys.push_back(testLackey("mid", {1.0f, 1.3f, 7.5f}, {0.1f, 1.0f, 0.0f}, 0.85f));
+  s.lackeys.push_back(testLackey("end", {3.0f, 2.0f, 6.0f}, {0.3f, 1.0f, 0.0f}, 1.0f));
+  s.lackeys[1].parent = "mid";
+  s.lackeys[1].inbetweens = 2;
+  s.lackeys[1].gain = gain;
+  return s;
+}
+
+glm::dvec3 through(const glm::dmat4& a, const glm::vec3& p) {
+  return test::dehom(a * glm::dvec4(glm::dvec3(p), 1.0));
+}
+
+void expectNear(const glm::vec3& a, const glm::dvec3& b, double tol, const std::string& what) {
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], tol * (1.0 + std::abs(b[k]))) << what;
+}
+
+TEST(Chain, PathIsBossMidInbetweensEnd) {
+  const ProjectionFrame frame = ProjectionFrame::build(chainSetup(1.0f));
+  ASSERT_EQ(frame.terms().size(), 1u);
+  const auto& path = frame.terms()[0].path;
+  ASSERT_EQ(path.size(), 4u);  // mid, two in-betweens, end
+  EXPECT_EQ(path[0].camera.eye(), glm::vec3(1.0f, 1.3f, 7.5f));
+  EXPECT_EQ(path[3].camera.eye(), glm::vec3(3.0f, 2.0f, 6.0f));
+  // Generated in-betweens: eye lerp at 1/3 and 2/3, fov lerp.
+  const glm::vec3 e1 = glm::mix(path[0].camera.eye(), path[3].camera.eye(), 1.0f / 3.0f);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(path[1].camera.eye()[k], e1[k], 1e-5f);
+  EXPECT_NEAR(path[2].camera.yfov(), 0.85f + (1.0f - 0.85f) * 2.0f / 3.0f, 1e-5f);
+  // Orientation slerp: the in-between's axis lies between the two, in their plane.
+  const glm::vec3 f0 = path[0].camera.forward(), f3 = path[3].camera.forward();
+  const glm::vec3 f1 = path[1].camera.forward();
+  EXPECT_NEAR(std::acos(glm::dot(f0, f1)) + std::acos(glm::dot(f1, f3)),
+              std::acos(glm::dot(f0, f3)), 2e-3f);
+}
+
+TEST(Chain, InbetweenCameraEndpoints) {
+  const Camera a = testBoss();
+  const Camera b = lackeyCamera(testLackey("x"), a);
+  const Camera c0 = inbetweenCamera(a, b, 0.0, "t0"), c1 = inbetweenCamera(a, b, 1.0, "t1");
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(c0.forward()[k], a.forward()[k], 1e-6f);
+    EXPECT_NEAR(c1.forward()[k], b.forward()[k], 1e-6f);
+    EXPECT_NEAR(c1.eye()[k], b.eye()[k], 1e-6f);
+  }
+}
+
+TEST(Chain, EndpointsAreThePointAndTheTerminalLackeysPoint) {
+  const auto pts = test::pointsInView(testBoss(), 300, 3.0f, 15.0f);
+  const auto at0 = deformPoints(ProjectionFrame::build(chainSetup(0.0f)), pts);
+  EXPECT_EQ(at0.points, pts);
+  const ProjectionFrame frame = ProjectionFrame::build(chainSetup(1.0f));
+  const auto at1 = deformPoints(frame, pts);
+  int checked = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (at1.weights[2 * i + 1] == 0.0f) continue;  // not valid for every camera of the chain
+    EXPECT_EQ(at1.weights[2 * i], 0.0f);           // mid is a path point only
+    expectNear(at1.points[i], through(frame.terms()[0].path.back().a, pts[i]), 1e-6, "w = 1");
+    ++checked;
+  }
+  EXPECT_GT(checked, 250);
+}
+
+TEST(Chain, ContinuousAtTheInbetweens) {
+  const auto pts = test::pointsInView(testBoss(), 100, 3.0f, 15.0f);
+  const ProjectionFrame frame = ProjectionFrame::build(chainSetup(1.0f));
+  const int m = 4;
+  for (int k = 1; k < m; ++k) {
+    const float w = float(k) / m;
+    const auto below = deformPoints(ProjectionFrame::build(chainSetup(w - 1e-5f)), pts);
+    const auto above = deformPoints(ProjectionFrame::build(chainSetup(w + 1e-5f)), pts);
+    const auto at = deformPoints(ProjectionFrame::build(chainSetup(w)), pts);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (at.weights[2 * i + 1] == 0.0f) continue;
+      // At w = k/m the point is the k-th path camera's P_ck, from either side.
+      const glm::dvec3 pk = through(frame.terms()[0].path[std::size_t(k - 1)].a, pts[i]);
+      expectNear(at.points[i], pk, 1e-6, "at k/m");
+      expectNear(below.points[i], pk, 1e-3, "below k/m");
+      expectNear(above.points[i], pk, 1e-3, "above k/m");
+    }
+  }
+}
+
+TEST(Chain, ValidityAppliesToEveryCameraOfThePath) {
+  // The middle link looks away: points in front of the boss and the end lackey are behind it.
+  ProjectionSetup s = chainSetup(1.0f);
+  s.lackeys[0].pose.target = {1.0f, 1.3f, 20.0f};
+  s.lackeys[1].inbetweens = 0;
+  const auto pts = test::pointsInView(testBoss(), 50, 3.0f, 10.0f);
+  const auto d = deformPoints(ProjectionFrame::build(s), pts);
+  EXPECT_EQ(d.points, pts);
+  EXPECT_EQ(d.stats.skippedInvalid, pts.size());
+}
+
+ProjectionSetup logSetup(const Lackey& l) {
+  ProjectionSetup s;
+  s.boss = testBoss();
+  s.lackeys.push_back(l);
+  s.lackeys[0].blend = BlendMode::Log;
+  return s;
+}
+
+TEST(LogBlend, EqualsLinearForAPureTranslation) {
+  const Camera boss = testBoss();
+  const glm::vec3 t(0.7f, -0.3f, 0.5f);
+  Lackey l = testLackey("shifted", boss.eye() + t, glm::vec3(0.0f, 1.0f, 0.0f) + t, boss.yfov());
+  const auto pts = test::pointsInView(boss, 200, 3.0f, 15.0f);
+  for (float w : {0.25f, 0.6f, 1.0f}) {
+    l.gain = w;
+    ProjectionSetup lin = logSetup(l);
+    lin.lackeys[0].blend = BlendMode::Linear;
+    const auto a = deformPoints(ProjectionFrame::build(lin), pts);
+    const auto b = deformPoints(ProjectionFrame::build(logSetup(l)), pts);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      // A = T(-t): both blends give P - w t.
+      expectNear(b.points[i], glm::dvec3(pts[i]) - double(w) * glm::dvec3(t), 1e-5, "log");
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.points[i][k], b.points[i][k], 1e-5f);
+    }
+  }
+}
+
+TEST(LogBlend, ExactAtWeightOne) {
+  Lackey l = testLackey("near", {0.6f, 1.3f, 7.6f}, {0.1f, 1.0f, 0.0f}, 0.85f);
+  const ProjectionFrame frame = ProjectionFrame::build(logSetup(l));
+  const auto pts = test::pointsInView(testBoss(), 200, 3.0f, 15.0f);
+  const auto d = deformPoints(frame, pts);
+  int checked = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (d.weights[i] == 0.0f) continue;
+    expectNear(d.points[i], through(frame.terms()[0].path[0].a, pts[i]), 1e-5, "w = 1");
+    ++checked;
+  }
+  EXPECT_GT(checked, 150);
+  // Half way it is a real blend: finite, and different from both ends.
+  Lackey half = l;
+  half.gain = 0.5f;
+  const auto h = deformPoints(ProjectionFrame::build(logSetup(half)), pts);
+  EXPECT_TRUE(test::allFinite(h.points));
+  EXPECT_NE(h.points, pts);
+  EXPECT_NE(h.points, d.points);
+}
+
+TEST(LogBlend, LackeyFacingTheBossIsAnErrorNamingIt) {
+  const Lackey l = testLackey("opposite", {0.0f, 1.0f, -8.0f}, {0.0f, 1.0f, 0.0f});
+  EXPECT_THAT(
+      [&] { ProjectionFrame::build(logSetup(l), 7); },
+      testing::ThrowsMessage<InputError>(testing::AllOf(
+          testing::HasSubstr("lackey 'opposite' (frame 7)"), testing::HasSubstr("logarithm"))));
+}
+
+TEST(LogBlend, ChainsAreAnAlternative) {
+  ProjectionSetup s = chainSetup(1.0f);
+  s.lackeys[1].blend = BlendMode::Log;
+  EXPECT_THAT([&] { ProjectionFrame::build(s); },
+              testing::ThrowsMessage<InputError>(testing::HasSubstr("lackey 'end'")));
+}
+
+}  // namespace
+}  // namespace ryan

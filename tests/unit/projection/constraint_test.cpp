@@ -1,0 +1,177 @@
+// Constraints (paper §2.1, DESIGN.md §1 "Constraints"): Cart, Con, several constraints, scopes.
+#include "projection_fixture.h"
+
+#include <ryan/constraint.h>
+#include <ryan/error.h>
+#include <ryan/projection.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace ryan {
+namespace {
+
+using test::deformPoints;
+using test::testBoss;
+using test::testLackey;
+
+Constraint pin(const std::string& name, glm::dvec3 from, glm::dvec3 to) {
+  Constraint c;
+  c.name = name;
+  c.from.translation = from;
+  c.from.rotation = glm::angleAxis(0.3, glm::normalize(glm::dvec3(0.2, 1.0, 0.1)));
+  c.from.scale = {1.0, 0.5, 2.0};
+  c.to.translation = to;
+  c.to.rotation = glm::angleAxis(-0.2, glm::dvec3(0.0, 0.0, 1.0));
+  c.to.scale = {0.8, 0.8, 0.8};
+  return c;
+}
+
+ProjectionSetup setupWith(std::vector<Constraint> own) {
+  ProjectionSetup s;
+  s.boss = testBoss();
+  s.lackeys.push_back(testLackey("side"));
+  s.lackeys[0].constraints = std::move(own);
+  return s;
+}
+
+void expectNear(const glm::vec3& a, const glm::dvec3& b, double tol, const char* what) {
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], tol) << what << " component " << k;
+}
+
+TEST(Cartesianize, AffineCameraGivesTheProductExactly) {
+  // For an affine S the finite differences are exact: Cart(S F) = S F.
+  const glm::dmat4 s =
+      glm::scale(glm::translate(glm::dmat4(1.0), {0.5, 0.5, 0.2}), glm::dvec3(0.1, 0.2, 0.05));
+  const glm::dmat4 f = pin("x", {1.0, 2.0, 3.0}, {}).from.matrix();
+  glm::dmat4 cart;
+  ASSERT_TRUE(cartesianize(s, f, cart));
+  const glm::dmat4 sf = s * f;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(cart[c][r], sf[c][r], 1e-14);
+}
+
+TEST(Cartesianize, FrameBehindTheCameraIsRejected) {
+  const Camera boss = testBoss();
+  glm::dmat4 cart(2.0);
+  const glm::dmat4 behind = pin("x", {0.0, 1.0, 9.0}, {}).from.matrix();  // boss eye at z = 8
+  EXPECT_FALSE(cartesianize(test::screenOf(boss), behind, cart));
+  EXPECT_EQ(cart, glm::dmat4(2.0));  // untouched
+}
+
+// With weight 1, F_f's origin lands exactly on F_t's origin in world space; the axis tips
+// too (Cart is exact at o + e_k by construction).
+TEST(Constraint, LandsFromOriginOnToOrigin) {
+  Constraint c = pin("pin", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
+  c.objects = {"pinned"};
+  const ProjectionFrame frame = ProjectionFrame::build(setupWith({c}));
+  const glm::dmat4 ff = c.from.matrix(), ft = c.to.matrix();
+  std::vector<glm::vec3> pts;
+  std::vector<glm::dvec3> expected;
+  for (int k = -1; k < 3; ++k) {
+    glm::dvec4 local(0.0, 0.0, 0.0, 1.0);
+    if (k >= 0) local[k] = 1.0;
+    pts.push_back(glm::vec3(ff * local));
+    expected.push_back(glm::dvec3(ft * local));
+  }
+  const auto d = deformPoints(frame, pts, "pinned");
+  for (std::size_t i = 0; i < pts.size(); ++i) expectNear(d.points[i], expected[i], 2e-4, "tip");
+  // The constraint names another object: without it, the origin does not land there.
+  const auto other = deformPoints(frame, pts, "other");
+  EXPECT_GT(glm::distance(glm::dvec3(other.points[0]), expected[0]), 0.1);
+}
+
+TEST(Constraint, SeveralReduceToOne) {
+  const Constraint c = pin("pin", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
+  // The blend of one frame is that frame, bitwise.
+  const Constraint* one[] = {&c};
+  ConstraintFrame from, to;
+  blendConstraintFrames(one, {3.0, 2.0, 1.0}, from, to);
+  EXPECT_EQ(from.translation, c.from.translation);
+  EXPECT_EQ(from.rotation, c.from.rotation);
+  EXPECT_EQ(from.scale, c.from.scale);
+  EXPECT_EQ(to.translation, c.to.translation);
+  EXPECT_EQ(to.rotation, c.to.rotation);
+
+  // The same constraint twice takes the per-vertex path; it must agree with the single one.
+  Constraint twin = c;
+  twin.name = "twin";
+  const auto pts = test::pointsInView(testBoss(), 500, 3.0f, 15.0f);
+  const auto single = deformPoints(ProjectionFrame::build(setupWith({c})), pts);
+  const auto twice = deformPoints(ProjectionFrame::build(setupWith({c, twin})), pts);
+  int compared = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_EQ(single.weights[i], twice.weights[i]);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(single.points[i][k], twice.points[i][k],
+                  1e-5 * (1.0 + std::abs(single.points[i][k])));
+    compared += single.weights[i] > 0.0f;
+  }
+  EXPECT_GT(compared, 400);
+}
+
+TEST(Constraint, VertexOnAnOriginTakesThatFrame) {
+  const Constraint a = pin("a", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
+  const Constraint b = pin("b", {-0.5, 0.5, -1.0}, {1.0, 0.5, 0.0});
+  const ProjectionFrame frame = ProjectionFrame::build(setupWith({a, b}));
+  const auto d =
+      deformPoints(frame, {glm::vec3(b.from.translation), glm::vec3(a.from.translation)});
+  // The float vertex is the origin only within float rounding: compare loosely.
+  expectNear(d.points[0], b.to.translation, 1e-3, "on b");
+  expectNear(d.points[1], a.to.translation, 1e-3, "on a");
+}
+
+TEST(Constraint, InverseDistanceBlendWithSignAlignedQuaternions) {
+  Constraint a = pin("a", {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
+  Constraint b = pin("b", {4.0, 0.0, 0.0}, {8.0, 0.0, 0.0});
+  b.from.scale = {3.0, 3.0, 3.0};
+  b.from.rotation = -a.from.rotation;  // the same rotation, opposite sign
+  const Constraint* both[] = {&a, &b};
+  ConstraintFrame from, to;
+  blendConstraintFrames(both, {1.0, 0.0, 0.0}, from, to);  // distances 1 and 3: weights 3/4, 1/4
+  EXPECT_NEAR(from.translation.x, 0.75 * 0.0 + 0.25 * 4.0, 1e-12);
+  EXPECT_NEAR(to.translation.x, 0.25 * 8.0, 1e-12);
+  EXPECT_NEAR(from.scale.x, 0.75 * 1.0 + 0.25 * 3.0, 1e-12);
+  EXPECT_NEAR(from.scale.y, 0.75 * 0.5 + 0.25 * 3.0, 1e-12);
+  // Equidistant: without sign alignment q and -q would cancel to a zero quaternion.
+  blendConstraintFrames(both, {2.0, 1.0, 0.0}, from, to);
+  EXPECT_NEAR(from.translation.x, 2.0, 1e-12);
+  const glm::dquat qa = a.from.rotation;
+  EXPECT_NEAR(std::abs(glm::dot(from.rotation, qa)), 1.0, 1e-12);
+  EXPECT_NEAR(glm::length(from.rotation), 1.0, 1e-12);
+}
+
+TEST(Constraint, FrameBehindTheBossIsAnErrorNamingIt) {
+  const Constraint c = pin("pin", {0.5, 1.0, 0.0}, {0.0, 1.0, 20.0});
+  EXPECT_THAT([&] { ProjectionFrame::build(setupWith({c}), 3); },
+              testing::ThrowsMessage<InputError>(testing::AllOf(
+                  testing::HasSubstr("lackey 'side' (frame 3)"),
+                  testing::HasSubstr("constraint 'pin'"), testing::HasSubstr("'to'"))));
+}
+
+TEST(Constraint, MostSpecificScopeWins) {
+  ProjectionSetup s;
+  s.boss = testBoss();
+  Constraint global = pin("global", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
+  Constraint tables = global;
+  tables.name = "tables";
+  tables.objects = {"Table*"};
+  s.constraints = {global, tables};  // table indices 0, 1
+  s.lackeys.push_back(testLackey("side"));
+  Constraint ownOne = global, ownAll = global;
+  ownOne.name = "ownOne";
+  ownOne.objects = {"Table_02"};
+  ownAll.name = "ownAll";
+  s.lackeys[0].constraints = {ownOne, ownAll};  // table indices 2, 3
+  s.lackeys.push_back(testLackey("other", {-2.0f, 1.0f, 7.0f}));
+  const ProjectionFrame frame = ProjectionFrame::build(s);
+  ASSERT_EQ(frame.terms().size(), 2u);
+  EXPECT_EQ(frame.constraintsFor(0, "Table_02"), std::vector<int>{2});
+  EXPECT_EQ(frame.constraintsFor(0, "Table_01"), std::vector<int>{3});
+  EXPECT_EQ(frame.constraintsFor(1, "Table_01"), std::vector<int>{1});
+  EXPECT_EQ(frame.constraintsFor(1, "Chair"), std::vector<int>{0});
+}
+
+}  // namespace
+}  // namespace ryan
