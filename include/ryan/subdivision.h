@@ -47,6 +47,9 @@ class Subdivider {
   // is the same on every call (topology fixed at construction: Embree refits, DESIGN.md §2).
   // Throws InputError naming the mesh when `posed` does not match the base topology.
   Mesh refine(const Mesh& posed) const;
+  // The same into `out`, reusing its buffers (every frame: no reallocation once sized).
+  // Thread-safe for distinct `out`s; keeps per-thread scratch buffers.
+  void refine(const Mesh& posed, Mesh& out) const;
 
   int level() const;
   SubdivisionScheme scheme() const;

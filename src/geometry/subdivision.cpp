@@ -71,8 +71,40 @@ struct Stencils {
     return s;
   }
 
-  // `stride` floats per element, in and out.
+  // `stride` floats per element, in and out. Fixed strides get their own unrolled loop.
+  template <std::size_t Stride>
+  void applyFixed(const float* src, float* dst) const {
+    const auto n = std::ptrdiff_t(count());
+#pragma omp parallel for schedule(static) if (n > 8192)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      float acc[Stride] = {};
+      for (std::uint32_t k = offsets[std::size_t(i)]; k < offsets[std::size_t(i) + 1]; ++k) {
+        const float wk = weights[k];
+        const float* in = src + std::size_t(indices[k]) * Stride;
+        for (std::size_t c = 0; c < Stride; ++c) acc[c] += wk * in[c];
+      }
+      std::copy_n(acc, Stride, dst + std::size_t(i) * Stride);
+    }
+  }
   void apply(const float* src, float* dst, std::size_t stride) const {
+    switch (stride) {
+      case 2:
+        return applyFixed<2>(src, dst);
+      case 3:
+        return applyFixed<3>(src, dst);
+      case 4:
+        return applyFixed<4>(src, dst);
+      case 6:
+        return applyFixed<6>(src, dst);
+      case 8:
+        return applyFixed<8>(src, dst);
+      case 10:
+        return applyFixed<10>(src, dst);
+      case 12:
+        return applyFixed<12>(src, dst);
+      default:
+        break;
+    }
     const auto n = std::ptrdiff_t(count());
 #pragma omp parallel for schedule(static) if (n > 8192)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -157,6 +189,10 @@ struct Subdivider::Impl {
   std::vector<glm::uvec3> vertexTriangles;  // refined vertices (welded: smooth normals)
 
   std::string who() const { return fmt::format("mesh '{}'", name); }
+  bool hasCustom(const std::string& attr) const {
+    return std::any_of(custom.begin(), custom.end(),
+                       [&](const auto& c) { return c.first == attr; });
+  }
 };
 
 Subdivider::Subdivider(const Mesh& base, int level, SubdivisionScheme scheme)
@@ -374,6 +410,12 @@ std::size_t Subdivider::refinedTriangleCount() const { return impl_->triangles.s
 std::size_t Subdivider::weldedVertexCount() const { return impl_->weldedCount; }
 
 Mesh Subdivider::refine(const Mesh& posed) const {
+  Mesh out;
+  refine(posed, out);
+  return out;
+}
+
+void Subdivider::refine(const Mesh& posed, Mesh& out) const {
   const Impl& d = *impl_;
   const std::size_t nv = d.baseVertexCount;
   auto mismatch = [&](const std::string& what) {
@@ -391,8 +433,13 @@ Mesh Subdivider::refine(const Mesh& posed) const {
       d.uv[1] != (posed.texcoords[1].size() == nv) || d.colors != (posed.colors.size() == nv) ||
       d.tangents != (posed.tangents.size() == nv) || (d.normals && posed.normals.size() != nv))
     throw mismatch("the attribute set");
+  for (const auto& [attr, comps] : d.custom) {
+    const auto it = posed.custom.find(attr);
+    if (it == posed.custom.end() || it->second.components != comps ||
+        it->second.values.size() != nv * std::size_t(comps))
+      throw mismatch(fmt::format("attribute {}", attr));
+  }
 
-  Mesh out;
   out.name = posed.name;
   out.node = posed.node;
   out.gltfMesh = posed.gltfMesh;
@@ -400,17 +447,21 @@ Mesh Subdivider::refine(const Mesh& posed) const {
   out.instance = posed.instance;
   out.objectId = posed.objectId;
   out.material = posed.material;
-  out.triangles = d.triangles;
+  out.triangles = d.triangles;  // into existing capacity when `out` is reused
   const std::size_t n = d.outToVertex.size();
 
+  // Scratch kept per thread: refine() runs every frame, and fresh buffers of this size cost
+  // more in page faults than the interpolation itself (bench/bench_subdivide.cpp).
+  thread_local std::vector<glm::vec3> refined;
+  thread_local std::vector<float> rows, values;
+
   // Positions: vertex primvars on the welded topology.
-  std::vector<glm::vec3> refined(d.vertexStencils.count());
+  refined.resize(d.vertexStencils.count());
   d.vertexStencils.apply(&posed.positions[0].x, &refined[0].x, 3);
   out.positions.resize(n);
   for (std::size_t i = 0; i < n; ++i) out.positions[i] = refined[d.outToVertex[i]];
 
   // Everything else: one packed face-varying row per base vertex.
-  std::vector<float> rows, values;
   if (d.stride > 0) {
     rows.resize(nv * d.stride);
     std::size_t at = 0;
@@ -424,13 +475,8 @@ Mesh Subdivider::refine(const Mesh& posed) const {
     if (d.colors) pack(&posed.colors[0].x, 4);
     if (d.tangents) pack(&posed.tangents[0].x, 4);
     if (d.normals) pack(&posed.normals[0].x, 3);
-    for (const auto& [attr, comps] : d.custom) {
-      const auto it = posed.custom.find(attr);
-      if (it == posed.custom.end() || it->second.components != comps ||
-          it->second.values.size() != nv * std::size_t(comps))
-        throw mismatch(fmt::format("attribute {}", attr));
-      pack(it->second.values.data(), std::size_t(comps));
-    }
+    for (const auto& [attr, comps] : d.custom)
+      pack(posed.custom.at(attr).values.data(), std::size_t(comps));
     values.resize(d.fvarStencils.count() * d.stride);
     d.fvarStencils.apply(rows.data(), values.data(), d.stride);
   }
@@ -440,34 +486,27 @@ Mesh Subdivider::refine(const Mesh& posed) const {
       std::copy_n(&values[d.outToFvar[i] * d.stride + at], comps, dst + i * comps);
     at += comps;
   };
-  for (int s = 0; s < 2; ++s)
-    if (d.uv[s]) {
-      out.texcoords[s].resize(n);
-      unpack(&out.texcoords[s][0].x, 2);
-    }
-  if (d.colors) {
-    out.colors.resize(n);
-    unpack(&out.colors[0].x, 4);
+  for (int s = 0; s < 2; ++s) {
+    out.texcoords[s].resize(d.uv[s] ? n : 0);
+    if (d.uv[s]) unpack(&out.texcoords[s][0].x, 2);
   }
-  std::vector<glm::vec4> tangents;
-  if (d.tangents) {
-    tangents.resize(n);
-    unpack(&tangents[0].x, 4);
-  }
+  out.colors.resize(d.colors ? n : 0);
+  if (d.colors) unpack(&out.colors[0].x, 4);
+  out.tangents.resize(d.tangents ? n : 0);
+  if (d.tangents) unpack(&out.tangents[0].x, 4);
 
   // Normals. Catmark and Loop smooth the surface across the base's seams, so the normals are
   // recomputed from the refined points (area weighted over the welded vertices, shared by the
   // split copies). Bilinear keeps the base surface, and with it the base's shading: its
   // normals are interpolated and renormalised.
+  out.normals.resize(n);
   if (d.normals) {
-    std::vector<glm::vec3> interpolated(n);
-    unpack(&interpolated[0].x, 3);
+    unpack(&out.normals[0].x, 3);
     std::vector<glm::vec3> fallback;
-    out.normals.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const float len = glm::length(interpolated[i]);
+      const float len = glm::length(out.normals[i]);
       if (len > 1e-20f && std::isfinite(len)) {
-        out.normals[i] = interpolated[i] / len;
+        out.normals[i] /= len;
       } else {  // opposite normals averaged away: the geometry's normal instead
         if (fallback.empty()) fallback = scene_detail::smoothNormals(out.positions, out.triangles);
         out.normals[i] = fallback[i];
@@ -475,32 +514,28 @@ Mesh Subdivider::refine(const Mesh& posed) const {
     }
   } else {
     const auto smooth = scene_detail::smoothNormals(refined, d.vertexTriangles);
-    out.normals.resize(n);
     for (std::size_t i = 0; i < n; ++i) out.normals[i] = smooth[d.outToVertex[i]];
   }
 
   // Tangents: the base's (which the loader derived from the UV set and texture transform the
   // normal map uses) interpolated, then made perpendicular to the new normal.
-  if (d.tangents) {
-    out.tangents.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const glm::vec3 nn = out.normals[i];
-      const glm::vec3 t = glm::vec3(tangents[i]) - nn * glm::dot(nn, glm::vec3(tangents[i]));
-      const float len = glm::length(t);
-      out.tangents[i] = glm::vec4(
-          (len > 1e-20f && std::isfinite(len)) ? t / len : scene_detail::anyPerpendicular(nn),
-          tangents[i].w < 0.0f ? -1.0f : 1.0f);
-    }
+  for (std::size_t i = 0; i < out.tangents.size(); ++i) {
+    const glm::vec3 nn = out.normals[i], t0(out.tangents[i]);
+    const glm::vec3 t = t0 - nn * glm::dot(nn, t0);
+    const float len = glm::length(t);
+    out.tangents[i] = glm::vec4(
+        (len > 1e-20f && std::isfinite(len)) ? t / len : scene_detail::anyPerpendicular(nn),
+        out.tangents[i].w < 0.0f ? -1.0f : 1.0f);
   }
 
+  for (auto it = out.custom.begin(); it != out.custom.end();)
+    it = d.hasCustom(it->first) ? std::next(it) : out.custom.erase(it);
   for (const auto& [attr, comps] : d.custom) {
-    CustomAttribute a;
+    CustomAttribute& a = out.custom[attr];
     a.components = comps;
     a.values.resize(n * std::size_t(comps));
     unpack(a.values.data(), std::size_t(comps));
-    out.custom.emplace(attr, std::move(a));
   }
-  return out;
 }
 
 }  // namespace ryan

@@ -388,6 +388,27 @@ TEST(Subdivision, DegenerateTrianglesAreDroppedWithAWarning) {
   EXPECT_EQ(r.triangles, clean.triangles);
 }
 
+TEST(Subdivision, RefineIntoAReusedMeshEqualsAFreshOne) {
+  const Mesh base = cube();
+  const Subdivider sub(base, 2, SubdivisionScheme::Catmark);
+  Mesh out = Subdivider(plane(3), 1, SubdivisionScheme::Loop).refine(plane(3));  // stale data
+  Mesh posed = base;
+  posed.positions[0] += glm::vec3(0.1f, 0.0f, 0.0f);
+  posed.positions[9] += glm::vec3(0.0f, 0.3f, 0.0f);
+  sub.refine(posed, out);
+  const Mesh fresh = sub.refine(posed);
+  EXPECT_EQ(out.positions, fresh.positions);
+  EXPECT_EQ(out.normals, fresh.normals);
+  EXPECT_EQ(out.triangles, fresh.triangles);
+  EXPECT_EQ(out.texcoords[0], fresh.texcoords[0]);
+  EXPECT_TRUE(out.texcoords[1].empty());
+  EXPECT_TRUE(out.tangents.empty());
+  EXPECT_EQ(out.colors, fresh.colors);
+  ASSERT_EQ(out.custom.size(), 1u);
+  EXPECT_EQ(out.custom.at("_WEIGHT").values, fresh.custom.at("_WEIGHT").values);
+  EXPECT_EQ(out.name, "cube");
+}
+
 template <class F>
 std::string inputError(F&& f) {
   try {
