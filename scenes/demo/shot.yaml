@@ -4,8 +4,8 @@ scene: demo.glb
 shot: demo
 frames: {start: 1, end: 1, fps: 24}
 render:
-  resolution: [320, 180]
-  samples: 16
+  resolution: [640, 360]
+  samples: 32
   tile_size: 16
   output: "{shot}.{frame:04}"
   formats: [exr, png]

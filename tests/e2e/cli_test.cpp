@@ -91,9 +91,11 @@ struct ImageStats {
   float coverage = 0;  // fraction of pixels with alpha > 0
   float meanLuma = 0;  // mean of RGB over all pixels
   float stddevLuma = 0;
+  bool depthNaN = false;
 };
 
-ImageStats imageStats(const fs::path& file) {
+// `infiniteOk`: a channel (depth) where +inf means "nothing hit"; checked for NaN only.
+ImageStats imageStats(const fs::path& file, const std::string& infiniteOk = "") {
   ImageStats s;
   OIIO::ImageBuf buf(file.string());
   if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
@@ -105,13 +107,17 @@ ImageStats imageStats(const fs::path& file) {
   s.height = spec.height;
   s.channels = spec.nchannels;
   int alpha = spec.alpha_channel;
+  int inf = infiniteOk.empty() ? -1 : spec.channelindex(infiniteOk);
   double sum = 0, sum2 = 0;
   int covered = 0;
   std::vector<float> px(spec.nchannels);
   for (int y = 0; y < spec.height; ++y)
     for (int x = 0; x < spec.width; ++x) {
       buf.getpixel(x, y, px.data(), spec.nchannels);
-      for (float v : px) s.finite = s.finite && std::isfinite(v);
+      for (int c = 0; c < spec.nchannels; ++c) {
+        if (c == inf) s.depthNaN = s.depthNaN || std::isnan(px[c]);
+        else s.finite = s.finite && std::isfinite(px[c]);
+      }
       float l = (px[0] + px[1 % spec.nchannels] + px[2 % spec.nchannels]) / 3.0f;
       sum += l;
       sum2 += double(l) * l;
@@ -171,8 +177,9 @@ TEST(Cli, RendersDemoShotWithStats) {
   EXPECT_GT(ps.meanLuma, 0.05f) << "not black";
   EXPECT_GT(ps.stddevLuma, 0.02f) << "not a flat colour";
 
-  ImageStats es = imageStats(exr);
+  ImageStats es = imageStats(exr, "Z");
   EXPECT_TRUE(es.finite) << "no NaN or Inf in the beauty or AOVs";
+  EXPECT_FALSE(es.depthNaN) << "depth is a distance or +inf (nothing hit), never NaN";
   OIIO::ImageBuf exrBuf(exr.string());
   ASSERT_TRUE(exrBuf.init_spec(exr.string(), 0, 0));
   std::vector<std::string> names = exrBuf.spec().channelnames;
@@ -248,6 +255,8 @@ struct BadInput {
   std::vector<std::string> expected;  // substrings of the message
 };
 
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
 class CliBadShot : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliBadShot, FailsCleanly) {
@@ -263,7 +272,8 @@ TEST_P(CliBadShot, FailsCleanly) {
   EXPECT_TRUE(filesIn(dir / "out").empty());
   // exactly one error line
   size_t count = 0;
-  for (size_t pos = 0; (pos = r.output.find("error:", pos)) != std::string::npos; ++pos) ++count;
+  for (size_t pos = 0; (pos = r.output.find("ryanrender: error:", pos)) != std::string::npos; ++pos)
+    ++count;
   EXPECT_EQ(count, 1u) << r.output;
 }
 
