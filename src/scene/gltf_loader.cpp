@@ -212,16 +212,18 @@ class Loader {
     const std::string base =
         path_.has_parent_path() ? path_.parent_path().string() : std::string(".");
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-    bool ok;
-    if (binary) {
-      if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("file too large");
-      ok = gltf.LoadBinaryFromMemory(&model_, &err, &warnings, bytes.data(),
-                                     static_cast<unsigned int>(bytes.size()), base);
-    } else {
-      if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("file too large");
-      ok = gltf.LoadASCIIFromString(&model_, &err, &warnings,
-                                    reinterpret_cast<const char*>(bytes.data()),
-                                    static_cast<unsigned int>(bytes.size()), base);
+    if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("file too large");
+    bool ok = false;
+    try {  // tinygltf's JSON layer may throw (e.g. out of memory on absurd sizes)
+      if (binary)
+        ok = gltf.LoadBinaryFromMemory(&model_, &err, &warnings, bytes.data(),
+                                       static_cast<unsigned int>(bytes.size()), base);
+      else
+        ok = gltf.LoadASCIIFromString(&model_, &err, &warnings,
+                                      reinterpret_cast<const char*>(bytes.data()),
+                                      static_cast<unsigned int>(bytes.size()), base);
+    } catch (const std::exception& e) {
+      fail(std::string("cannot parse the file: ") + e.what());
     }
     if (!ok) {
       std::string msg = err;
