@@ -10,6 +10,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -129,8 +130,13 @@ void BM_Refit(benchmark::State& state) {
 }
 BENCHMARK(BM_Refit)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-void BM_Render(benchmark::State& state) {
+Renderer& benchRenderer() {
   static Renderer renderer(benchScene(), benchLights());
+  return renderer;
+}
+
+void BM_Render(benchmark::State& state) {
+  Renderer& renderer = benchRenderer();
   RenderOptions options;
   options.settings = benchSettings();
   options.threads = int(state.range(0));
@@ -144,7 +150,6 @@ void BM_Render(benchmark::State& state) {
   }
   const double mrays =
       double(stats.primaryRays + stats.shadowRays) * double(state.iterations()) / seconds * 1e-6;
-  renderMrays[options.threads] = mrays;
   state.counters["Mrays/s"] = mrays;
   state.counters["primary"] = double(stats.primaryRays);
   state.counters["shadow"] = double(stats.shadowRays);
@@ -152,7 +157,7 @@ void BM_Render(benchmark::State& state) {
 }
 BENCHMARK(BM_Render)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Packet i of the renderer's order: tile-major, 4x2 blocks inside a tile, then samples.
+// Packet i in the renderer's order: tile-major, 4x2 blocks inside a tile, then samples.
 struct PacketMaker {
   const Camera* camera;
   int tilesX, strata;
@@ -175,14 +180,20 @@ void makePacket(const void* user, std::size_t i, trace::Ray8& rays, trace::Valid
   }
 }
 
-void BM_Baseline(benchmark::State& state) {
-  // range(1): BVH quality, to weigh HIGH's trace speed against its build time.
+const trace::Accel& baselineAccel(trace::BuildQuality quality) {
   static trace::Accel high(benchScene(), {trace::BuildQuality::High, false});
   static trace::Accel medium(benchScene(), {trace::BuildQuality::Medium, false});
-  const trace::Accel& accel = state.range(1) ? high : medium;
-  static_assert(kWidth % kTile == 0 && kHeight % kTile == 0, "full packets only");
-  const PacketMaker pm{&benchCamera(), kWidth / kTile, render::strataPerSide(kSpp)};
-  const std::size_t packets = std::size_t(kWidth) * kHeight * kSpp / 8;
+  return quality == trace::BuildQuality::High ? high : medium;
+}
+
+static_assert(kWidth % kTile == 0 && kHeight % kTile == 0, "full packets only");
+const PacketMaker pm{&benchCamera(), kWidth / kTile, render::strataPerSide(kSpp)};
+const std::size_t packets = std::size_t(kWidth) * kHeight * kSpp / 8;
+
+void BM_Baseline(benchmark::State& state) {
+  // range(1): BVH quality, to weigh HIGH's trace speed against its build time.
+  const trace::Accel& accel =
+      baselineAccel(state.range(1) ? trace::BuildQuality::High : trace::BuildQuality::Medium);
   trace::BaselineResult r;
   double seconds = 0.0;
   for (auto _ : state) {
@@ -192,7 +203,6 @@ void BM_Baseline(benchmark::State& state) {
   }
   const double mrays =
       double(r.primaryRays + r.shadowRays) * double(state.iterations()) / seconds * 1e-6;
-  if (!state.range(1)) baselineMrays[int(state.range(0))] = mrays;  // the renderer's quality
   state.SetLabel(state.range(1) ? "HIGH" : "MEDIUM");
   state.counters["Mrays/s"] = mrays;
   state.counters["primary"] = double(r.primaryRays);
@@ -207,6 +217,34 @@ BENCHMARK(BM_Baseline)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
+// Renderer and baseline alternately, on the same BVH quality (the renderer's), best of the
+// rounds for each: interference from other processes on a shared machine only ever slows a
+// round down, so the minimum is the fair comparison.
+void BM_Ratio(benchmark::State& state) {
+  const int threads = int(state.range(0));
+  Renderer& renderer = benchRenderer();
+  const trace::Accel& accel = baselineAccel(trace::BuildQuality::Medium);
+  RenderOptions options;
+  options.settings = benchSettings();
+  options.threads = threads;
+  RenderStats stats;
+  trace::BaselineResult r;
+  double bestRender = 1e30, bestBaseline = 1e30;
+  for (auto _ : state) {
+    Film film = renderer.render(benchCamera(), options, stats);
+    benchmark::DoNotOptimize(film.color.data());
+    r = trace::baselineTrace(accel, benchLights(), packets, makePacket, &pm, threads);
+    bestRender = std::min(bestRender, stats.renderSeconds);
+    bestBaseline = std::min(bestBaseline, r.seconds);
+  }
+  renderMrays[threads] = double(stats.primaryRays + stats.shadowRays) / bestRender * 1e-6;
+  baselineMrays[threads] = double(r.primaryRays + r.shadowRays) / bestBaseline * 1e-6;
+  state.counters["render_s"] = bestRender;
+  state.counters["baseline_s"] = bestBaseline;
+  state.counters["ratio"] = renderMrays[threads] / baselineMrays[threads];
+}
+BENCHMARK(BM_Ratio)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -217,8 +255,10 @@ int main(int argc, char** argv) {
   for (const auto& [threads, mrays] : renderMrays) {
     const auto it = baselineMrays.find(threads);
     if (it == baselineMrays.end() || it->second <= 0.0) continue;
-    std::printf("threads %d: renderer %.1f Mrays/s, bare Embree %.1f Mrays/s, ratio %.2f\n",
-                threads, mrays, it->second, mrays / it->second);
+    std::printf(
+        "threads %d (best of BM_Ratio's rounds): renderer %.1f Mrays/s, bare Embree "
+        "%.1f Mrays/s, ratio %.2f\n",
+        threads, mrays, it->second, mrays / it->second);
   }
   return 0;
 }
