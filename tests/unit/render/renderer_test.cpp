@@ -99,6 +99,27 @@ TEST(Renderer, LightsBehindTheSurfaceCastNoShadowRays) {
   EXPECT_EQ(film.color[film.index(8, 8)], glm::vec4(0, 0, 0, 1));
 }
 
+TEST(Renderer, BackFacesAreNotCulledAndOnlyDoubleSidedOnesAreLitFromBehind) {
+  // Seen from below, lit from below: the quad's back. Not culled (ambient shows it); a
+  // single-sided material gets no direct light there, a double-sided one is shaded as front.
+  for (bool doubleSided : {false, true}) {
+    Scene scene;
+    Material m = diffuse(glm::vec3(0.5f));
+    m.doubleSided = doubleSided;
+    scene.materials.push_back(m);
+    scene.meshes.push_back(quadZ(-10, -10, 10, 10, 0.0f, 0));
+    testing::finish(scene);
+    RenderSettings rs = settings(9, 9, 1);
+    rs.ambient = glm::vec3(0.1f);
+    const Camera below = Camera::lookAt({0, 0, -5}, {0, 0, 0}, {0, 1, 0}, 0.2f, 1, 0.1f, 50);
+    const Film film = testing::render(scene, {directional({0, 0, 1}, 3.0f)}, below, rs);
+    const glm::vec4 c = film.color[film.index(4, 4)];
+    EXPECT_FLOAT_EQ(c.w, 1.0f);
+    const float expected = 0.1f * 0.5f + (doubleSided ? 3.0f * gltfNormalIncidence(0.5f) : 0.0f);
+    EXPECT_NEAR(c.x, expected, 0.01f * expected) << "doubleSided " << doubleSided;
+  }
+}
+
 TEST(Renderer, BlendHalfRedOverGreenGivesTheMix) {
   Scene scene;
   scene.materials.push_back(emissive({1, 0, 0}, 0.5f, AlphaMode::Blend));
