@@ -43,16 +43,19 @@ struct BossInfo {
 bool validPoint(const glm::dvec4& h, double wS, const BossInfo& boss, glm::dvec3& out) {
   if (!(wS > 0.0) || !(h.w > 0.0)) return false;
   if (boss.perspective && !(wS <= boss.far * h.w)) return false;
-  const glm::dvec3 p = glm::dvec3(h) / h.w;
+  // Written straight into `out` (garbage on failure): a temporary costs a store-forwarding
+  // stall per term.
+  const double inv = 1.0 / h.w;
+  out.x = h.x * inv;
+  out.y = h.y * inv;
+  out.z = h.z * inv;
   if (!boss.perspective) {
-    const double depth = glm::dot(p - boss.eye, boss.forward);
+    const double depth = glm::dot(out - boss.eye, boss.forward);
     if (!(depth > 0.0) || !(depth <= boss.far)) return false;
   }
-  if (!(std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate &&
-        std::abs(p.z) <= kMaxCoordinate))
-    return false;  // also NaN
-  out = p;
-  return true;
+  // Also NaN.
+  return std::abs(out.x) <= kMaxCoordinate && std::abs(out.y) <= kMaxCoordinate &&
+         std::abs(out.z) <= kMaxCoordinate;
 }
 
 double wRow(const glm::dmat4& s, const glm::dvec4& p) {
@@ -217,10 +220,14 @@ DeformStats deformMesh(const ProjectionFrame& frame, const MeshView& mesh,
         }
         // Chain walk (§2.3): P' = lerp(P_ck, P_ck+1, f), P_c0 = P; one camera: P + w (P_1 - P).
         const int m = static_cast<int>(plan.term->path.size());
+        const glm::dvec3* pts = &points[t * maxPath];
+        if (m == 1) {
+          displacement += double(w[t]) * (pts[0] - p);
+          continue;
+        }
         int k;
         double f;
         chainSegment(double(w[t]), m, k, f);
-        const glm::dvec3* pts = &points[t * maxPath];
         const glm::dvec3& a = k == 0 ? p : pts[k - 1];
         const glm::dvec3& b = pts[k];
         displacement += ((1.0 - f) * a + f * b) - p;
