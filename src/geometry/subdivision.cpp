@@ -187,6 +187,10 @@ struct Subdivider::Impl {
   std::vector<std::uint32_t> outToFvar;     // output vertex -> refined fvar value
   std::vector<glm::uvec3> triangles;        // output vertices
   std::vector<glm::uvec3> vertexTriangles;  // refined vertices (welded: smooth normals)
+  // Triangles around each refined vertex (CSR), so smooth normals are gathered in parallel.
+  std::vector<std::uint32_t> ringOffsets, ringTriangles;
+
+  void smoothNormals(const std::vector<glm::vec3>& p, std::vector<glm::vec3>& out) const;
 
   std::string who() const { return fmt::format("mesh '{}'", name); }
   bool hasCustom(const std::string& attr) const {
@@ -397,6 +401,16 @@ Subdivider::Subdivider(const Mesh& base, int level, SubdivisionScheme scheme)
       throw RenderError(fmt::format("{}: refined face with {} vertices", d.who(), fv.size()));
     }
   }
+
+  const std::size_t nr = d.vertexStencils.count();
+  d.ringOffsets.assign(nr + 1, 0);
+  for (const auto& t : d.vertexTriangles)
+    for (int k = 0; k < 3; ++k) ++d.ringOffsets[t[k] + 1];
+  for (std::size_t v = 0; v < nr; ++v) d.ringOffsets[v + 1] += d.ringOffsets[v];
+  d.ringTriangles.resize(d.ringOffsets[nr]);
+  std::vector<std::uint32_t> fill(d.ringOffsets.begin(), d.ringOffsets.end() - 1);
+  for (std::size_t t = 0; t < d.vertexTriangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) d.ringTriangles[fill[d.vertexTriangles[t][k]]++] = std::uint32_t(t);
 }
 
 Subdivider::~Subdivider() = default;
@@ -408,6 +422,44 @@ SubdivisionScheme Subdivider::scheme() const { return impl_->scheme; }
 std::size_t Subdivider::refinedVertexCount() const { return impl_->outToVertex.size(); }
 std::size_t Subdivider::refinedTriangleCount() const { return impl_->triangles.size(); }
 std::size_t Subdivider::weldedVertexCount() const { return impl_->weldedCount; }
+
+// scene_detail::smoothNormals' definition (area-weighted face normals summed per vertex, on
+// the welded refined vertices; (0,0,1) where there is no area), gathered per vertex over the
+// precomputed rings so it runs in parallel: it is the largest per-frame cost otherwise.
+// The unit tests check it against scene_detail::smoothNormals.
+void Subdivider::Impl::smoothNormals(const std::vector<glm::vec3>& p,
+                                     std::vector<glm::vec3>& out) const {
+  const Impl& d = *this;
+  thread_local std::vector<glm::vec3> faceScratch, vertexScratch;
+  // Plain references: inside the parallel region a thread_local name would be each worker's.
+  std::vector<glm::vec3>& face = faceScratch;
+  std::vector<glm::vec3>& vertex = vertexScratch;
+  const auto nt = std::ptrdiff_t(d.vertexTriangles.size());
+  const auto nv = std::ptrdiff_t(p.size());
+  const auto n = std::ptrdiff_t(out.size());
+  face.resize(std::size_t(nt));
+  vertex.resize(std::size_t(nv));
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t t = 0; t < nt; ++t) {
+      const glm::uvec3 f = d.vertexTriangles[std::size_t(t)];
+      face[std::size_t(t)] = glm::cross(p[f.y] - p[f.x], p[f.z] - p[f.x]);  // 2 * area
+    }
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t v = 0; v < nv; ++v) {
+      glm::vec3 sum(0.0f);
+      for (std::uint32_t k = d.ringOffsets[std::size_t(v)]; k < d.ringOffsets[std::size_t(v) + 1];
+           ++k)
+        sum += face[d.ringTriangles[k]];
+      const float len = glm::length(sum);
+      vertex[std::size_t(v)] = (len > 0.0f && std::isfinite(len)) ? sum / len : glm::vec3(0, 0, 1);
+    }
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+      out[std::size_t(i)] = vertex[d.outToVertex[std::size_t(i)]];
+  }
+}
 
 Mesh Subdivider::refine(const Mesh& posed) const {
   Mesh out;
@@ -459,7 +511,12 @@ void Subdivider::refine(const Mesh& posed, Mesh& out) const {
   refined.resize(d.vertexStencils.count());
   d.vertexStencils.apply(&posed.positions[0].x, &refined[0].x, 3);
   out.positions.resize(n);
-  for (std::size_t i = 0; i < n; ++i) out.positions[i] = refined[d.outToVertex[i]];
+  {
+    const glm::vec3* src = refined.data();
+    glm::vec3* dst = out.positions.data();
+#pragma omp parallel for schedule(static) if (n > 8192)
+    for (std::size_t i = 0; i < n; ++i) dst[i] = src[d.outToVertex[i]];
+  }
 
   // Everything else: one packed face-varying row per base vertex.
   if (d.stride > 0) {
@@ -482,8 +539,10 @@ void Subdivider::refine(const Mesh& posed, Mesh& out) const {
   }
   std::size_t at = 0;
   auto unpack = [&](float* dst, std::size_t comps) {
+    const float* src = values.data() + at;
+#pragma omp parallel for schedule(static) if (n > 8192)
     for (std::size_t i = 0; i < n; ++i)
-      std::copy_n(&values[d.outToFvar[i] * d.stride + at], comps, dst + i * comps);
+      std::copy_n(src + d.outToFvar[i] * d.stride, comps, dst + i * comps);
     at += comps;
   };
   for (int s = 0; s < 2; ++s) {
@@ -513,8 +572,7 @@ void Subdivider::refine(const Mesh& posed, Mesh& out) const {
       }
     }
   } else {
-    const auto smooth = scene_detail::smoothNormals(refined, d.vertexTriangles);
-    for (std::size_t i = 0; i < n; ++i) out.normals[i] = smooth[d.outToVertex[i]];
+    d.smoothNormals(refined, out.normals);
   }
 
   // Tangents: the base's (which the loader derived from the UV set and texture transform the

@@ -1,6 +1,7 @@
 #include "ryan/subdivision.h"
 #include "ryan/error.h"
 #include "ryan/log.h"
+#include "scene/geometry.h"
 
 #include <gtest/gtest.h>
 
@@ -386,6 +387,29 @@ TEST(Subdivision, DegenerateTrianglesAreDroppedWithAWarning) {
   EXPECT_NE(warnings[0].find("2 degenerate"), std::string::npos);
   EXPECT_EQ(r.positions, clean.positions);
   EXPECT_EQ(r.triangles, clean.triangles);
+}
+
+// Catmark/Loop normals are the loader's smooth normals (scene_detail::smoothNormals) of the
+// refined surface welded by position, so the split copies at a seam share one normal.
+TEST(Subdivision, NormalsAreSmoothNormalsOfTheWeldedRefinedSurface) {
+  Mesh base = cube();
+  base.positions[0] *= 1.3f;  // break the symmetry
+  for (auto scheme : {SubdivisionScheme::Catmark, SubdivisionScheme::Loop}) {
+    const Mesh r = Subdivider(base, 2, scheme).refine(base);
+    std::map<Key, std::uint32_t> ids;
+    std::vector<glm::vec3> points;
+    std::vector<std::uint32_t> id(r.positions.size());
+    for (std::size_t i = 0; i < r.positions.size(); ++i) {
+      const auto [it, fresh] = ids.try_emplace(key(r.positions[i]), std::uint32_t(points.size()));
+      if (fresh) points.push_back(r.positions[i]);
+      id[i] = it->second;
+    }
+    std::vector<glm::uvec3> tris;
+    for (const auto& t : r.triangles) tris.emplace_back(id[t.x], id[t.y], id[t.z]);
+    const auto expected = scene_detail::smoothNormals(points, tris);
+    for (std::size_t i = 0; i < r.positions.size(); ++i)
+      EXPECT_LT(glm::distance(r.normals[i], expected[id[i]]), 1e-5f);
+  }
 }
 
 TEST(Subdivision, RefineIntoAReusedMeshEqualsAFreshOne) {
