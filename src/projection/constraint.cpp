@@ -66,6 +66,12 @@ bool tryConstraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey,
 glm::dmat4 constraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, const Constraint& c,
                             const std::string& what) {
   const std::string who = what + ": constraint '" + c.name + "'";
+  for (const ConstraintFrame* f : {&c.from, &c.to})
+    if (!detail::finite(f->translation) || !detail::finite(f->scale) ||
+        !detail::finite(glm::dvec4(f->rotation.x, f->rotation.y, f->rotation.z, f->rotation.w)) ||
+        !(glm::length(f->rotation) > 0.0))
+      throw InputError(who + ": frame '" + (f == &c.from ? "from" : "to") +
+                       "' has non-finite values or a zero rotation");
   glm::dmat4 cartTo, cartFrom, cartFromInv;
   if (!cartesianize(sBoss, c.to.matrix(), cartTo))
     throw InputError(who +

@@ -115,6 +115,34 @@ void warnSlab(const Camera& lackey, const Camera& boss, const std::string& what)
       what, where));
 }
 
+// The weight terms' parameters (the shot parser checks them with line numbers; this guards
+// every other caller).
+void checkTerms(const Lackey& l, const std::string& what) {
+  auto fail = [&](const std::string& m) { throw InputError(what + ": " + m); };
+  auto band = [&](const char* term, float inner, float outer) {
+    if (!std::isfinite(inner) || !std::isfinite(outer) || inner < 0.0f || inner > outer)
+      fail(fmt::format("{}: need 0 <= inner <= outer, got {} and {}", term, inner, outer));
+  };
+  if (!std::isfinite(l.gain) || l.gain < 0.0f)
+    fail(fmt::format("gain must be finite and >= 0, got {}", l.gain));
+  if (l.centreOfInterest) {
+    const auto& c = *l.centreOfInterest;
+    if (!std::isfinite(c.point.x) || !std::isfinite(c.point.y) || !std::isfinite(c.point.z))
+      fail("centre of interest: point must be finite");
+    band("centre of interest", c.inner, c.outer);
+  }
+  if (l.direction) {
+    band("direction", l.direction->inner, l.direction->outer);
+    if (l.direction->outer > 3.14159265f) fail("direction: outer half-angle exceeds pi");
+  }
+  if (l.facing && (!std::isfinite(l.facing->low) || !std::isfinite(l.facing->high) ||
+                   l.facing->low > l.facing->high))
+    fail(fmt::format("facing: need low <= high, got {} and {}", l.facing->low, l.facing->high));
+  if (l.painted && l.painted->attribute == "COLOR_0" &&
+      (l.painted->channel < 0 || l.painted->channel > 3))
+    fail(fmt::format("painted: COLOR_0 channel must be 0..3, got {}", l.painted->channel));
+}
+
 }  // namespace
 
 void chainSegment(double w, int m, int& k, double& f) {
@@ -152,6 +180,7 @@ ProjectionFrame ProjectionFrame::build(const ProjectionSetup& setup, std::option
       if (!frame) throw;
       throw InputError(fmt::format("{} (frame {})", e.what(), *frame));
     }
+    checkTerms(lackeys[i], lackeyWhat(lackeys[i].name, frame));
     if (warnings) warnSlab(cams.back(), boss, lackeyWhat(lackeys[i].name, frame));
   }
 

@@ -278,6 +278,17 @@ TEST(ProjectionFrame, ErrorsNameTheLackeyAndFrame) {
   s.lackeys[1].name = "a";
   EXPECT_THAT([&] { ProjectionFrame::build(s); },
               testing::ThrowsMessage<InputError>(testing::HasSubstr("two lackeys")));
+  Lackey cone = testLackey("cone");
+  cone.centreOfInterest = CentreOfInterest{{0.0f, 0.0f, 0.0f}, 3.0f, 2.0f, Falloff::Linear};
+  EXPECT_THAT([&] { ProjectionFrame::build(oneLackey(cone)); },
+              testing::ThrowsMessage<InputError>(testing::AllOf(
+                  testing::HasSubstr("lackey 'cone'"), testing::HasSubstr("inner <= outer"))));
+  Lackey nan = testLackey("nan");
+  nan.constraints.push_back(testConstraint());
+  nan.constraints[0].to.translation.y = std::nan("");
+  EXPECT_THAT([&] { ProjectionFrame::build(oneLackey(nan)); },
+              testing::ThrowsMessage<InputError>(testing::AllOf(
+                  testing::HasSubstr("constraint 'pin'"), testing::HasSubstr("non-finite"))));
   Lackey bad = testLackey("flat");
   bad.pose.yfov = 0.0f;
   EXPECT_THAT([&] { ProjectionFrame::build(oneLackey(bad), 9); },
