@@ -1042,8 +1042,10 @@ class Loader {
     out.position = glm::vec3(w[3]);
     const glm::vec3 dir = glm::mat3(w) * glm::vec3(0.0f, 0.0f, -1.0f);
     const float len = glm::length(dir);
-    if (!(len > 0.0f) || !std::isfinite(len))
-      fail(fmt::format("{}: the node's transform has no direction", who));
+    if (!(len > 0.0f) || !std::isfinite(len)) {  // e.g. scaled to zero to hide it
+      warn(fmt::format("{}: {}: the node's transform has no direction; light skipped", file_, who));
+      return;
+    }
     out.direction = dir / len;
     const float values[] = {out.color.x, out.color.y,        out.color.z,       out.intensity,
                             out.range,   out.innerConeAngle, out.outerConeAngle};

@@ -631,3 +631,23 @@ TEST(LoadImages, UndecodableEmbeddedImage) {
 
 }  // namespace
 }  // namespace ryan::test
+
+namespace ryan::test {
+namespace {
+
+TEST(LoadScene, LightUnderAZeroScaleNodeIsSkippedWithAWarning) {
+  Warnings w;
+  GltfBuilder b;
+  b.j["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "point"}}}}}}};
+  b.node({{"scale", {0, 0, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  b.node({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {1, 2, 3}}});
+  const Scene scene = loadScene(b.writeGltf(testDir(), "zl.gltf"));
+  ASSERT_EQ(scene.lights.size(), 1u);
+  expectNear(scene.lights[0].position, {1, 2, 3});
+  EXPECT_EQ(scene.nodes[0].light, -1);
+  EXPECT_EQ(scene.nodes[1].light, 0);
+  EXPECT_EQ(w.count("light skipped"), 1);
+}
+
+}  // namespace
+}  // namespace ryan::test
