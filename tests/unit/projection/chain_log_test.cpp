@@ -173,5 +173,57 @@ TEST(LogBlend, ChainsAreAnAlternative) {
               testing::ThrowsMessage<InputError>(testing::HasSubstr("lackey 'end'")));
 }
 
+TEST(LogBlend, ExactAtWeightOneWithAConstraint) {
+  Lackey l = testLackey("near", {0.6f, 1.3f, 7.6f}, {0.1f, 1.0f, 0.0f}, 0.85f);
+  Constraint c;
+  c.name = "pin";
+  c.from.translation = {0.2, 1.0, 0.0};
+  c.to.translation = {0.1, 1.1, 0.2};
+  c.to.scale = glm::dvec3(1.05);
+  l.constraints.push_back(c);
+  const ProjectionFrame frame = ProjectionFrame::build(logSetup(l));
+  const auto pts = test::pointsInView(testBoss(), 100, 3.0f, 15.0f);
+  const auto d = deformPoints(frame, pts);
+  int checked = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (d.weights[i] == 0.0f) continue;
+    expectNear(d.points[i], through(frame.terms()[0].path[0].constrainedA[0], pts[i]), 1e-5,
+               "w = 1, constrained");
+    ++checked;
+  }
+  EXPECT_GT(checked, 80);
+}
+
+TEST(OrthographicBoss, WeightOneShowsTheLackeyViewAndStaysFinite) {
+  SceneCamera sc;
+  sc.type = CameraType::Orthographic;
+  sc.xmag = 4.0f;
+  sc.ymag = 2.5f;
+  sc.znear = 0.1f;
+  sc.zfar = 100.0f;
+  sc.cameraToWorld[3] = glm::vec4(0.0f, 1.0f, 8.0f, 1.0f);  // looks down -Z
+  ProjectionSetup s;
+  s.boss = Camera::fromSceneCamera(sc, 1.6f, 100.0f);
+  s.lackeys.push_back(testLackey("side"));
+  const ProjectionFrame frame = ProjectionFrame::build(s);
+  const Camera lackeyCam = frame.terms()[0].path[0].camera;
+  const glm::dmat4 si = test::screenOf(lackeyCam), sb = test::screenOf(s.boss);
+  const auto pts = test::pointsInView(lackeyCam, 500, 1.0f, 30.0f);
+  const auto d = deformPoints(frame, pts);
+  int checked = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (d.weights[i] == 0.0f) continue;
+    const glm::dvec3 expected = test::project(si, glm::dvec3(pts[i]));
+    const glm::dvec3 got = test::project(sb, glm::dvec3(d.points[i]));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k], 2e-5);
+    ++checked;
+  }
+  EXPECT_GT(checked, 300);
+  std::vector<glm::vec3> sweep;
+  for (int i = -30; i <= 30; ++i)
+    for (int j = -30; j <= 30; ++j) sweep.push_back({0.5f * i, 1.0f, 8.0f - 0.5f * j});
+  EXPECT_TRUE(test::allFinite(deformPoints(frame, sweep).points));
+}
+
 }  // namespace
 }  // namespace ryan
