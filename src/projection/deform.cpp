@@ -206,13 +206,14 @@ DeformStats deformMesh(const ProjectionFrame& frame, const MeshView& mesh,
       if (normalize) normalizeWeights(std::span<float>(w));  // a chain counts once
 
       glm::dvec3 displacement(0.0);
-      Eigen::Matrix4d logSum = Eigen::Matrix4d::Zero();
+      Eigen::Matrix4d logSum;  // zeroed only where a log term needs it
       bool anyLog = false;
       for (std::size_t t = 0; t < nTerms; ++t) {
         const TermPlan& plan = plans[t];
         if (!(w[t] > 0.0f) || !plan.deform) continue;  // skipped, never 0 * Inf
         if (plan.log) {
           const glm::dmat4& l = *plan.logA[0];
+          if (!anyLog) logSum.setZero();
           for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r) logSum(r, c) += double(w[t]) * l[c][r];
           anyLog = true;

@@ -58,7 +58,12 @@ bool selected(const Lackey& lackey, std::string_view nodeName) {
 }
 
 float centreOfInterestWeight(const CentreOfInterest& c, const glm::vec3& p) {
-  return bandWeight(glm::length(p - c.point), c.inner, c.outer, c.falloff);
+  // Squared distances first: most points are inside or outside, no square root needed.
+  const glm::vec3 v = p - c.point;
+  const float d2 = glm::dot(v, v);
+  if (d2 <= c.inner * c.inner) return 1.0f;
+  if (!(d2 < c.outer * c.outer)) return 0.0f;
+  return bandWeight(std::sqrt(d2), c.inner, c.outer, c.falloff);
 }
 
 float directionWeight(const DirectionCone& d, const glm::vec3& eye, const glm::vec3& axis,

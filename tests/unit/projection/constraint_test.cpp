@@ -173,5 +173,14 @@ TEST(Constraint, MostSpecificScopeWins) {
   EXPECT_EQ(frame.constraintsFor(1, "Chair"), std::vector<int>{0});
 }
 
+TEST(Constraint, DegenerateFromFrameIsASingularError) {
+  Constraint c = pin("flat", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
+  c.from.scale = {1.0, 0.0, 1.0};
+  EXPECT_THAT([&] { ProjectionFrame::build(setupWith({c}), 5); },
+              testing::ThrowsMessage<InputError>(testing::AllOf(
+                  testing::HasSubstr("lackey 'side' (frame 5)"),
+                  testing::HasSubstr("constraint 'flat'"), testing::HasSubstr("singular"))));
+}
+
 }  // namespace
 }  // namespace ryan
