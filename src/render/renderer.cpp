@@ -190,7 +190,8 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
       if (ls.radiance.x <= 0.0f && ls.radiance.y <= 0.0f && ls.radiance.z <= 0.0f) continue;
       contribution[k] = shade::bsdfCos(l.s, l.toViewer, ls.toLight) * ls.radiance;
       // Nothing to gain (e.g. a single-sided surface seen from behind): no shadow ray.
-      if (!(std::max({contribution[k].x, contribution[k].y, contribution[k].z}) > 0.0f)) continue;
+      const glm::vec3& ck = contribution[k];
+      if (!(ck.x > 0.0f || ck.y > 0.0f || ck.z > 0.0f)) continue;
       // Leave from the light's side of the triangle, far enough not to hit it again.
       const glm::vec3 n =
           glm::dot(l.geometricNormal, ls.toLight) >= 0.0f ? l.geometricNormal : -l.geometricNormal;
