@@ -157,10 +157,11 @@ struct Point {
 void BM_OsdPositionsStencils(benchmark::State& state) {
   const Welded w = weldSphere();
   const auto r = catmark(w, 2);
-  osd::Far::StencilTableFactory::Options so;
+  osd::Far::StencilTableFactoryReal<float>::Options so;
   so.generateIntermediateLevels = false;
   so.generateOffsets = true;
-  std::unique_ptr<const osd::Far::StencilTable> st(osd::Far::StencilTableFactory::Create(*r, so));
+  std::unique_ptr<const osd::Far::StencilTableReal<float>> st(
+      osd::Far::StencilTableFactoryReal<float>::Create(*r, so));
   std::vector<Point> in(w.points.size()), out(std::size_t(st->GetNumStencils()));
   for (std::size_t i = 0; i < w.points.size(); ++i)
     in[i] = {w.points[i].x, w.points[i].y, w.points[i].z};

@@ -52,7 +52,8 @@ struct Stencils {
   std::vector<float> weights;
   std::size_t count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
 
-  static Stencils from(const osd::Far::StencilTable& t, const std::vector<std::uint32_t>& remap) {
+  static Stencils from(const osd::Far::StencilTableReal<float>& t,
+                       const std::vector<std::uint32_t>& remap) {
     Stencils s;
     const int n = t.GetNumStencils();
     s.offsets.resize(std::size_t(n) + 1);
@@ -334,19 +335,21 @@ Subdivider::Subdivider(const Mesh& base, int level, SubdivisionScheme scheme)
                                    messages.empty() ? "" : ": ", messages));
   }
 
-  osd::Far::StencilTableFactory::Options so;
+  // The Real<float> factory: the plain StencilTableFactory downcasts its result to
+  // StencilTable, which UBSan reports as an invalid downcast.
+  osd::Far::StencilTableFactoryReal<float>::Options so;
   so.generateOffsets = true;
   so.generateControlVerts = false;
   so.generateIntermediateLevels = false;  // only the last level, factorised onto the base
   so.factorizeIntermediateLevels = true;
   so.maxLevel = unsigned(level);
-  so.interpolationMode = osd::Far::StencilTableFactory::INTERPOLATE_VERTEX;
-  std::unique_ptr<const osd::Far::StencilTable> vst(
-      osd::Far::StencilTableFactory::Create(*refiner, so));
-  so.interpolationMode = osd::Far::StencilTableFactory::INTERPOLATE_FACE_VARYING;
+  so.interpolationMode = osd::Far::StencilTableFactoryReal<float>::INTERPOLATE_VERTEX;
+  std::unique_ptr<const osd::Far::StencilTableReal<float>> vst(
+      osd::Far::StencilTableFactoryReal<float>::Create(*refiner, so));
+  so.interpolationMode = osd::Far::StencilTableFactoryReal<float>::INTERPOLATE_FACE_VARYING;
   so.fvarChannel = 0;
-  std::unique_ptr<const osd::Far::StencilTable> fst(
-      osd::Far::StencilTableFactory::Create(*refiner, so));
+  std::unique_ptr<const osd::Far::StencilTableReal<float>> fst(
+      osd::Far::StencilTableFactoryReal<float>::Create(*refiner, so));
   if (!vst || !fst) throw RenderError(d.who() + ": OpenSubdiv built no stencil table");
   d.vertexStencils = Stencils::from(*vst, weldedRep);
   d.fvarStencils = Stencils::from(*fst, fvarRep);
