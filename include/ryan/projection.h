@@ -88,6 +88,12 @@ class ProjectionFrame {
 // Where a chain of m segments is at weight w: s = w m, k = min(floor(s), m - 1), f = s - k.
 void chainSegment(double w, int m, int& k, double& f);
 
+// The weight-interpolated eye of the boss and the lackeys for one vertex (illumination
+// `virtual`, paper §3.3): eye_b + sum over terms of (eye(w) - eye_b), where eye(w) walks a
+// chain's eyes like the points (c0 = the boss) and is lerp(eye_b, eye_i, w) for one lackey.
+// `weights` is one vertex's row of deformMesh's output (lackeyCount() entries).
+glm::vec3 virtualEye(const ProjectionFrame& frame, std::span<const float> weights);
+
 // The vertices of one mesh, undeformed, world space.
 struct MeshView {
   std::string_view name;  // the glTF node's name (selection and constraint scopes)

@@ -268,6 +268,22 @@ ProjectionFrame ProjectionFrame::build(const ProjectionSetup& setup, std::option
   return pf;
 }
 
+glm::vec3 virtualEye(const ProjectionFrame& frame, std::span<const float> weights) {
+  const glm::dvec3 eyeB(frame.boss().eye());
+  glm::dvec3 eye = eyeB;
+  for (const ProjectionTerm& term : frame.terms()) {
+    const double w = weights[static_cast<std::size_t>(term.lackey)];
+    if (!(w > 0.0)) continue;
+    int k;
+    double f;
+    chainSegment(w, static_cast<int>(term.path.size()), k, f);
+    const glm::dvec3 a = k == 0 ? eyeB : glm::dvec3(term.path[std::size_t(k - 1)].camera.eye());
+    const glm::dvec3 b(term.path[std::size_t(k)].camera.eye());
+    eye += ((1.0 - f) * a + f * b) - eyeB;
+  }
+  return glm::vec3(eye);
+}
+
 std::vector<int> ProjectionFrame::constraintsFor(int termIndex, std::string_view nodeName) const {
   const ProjectionTerm& term = terms_[static_cast<std::size_t>(termIndex)];
   auto names = [&](const Constraint& c) {

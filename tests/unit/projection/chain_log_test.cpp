@@ -225,5 +225,23 @@ TEST(OrthographicBoss, WeightOneShowsTheLackeyViewAndStaysFinite) {
   EXPECT_TRUE(test::allFinite(deformPoints(frame, sweep).points));
 }
 
+TEST(VirtualEye, WalksTheChainsEyesAndIsTheBossAtWeightZero) {
+  ProjectionSetup s = chainSetup(1.0f);
+  s.lackeys.push_back(testLackey("solo", {-2.0f, 1.0f, 6.0f}));
+  const ProjectionFrame frame = ProjectionFrame::build(s);
+  const auto& path = frame.terms()[0].path;
+  const glm::vec3 eb = s.boss.eye();
+  auto eyeAt = [&](float wEnd, float wSolo) {
+    const float w[] = {0.0f, wEnd, wSolo};
+    return virtualEye(frame, w);
+  };
+  EXPECT_EQ(eyeAt(0.0f, 0.0f), eb);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(eyeAt(1.0f, 0.0f)[k], path.back().camera.eye()[k], 1e-5f);
+    EXPECT_NEAR(eyeAt(0.5f, 0.0f)[k], path[1].camera.eye()[k], 1e-5f);  // w = 2/4: c2
+    EXPECT_NEAR(eyeAt(0.0f, 0.25f)[k], eb[k] + 0.25f * (s.lackeys[2].pose.eye[k] - eb[k]), 1e-5f);
+  }
+}
+
 }  // namespace
 }  // namespace ryan
