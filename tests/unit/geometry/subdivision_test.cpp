@@ -365,8 +365,26 @@ TEST(Subdivision, TopologyIsFixedAcrossPoses) {
   const Mesh base = cube();
   const Subdivider sub(base, 1, SubdivisionScheme::Catmark);
   Mesh posed = base;
-  for (auto& p : posed.positions) p *= glm::vec3(3.0f, 0.2f, 1.0f);  // would flip diagonals
-  EXPECT_EQ(sub.refine(posed).triangles, sub.refine(base).triangles);
+  for (auto& p : posed.positions) p *= glm::vec3(3.0f, 0.2f, 1.0f);
+  const Mesh r = sub.refine(posed);
+  EXPECT_EQ(r.triangles, sub.refine(base).triangles);
+  // The stretch makes the other diagonal the shorter one in some quads (triangles come in
+  // pairs, one pair per refined quad): a per-pose choice would have changed the topology.
+  int flips = 0;
+  for (std::size_t q = 0; q + 1 < r.triangles.size(); q += 2) {
+    const glm::uvec3 a = r.triangles[q], b = r.triangles[q + 1];
+    std::vector<unsigned> shared, other;
+    for (unsigned v : {a.x, a.y, a.z})
+      (v == b.x || v == b.y || v == b.z ? shared : other).push_back(v);
+    for (unsigned v : {b.x, b.y, b.z})
+      if (v != a.x && v != a.y && v != a.z) other.push_back(v);
+    ASSERT_EQ(shared.size(), 2u);
+    ASSERT_EQ(other.size(), 2u);
+    const float used = glm::distance(r.positions[shared[0]], r.positions[shared[1]]);
+    const float alternative = glm::distance(r.positions[other[0]], r.positions[other[1]]);
+    if (alternative < used * 0.999f) ++flips;
+  }
+  EXPECT_GT(flips, 0);
   EXPECT_EQ(sub.refine(posed).positions.size(), sub.refinedVertexCount());
   EXPECT_EQ(sub.refine(posed).triangles.size(), sub.refinedTriangleCount());
 }
