@@ -18,6 +18,14 @@ struct ConstraintFrame {
   glm::dvec3 scale{1.0};
 
   glm::dmat4 matrix() const;
+
+  // Rotation from Euler angles in degrees, applied X, then Y, then Z (R = Rz Ry Rx), as the
+  // shot file writes them.
+  static ConstraintFrame fromEulerDegrees(const glm::dvec3& translation,
+                                          const glm::dvec3& eulerDegrees, const glm::dvec3& scale);
+  // A glTF node's world matrix decomposed into TRS. A mirror (det < 0) becomes a negative x
+  // scale. Throws InputError "<what>: ..." for non-finite values, a zero axis or shear.
+  static ConstraintFrame fromMatrix(const glm::dmat4& m, const std::string& what);
 };
 
 // Con = Cart(S_b F_t) Cart(S_i F_f)^-1. Where it applies (its scope):

@@ -19,6 +19,44 @@ glm::dmat4 ConstraintFrame::matrix() const {
   return m;
 }
 
+ConstraintFrame ConstraintFrame::fromEulerDegrees(const glm::dvec3& translation,
+                                                  const glm::dvec3& eulerDegrees,
+                                                  const glm::dvec3& scale) {
+  const glm::dvec3 r = glm::radians(eulerDegrees);
+  ConstraintFrame f;
+  f.translation = translation;
+  f.rotation = glm::angleAxis(r.z, glm::dvec3(0.0, 0.0, 1.0)) *
+               glm::angleAxis(r.y, glm::dvec3(0.0, 1.0, 0.0)) *
+               glm::angleAxis(r.x, glm::dvec3(1.0, 0.0, 0.0));
+  f.scale = scale;
+  return f;
+}
+
+ConstraintFrame ConstraintFrame::fromMatrix(const glm::dmat4& m, const std::string& what) {
+  if (!detail::finite(m)) throw InputError(what + ": frame matrix has non-finite entries");
+  if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+    throw InputError(what + ": frame matrix is projective, not translation-rotation-scale");
+  glm::dvec3 axis[3] = {glm::dvec3(m[0]), glm::dvec3(m[1]), glm::dvec3(m[2])};
+  glm::dvec3 scale(glm::length(axis[0]), glm::length(axis[1]), glm::length(axis[2]));
+  for (int k = 0; k < 3; ++k) {
+    if (!(scale[k] > 0.0)) throw InputError(what + ": frame matrix has a zero axis");
+    axis[k] /= scale[k];
+  }
+  // TRS has orthogonal axes; anything else is shear, which a constraint frame cannot hold.
+  if (std::abs(glm::dot(axis[0], axis[1])) > 1e-4 || std::abs(glm::dot(axis[0], axis[2])) > 1e-4 ||
+      std::abs(glm::dot(axis[1], axis[2])) > 1e-4)
+    throw InputError(what + ": frame matrix has shear (axes not orthogonal)");
+  if (glm::dot(glm::cross(axis[0], axis[1]), axis[2]) < 0.0) {
+    scale.x = -scale.x;
+    axis[0] = -axis[0];
+  }
+  ConstraintFrame f;
+  f.translation = glm::dvec3(m[3]);
+  f.rotation = glm::normalize(glm::quat_cast(glm::dmat3(axis[0], axis[1], axis[2])));
+  f.scale = scale;
+  return f;
+}
+
 bool cartesianize(const glm::dmat4& s, const glm::dmat4& frame, glm::dmat4& out) {
   const glm::dmat4 sf = s * frame;
   // Clip-space images of o and o + e_k: columns of S F.

@@ -182,5 +182,35 @@ TEST(Constraint, DegenerateFromFrameIsASingularError) {
                   testing::HasSubstr("constraint 'flat'"), testing::HasSubstr("singular"))));
 }
 
+TEST(ConstraintFrame, EulerDegreesAndMatrixRoundTrip) {
+  // 90 degrees about Z takes x to y; the X-Y-Z order is checked against single-axis rotations.
+  const ConstraintFrame z = ConstraintFrame::fromEulerDegrees({0, 0, 0}, {0, 0, 90}, {1, 1, 1});
+  const glm::dvec3 x = glm::dvec3(z.matrix() * glm::dvec4(1, 0, 0, 0));
+  EXPECT_NEAR(x.y, 1.0, 1e-12);
+  const ConstraintFrame xyz = ConstraintFrame::fromEulerDegrees({1, 2, 3}, {30, 40, 50}, {2, 1, 1});
+  const glm::dmat4 expected = glm::translate(glm::dmat4(1.0), {1.0, 2.0, 3.0}) *
+                              glm::rotate(glm::dmat4(1.0), glm::radians(50.0), {0.0, 0.0, 1.0}) *
+                              glm::rotate(glm::dmat4(1.0), glm::radians(40.0), {0.0, 1.0, 0.0}) *
+                              glm::rotate(glm::dmat4(1.0), glm::radians(30.0), {1.0, 0.0, 0.0}) *
+                              glm::scale(glm::dmat4(1.0), {2.0, 1.0, 1.0});
+  const glm::dmat4 got = xyz.matrix();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[c][r], expected[c][r], 1e-12);
+  // Decomposing the matrix gives the same frame back (mirror included).
+  for (glm::dvec3 scale : {glm::dvec3(2, 1, 1), glm::dvec3(-0.5, 3, 1)}) {
+    ConstraintFrame f = xyz;
+    f.scale = scale;
+    const ConstraintFrame back = ConstraintFrame::fromMatrix(f.matrix(), "node");
+    const glm::dmat4 a = f.matrix(), b = back.matrix();
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) EXPECT_NEAR(a[c][r], b[c][r], 1e-12);
+  }
+  glm::dmat4 shear(1.0);
+  shear[1][0] = 0.5;
+  EXPECT_THAT([&] { ConstraintFrame::fromMatrix(shear, "node 'Pillar'"); },
+              testing::ThrowsMessage<InputError>(testing::AllOf(testing::HasSubstr("node 'Pillar'"),
+                                                                testing::HasSubstr("shear"))));
+}
+
 }  // namespace
 }  // namespace ryan
