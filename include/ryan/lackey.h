@@ -89,6 +89,11 @@ struct Lackey {
   BlendMode blend = BlendMode::Linear;
 };
 
+// A pose from a glTF camera node (perspective): eye at the node, looking down its -Z with its
+// +Y up; yfov, and aspect, near, far where the node gives them. Throws InputError "<what>: ..."
+// for an orthographic camera or a degenerate matrix.
+LackeyPose lackeyPoseFromCamera(const SceneCamera& camera, const std::string& what);
+
 // The lackey's camera S_i = V_i M_i C_i, its defaults taken from the boss. Throws InputError
 // "lackey 'NAME': ..." for a degenerate pose, fov, clip range, filmbox or depth range.
 Camera lackeyCamera(const Lackey& lackey, const Camera& boss);

@@ -4,6 +4,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <cmath>
+
 namespace ryan {
 
 Camera lackeyCamera(const Lackey& lackey, const Camera& boss) {
@@ -20,6 +22,26 @@ Camera lackeyCamera(const Lackey& lackey, const Camera& boss) {
   c.setFilmbox(lackey.filmbox, what);
   c.setDepthRange(lackey.depthRange.value_or(boss.depthRange()), what);
   return c;
+}
+
+LackeyPose lackeyPoseFromCamera(const SceneCamera& camera, const std::string& what) {
+  if (camera.type != CameraType::Perspective)
+    throw InputError(what + ": a lackey must be a perspective camera");
+  const glm::mat4& m = camera.cameraToWorld;
+  const glm::vec3 back(m[2]), up(m[1]), eye(m[3]);
+  const float lb = glm::length(back), lu = glm::length(up);
+  if (!(lb > 0.0f) || !(lu > 0.0f) || !std::isfinite(lb) || !std::isfinite(lu) ||
+      !std::isfinite(eye.x) || !std::isfinite(eye.y) || !std::isfinite(eye.z))
+    throw InputError(what + ": camera node matrix is singular or not finite");
+  LackeyPose p;
+  p.eye = eye;
+  p.target = eye - back / lb;
+  p.up = up / lu;
+  p.yfov = camera.yfov;
+  if (camera.aspectRatio > 0.0f) p.aspect = camera.aspectRatio;
+  if (camera.znear > 0.0f) p.near = camera.znear;
+  if (camera.zfar > 0.0f) p.far = camera.zfar;
+  return p;
 }
 
 namespace {

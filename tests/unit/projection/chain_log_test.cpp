@@ -243,5 +243,26 @@ TEST(VirtualEye, WalksTheChainsEyesAndIsTheBossAtWeightZero) {
   }
 }
 
+TEST(LackeyPose, FromACameraNodeMatchesItsFrame) {
+  const Camera ref = Camera::lookAt({1.0f, 2.0f, 5.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f},
+                                    0.6f, 1.6f, 0.1f, 100.0f);
+  SceneCamera node;
+  node.yfov = 0.6f;
+  node.znear = 0.5f;
+  node.cameraToWorld = glm::inverse(ref.view());
+  Lackey l;
+  l.name = "node";
+  l.pose = lackeyPoseFromCamera(node, "lackey 'node'");
+  EXPECT_EQ(l.pose.near, 0.5f);
+  EXPECT_FALSE(l.pose.far.has_value());  // the boss's
+  const Camera c = lackeyCamera(l, testBoss());
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(c.eye()[k], ref.eye()[k], 1e-5f);
+    EXPECT_NEAR(c.forward()[k], ref.forward()[k], 1e-5f);
+  }
+  node.type = CameraType::Orthographic;
+  EXPECT_THROW(lackeyPoseFromCamera(node, "lackey 'node'"), InputError);
+}
+
 }  // namespace
 }  // namespace ryan
