@@ -251,6 +251,12 @@ TEST(Deform, NeverNaNOrInf) {
     s.lackeys.push_back(testLackey("c", {0.0f, 1.0f, -8.0f}, {0.0f, 1.0f, 8.0f}));
     s.normalize = true;
     expectFinite(s, "normalised chain and a facing lackey");
+    // The chain with two constraints: per-vertex Con(P) for every path camera.
+    Constraint a = testConstraint(), b = testConstraint();
+    b.name = "second";
+    b.from.translation = {-1.0, 0.5, -2.0};
+    s.lackeys[1].constraints = {a, b};
+    expectFinite(s, "chain with per-vertex constraints");
   }
 }
 
