@@ -173,6 +173,30 @@ void BM_OsdPositionsStencils(benchmark::State& state) {
   state.counters["weights"] = double(st->GetWeights().size());
 }
 
+// The stencil-table part of the Subdivider's construction alone (vertex stencils, Catmark
+// level 2, factorised onto the base), on an already refined topology.
+void BM_OsdStencilBuild(benchmark::State& state) {
+  const Welded w = weldSphere();
+  const auto r = catmark(w, 2);
+  osd::Far::StencilTableFactoryReal<float>::Options so;
+  so.generateIntermediateLevels = false;
+  so.generateOffsets = true;
+  for (auto _ : state) {
+    std::unique_ptr<const osd::Far::StencilTableReal<float>> st(
+        osd::Far::StencilTableFactoryReal<float>::Create(*r, so));
+    benchmark::DoNotOptimize(st.get());
+  }
+}
+
+// Topology refiner creation and uniform refinement alone, Catmark level 2.
+void BM_OsdRefinerBuild(benchmark::State& state) {
+  const Welded w = weldSphere();
+  for (auto _ : state) {
+    const auto r = catmark(w, 2);
+    benchmark::DoNotOptimize(r.get());
+  }
+}
+
 void BM_OsdPositionsPrimvarRefiner(benchmark::State& state) {
   const Welded w = weldSphere();
   const auto r = catmark(w, 2);
@@ -191,6 +215,8 @@ void BM_OsdPositionsPrimvarRefiner(benchmark::State& state) {
 
 }  // namespace
 
+BENCHMARK(BM_OsdRefinerBuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OsdStencilBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OsdPositionsStencils)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OsdPositionsPrimvarRefiner)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -24,6 +24,10 @@ namespace ryan {
 namespace {
 
 namespace osd = OpenSubdiv;
+
+// The stencil loops read GLM vectors as packed float arrays.
+static_assert(sizeof(glm::vec2) == 2 * sizeof(float) && sizeof(glm::vec3) == 3 * sizeof(float) &&
+              sizeof(glm::vec4) == 4 * sizeof(float));
 using Refiner = osd::Far::TopologyRefiner;
 using Factory = osd::Far::TopologyRefinerFactory<osd::Far::TopologyDescriptor>;
 
