@@ -6,7 +6,9 @@
 #include "ryan/scene.h"
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace ryan {
 
@@ -18,6 +20,8 @@ enum class SubdivisionScheme {
 
 // "catmark" / "loop" / "bilinear" (shot files, messages).
 const char* subdivisionSchemeName(SubdivisionScheme scheme);
+// The inverse, for the shot parser; nullopt for any other string.
+std::optional<SubdivisionScheme> subdivisionSchemeFromName(std::string_view name);
 
 // Refines one mesh topology, repeatedly: the constructor analyses the base mesh once (welds
 // glTF's split vertices by exact position, builds the OpenSubdiv topology refiner, the

@@ -168,6 +168,12 @@ const char* subdivisionSchemeName(SubdivisionScheme scheme) {
   return "?";
 }
 
+std::optional<SubdivisionScheme> subdivisionSchemeFromName(std::string_view name) {
+  for (auto s : {SubdivisionScheme::Catmark, SubdivisionScheme::Loop, SubdivisionScheme::Bilinear})
+    if (name == subdivisionSchemeName(s)) return s;
+  return std::nullopt;
+}
+
 struct Subdivider::Impl {
   std::string name;
   int level = 1;

@@ -451,6 +451,14 @@ TEST(Subdivision, RefineIntoAReusedMeshEqualsAFreshOne) {
   EXPECT_EQ(out.name, "cube");
 }
 
+TEST(Subdivision, SchemeNamesRoundTrip) {
+  for (auto s : {SubdivisionScheme::Catmark, SubdivisionScheme::Loop, SubdivisionScheme::Bilinear})
+    EXPECT_EQ(subdivisionSchemeFromName(subdivisionSchemeName(s)), s);
+  EXPECT_EQ(subdivisionSchemeFromName("catmark"), SubdivisionScheme::Catmark);
+  EXPECT_FALSE(subdivisionSchemeFromName("Catmark").has_value());
+  EXPECT_FALSE(subdivisionSchemeFromName("").has_value());
+}
+
 template <class F>
 std::string inputError(F&& f) {
   try {
