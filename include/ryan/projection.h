@@ -98,7 +98,7 @@ glm::vec3 virtualEye(const ProjectionFrame& frame, std::span<const float> weight
 struct MeshView {
   std::string_view name;  // the glTF node's name (selection and constraint scopes)
   std::span<const glm::vec3> positions;
-  std::span<const glm::vec3> normals;  // same count, or empty (facing terms then give 0)
+  std::span<const glm::vec3> normals;  // same count, or empty (facing terms then see N = 0)
   std::span<const glm::vec4> colors;   // COLOR_0 or empty
   const std::map<std::string, CustomAttribute>* custom = nullptr;
 
