@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 namespace {
@@ -48,9 +49,17 @@ Mesh sphere(const glm::vec3& c, float r, int seg, int rings, int material, int i
   return m;
 }
 
+// The scene tools/make_bench_scene wrote, when bench/run_bench.py names it in
+// RYAN_BENCH_SCENE; else the same layout built here.
+const char* benchSceneFile() {
+  const char* f = std::getenv("RYAN_BENCH_SCENE");
+  return f && *f ? f : nullptr;
+}
+
 // 200 spheres of 100 x 50 quads (2 M triangles) on a ground plane.
 const Scene& benchScene() {
   static const Scene scene = [] {
+    if (const char* file = benchSceneFile()) return loadScene(file);
     Scene s;
     for (int k = 0; k < 4; ++k) {
       Material m;
@@ -81,14 +90,19 @@ const Scene& benchScene() {
 }
 
 const Camera& benchCamera() {
-  // Close enough that the spheres and the ground fill most of the frame.
-  static const Camera cam = Camera::lookAt({0, 5, 13}, {0, 0, -1}, {0, 1, 0}, 0.9f,
-                                           float(kWidth) / float(kHeight), 0.1f, 100.0f, "bench");
+  const float aspect = float(kWidth) / float(kHeight);
+  static const Camera cam =
+      benchScene().cameras.empty()
+          // Close enough that the spheres and the ground fill most of the frame.
+          ? Camera::lookAt({0, 5, 13}, {0, 0, -1}, {0, 1, 0}, 0.9f, aspect, 0.1f, 100.0f, "bench")
+          : Camera::fromSceneCamera(benchScene().cameras.front(), aspect, 100.0f, "bench");
   return cam;
 }
 
 const std::vector<Light>& benchLights() {
-  static const std::vector<Light> lights = defaultLightRig(benchScene().bounds, benchCamera());
+  static const std::vector<Light> lights = benchScene().lights.empty()
+                                               ? defaultLightRig(benchScene().bounds, benchCamera())
+                                               : benchScene().lights;
   return lights;
 }
 
@@ -216,6 +230,27 @@ BENCHMARK(BM_Baseline)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
+
+// Bare Embree with primary rays only, then primary + shadow: the difference times the shadow
+// rays alone, so primary and shadow Mrays/s are reported separately. Best of the rounds.
+void BM_BaselineSplit(benchmark::State& state) {
+  const int threads = int(state.range(0));
+  const trace::Accel& accel = baselineAccel(trace::BuildQuality::Medium);
+  double bestPrimary = 1e30, bestBoth = 1e30;
+  trace::BaselineResult both;
+  for (auto _ : state) {
+    auto p = trace::baselineTrace(accel, benchLights(), packets, makePacket, &pm, threads, false);
+    both = trace::baselineTrace(accel, benchLights(), packets, makePacket, &pm, threads, true);
+    bestPrimary = std::min(bestPrimary, p.seconds);
+    bestBoth = std::min(bestBoth, both.seconds);
+  }
+  state.counters["primary_Mrays/s"] = double(both.primaryRays) / bestPrimary * 1e-6;
+  state.counters["shadow_Mrays/s"] =
+      bestBoth > bestPrimary ? double(both.shadowRays) / (bestBoth - bestPrimary) * 1e-6 : 0.0;
+  state.counters["primary"] = double(both.primaryRays);
+  state.counters["shadow"] = double(both.shadowRays);
+}
+BENCHMARK(BM_BaselineSplit)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // Renderer and baseline alternately, on the same BVH quality (the renderer's), best of the
 // rounds for each: interference from other processes on a shared machine only ever slows a

@@ -277,7 +277,7 @@ float rayEpsilon(const Bounds& sceneBounds, const glm::vec3& p, float t) {
 
 BaselineResult baselineTrace(const Accel& accel, const std::vector<Light>& lights,
                              std::size_t packetCount, MakePacketFn makePacket, const void* user,
-                             int threads) {
+                             int threads, bool shadows) {
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
   std::atomic<std::size_t> next{0};
   std::atomic<std::uint64_t> primary{0}, shadow{0};
@@ -296,6 +296,7 @@ BaselineResult baselineTrace(const Accel& accel, const std::vector<Light>& light
       rh.clearHit();
       accel.intersect8(valid, rh, true);
       nPrimary += unsigned(valid.count());
+      if (!shadows) continue;
       for (int k = 0; k < 8; ++k) {
         if (!valid.lane[k] || !rh.hit(k)) continue;
         const glm::vec3 d(rh.ray.dirX[k], rh.ray.dirY[k], rh.ray.dirZ[k]);

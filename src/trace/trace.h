@@ -140,7 +140,7 @@ struct BaselineResult {
 using MakePacketFn = void (*)(const void* user, std::size_t index, Ray8& rays, Valid8& valid);
 BaselineResult baselineTrace(const Accel& accel, const std::vector<Light>& lights,
                              std::size_t packetCount, MakePacketFn makePacket, const void* user,
-                             int threads);
+                             int threads, bool shadows = true);
 
 // Flush-to-zero and denormals-are-zero for the calling thread (Embree's advice for every
 // render thread).
