@@ -41,13 +41,14 @@ void onEmbreeError(void*, RTCError code, const char* message) {
 }
 
 // One device for the process, shared by every Accel (the undeformed and the deformed scene
-// of a frame share its build threads). Embree's advice: start the build threads at once
-// and pin them (docs/rendering.md).
+// of a frame share its build threads). The build threads start at once, but are NOT pinned:
+// set_affinity=1 also pins the calling thread, and the OpenMP render threads it spawns
+// inherit that one-core mask, so 2 threads rendered no faster than 1 (docs/rendering.md).
 RTCDevice device() {
   struct Holder {
     RTCDevice dev = nullptr;
     Holder() {
-      dev = rtcNewDevice("start_threads=1,set_affinity=1");
+      dev = rtcNewDevice("start_threads=1");
       if (!dev) throw RenderError("cannot create the Embree device: " + lastError);
       rtcSetDeviceErrorFunction(dev, onEmbreeError, nullptr);
     }
