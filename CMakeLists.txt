@@ -43,14 +43,14 @@ function(ryan_stage name)
 endfunction()
 
 ryan_stage(scene DEPS TinyGLTF::TinyGLTF)
-ryan_stage(shot DEPS ryan_scene yaml-cpp)
 ryan_stage(projection DEPS ryan_scene Eigen3::Eigen OpenMP::OpenMP_CXX)
+ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
+ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
 ryan_stage(shade DEPS ryan_scene)
-ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
 ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
-ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_trace ryan_shade ryan_io
-                       OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_trace ryan_shade
+                       ryan_io OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
 add_executable(ryanrender src/cli/main.cpp)
 target_link_libraries(ryanrender PRIVATE ryan_render CLI11::CLI11)
@@ -62,9 +62,5 @@ if(RYAN_BUILD_TESTS)
 endif()
 if(RYAN_BUILD_BENCH)
   add_subdirectory(bench)
-  # bench/ links every program with ryan_render only; ryan_render does not use subdivision yet.
-  if(TARGET bench_subdivide)
-    target_link_libraries(bench_subdivide PRIVATE ryan_geometry)
-  endif()
 endif()
 add_subdirectory(tools)

@@ -1,8 +1,10 @@
-// Rendering one frame of a (for now linear) boss camera with Embree.
+// Rendering one frame of the boss camera with Embree: primary rays against the deformed
+// geometry, shading and shadows from the undeformed geometry (DESIGN.md §2).
 #pragma once
 
 #include <ryan/camera.h>
 #include <ryan/film.h>
+#include <ryan/projection.h>
 #include <ryan/scene.h>
 #include <ryan/shot.h>
 
@@ -30,8 +32,22 @@ using ProgressFn = std::function<void(int tilesDone, int tilesTotal)>;
 struct RenderOptions {
   RenderSettings settings;
   int threads = 0;  // 0: all cores
+  Illumination illumination = Illumination::Boss;
   ProgressFn progress;
 };
+
+// One frame's deformed geometry: per Scene mesh, in the mesh's vertex order (the topology is
+// the undeformed mesh's). An empty per-mesh vector means "not deformed" / "weight 0".
+struct Deformation {
+  std::vector<std::string> lackeys;                 // lackey names: the `weights` AOV channel order
+  std::vector<std::vector<glm::vec3>> positions;    // P' per vertex
+  std::vector<std::vector<float>> weights;          // vertexCount * lackeys.size()
+  std::vector<std::vector<glm::vec3>> virtualEyes;  // per vertex (Illumination::Virtual)
+};
+
+// Evaluates weights and deformation of every mesh for one frame (src/projection does the
+// math; OpenMP over vertices). Never NaN or Inf.
+Deformation deformScene(const ProjectionFrame& frame, const Scene& scene);
 
 // Owns the acceleration structures of one scene. Build once, render many frames.
 class Renderer {
@@ -44,6 +60,11 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   double bvhBuildMs() const;
+
+  // This frame's deformation (nullptr: none, the plain linear view). The deformed BVH is
+  // built on first use and refitted afterwards; `deformation` must outlive the render calls.
+  // Returns the milliseconds spent building or refitting.
+  double setDeformation(const Deformation* deformation);
 
   // Renders the boss view. Deterministic: the same image for any thread count.
   Film render(const Camera& boss, const RenderOptions& options, RenderStats& stats);

@@ -1,9 +1,12 @@
 // The shot file (YAML): what to render, from where, and how. Every key is documented in
-// docs/shot-format.md. The next issue adds `lackeys:` beside `camera:`.
+// docs/shot-format.md.
 #pragma once
 
+#include <ryan/constraint.h>
 #include <ryan/error.h>
+#include <ryan/lackey.h>
 #include <ryan/scene.h>
+#include <ryan/subdivision.h>
 
 #include <filesystem>
 #include <optional>
@@ -15,7 +18,7 @@ namespace ryan {
 // A linear camera as the shot names it: a glTF camera node, or an explicit pose, or neither
 // (then the scene's first camera, else one framed on the scene bounds).
 struct CameraSpec {
-  std::string node;  // glTF node name carrying a camera; empty when not given
+  std::string node;           // glTF node name carrying a camera; empty when not given
   bool explicitPose = false;  // eye/target given
   glm::vec3 eye{0.0f, 0.0f, 5.0f};
   glm::vec3 target{0.0f};
@@ -27,13 +30,14 @@ struct CameraSpec {
   SourceLocation nodeWhere;         // of `node`'s value ("no camera node named ..." errors)
 };
 
-enum class Aov { Depth, Normal, Albedo, ObjectId };
+// Weights: one channel per lackey, named after it ("weight.NAME"); Displacement: |P' - P|.
+enum class Aov { Depth, Normal, Albedo, ObjectId, Weights, Displacement };
 
 struct RenderSettings {
   int width = 640;
   int height = 360;
-  int samples = 16;   // per pixel, stratified
-  int tileSize = 16;  // pixels
+  int samples = 16;                          // per pixel, stratified
+  int tileSize = 16;                         // pixels
   std::string output = "{shot}.{frame:04}";  // file name pattern without extension
   bool writeExr = true;
   bool writePng = true;
@@ -44,6 +48,50 @@ struct RenderSettings {
 
 enum class DefaultLights { Auto, On, Off };  // Auto: the rig only when there is no light
 
+// Which eye shades a point (paper §3.3): the boss's, or the weight-interpolated virtual eye
+// of the boss and the lackeys. `blend` (several views mixed) comes with the shading issue.
+enum class Illumination { Boss, Virtual };
+
+// A constraint frame as the shot gives it: explicit TRS, or a glTF node's world frame
+// (`node`, resolved against the scene; then `frame` is unused).
+struct FrameSpec {
+  ConstraintFrame frame;
+  std::string node;
+  SourceLocation where;
+};
+
+// A constraint before its node frames are resolved (docs/shot-format.md "constraints").
+struct ConstraintSpec {
+  std::string name;                  // default "constraints[i]" / "lackeys[j].constraints[i]"
+  FrameSpec from;                    // F_f, seen through the lackey
+  FrameSpec to;                      // F_t, seen through the boss
+  std::vector<std::string> objects;  // node names / globs; empty: all objects
+  SourceLocation where;
+  SourceLocation objectsWhere;
+};
+
+// A lackey as the shot gives it: the projection's description plus what can only be checked
+// against the scene (camera node, node names, painted attributes).
+struct LackeySpec {
+  Lackey lackey;           // lackey.constraints is filled from `constraints` when resolved
+  std::string cameraNode;  // a glTF camera node giving the pose; empty: the explicit pose
+  std::vector<ConstraintSpec> constraints;  // this lackey only
+  SourceLocation where;                     // the lackey's map
+  SourceLocation cameraNodeWhere;           // of `node`'s value
+  SourceLocation selectionWhere;            // of `weights.select`
+  SourceLocation paintedWhere;              // of `weights.painted`
+  SourceLocation parentWhere;               // of `parent`
+};
+
+// Refine the meshes of matching nodes before deformation (OpenSubdiv).
+struct SubdivisionRule {
+  std::vector<std::string> nodes;  // node names / globs; empty: every mesh
+  int level = 1;
+  SubdivisionScheme scheme = SubdivisionScheme::Loop;
+  SourceLocation where;
+  SourceLocation nodesWhere;
+};
+
 struct Shot {
   std::filesystem::path file;   // the shot file ("" for a bare glTF)
   std::filesystem::path scene;  // resolved: relative to the shot file's folder
@@ -52,9 +100,16 @@ struct Shot {
   int frameEnd = 1;
   double fps = 24.0;
   RenderSettings render;
-  CameraSpec camera;  // the boss
+  CameraSpec camera;          // the boss
   std::vector<Light> lights;  // extra lights, world space
   DefaultLights defaultLights = DefaultLights::Auto;
+
+  // The non-linear projection (DESIGN.md §1).
+  std::vector<LackeySpec> lackeys;
+  std::vector<ConstraintSpec> constraints;  // shared by every lackey (per object or global)
+  bool normalize = false;                   // where the weights sum past 1, scale them to sum to 1
+  Illumination illumination = Illumination::Boss;
+  std::vector<SubdivisionRule> subdivision;  // the first rule matching a node applies
 };
 
 // Parses a shot file. Throws InputError "shot.yaml:LINE:COL: key 'a.b': message" for a YAML

@@ -387,6 +387,12 @@ std::size_t estimateFrameBytes(const RenderSettings& settings) {
       case Aov::ObjectId:
         perPixel += sizeof(float);
         break;
+      case Aov::Weights:  // one float per lackey; budget for eight
+        perPixel += 8 * sizeof(float);
+        break;
+      case Aov::Displacement:
+        perPixel += sizeof(float);
+        break;
     }
   }
   const std::size_t pixels =
