@@ -72,9 +72,12 @@ struct ConstraintSpec {
 
 // A lackey as the shot gives it: the projection's description plus what can only be checked
 // against the scene (camera node, node names, painted attributes).
+// lackey.pose.aspect/near/far hold what the shot gives (unset: the node's, else the boss's);
+// with a camera node, lackeyPoseFromNode merges them into the node's pose.
 struct LackeySpec {
-  Lackey lackey;           // lackey.constraints is filled from `constraints` when resolved
-  std::string cameraNode;  // a glTF camera node giving the pose; empty: the explicit pose
+  Lackey lackey;              // lackey.constraints is filled from `constraints` when resolved
+  std::string cameraNode;     // a glTF camera node giving the pose; empty: the explicit pose
+  std::optional<float> yfov;  // `fov` as given, radians (lackey.pose.yfov: it, else 40 degrees)
   std::vector<ConstraintSpec> constraints;  // this lackey only
   SourceLocation where;                     // the lackey's map
   SourceLocation cameraNodeWhere;           // of `node`'s value
@@ -111,6 +114,12 @@ struct Shot {
   Illumination illumination = Illumination::Boss;
   std::vector<SubdivisionRule> subdivision;  // the first rule matching a node applies
 };
+
+// The pose of a lackey whose shot names a camera node (spec.cameraNode): the node's pose and
+// lens (lackeyPoseFromCamera), with the shot's fov, aspect, near and far where it gives them.
+// Throws InputError at spec.cameraNodeWhere for an orthographic or degenerate camera, or a
+// near (from one) not below a far (from the other).
+LackeyPose lackeyPoseFromNode(const LackeySpec& spec, const SceneCamera& camera);
 
 // Parses a shot file. Throws InputError "shot.yaml:LINE:COL: key 'a.b': message" for a YAML
 // syntax error, an unknown key (with "did you mean"), a wrong type, a value out of range or a

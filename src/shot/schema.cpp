@@ -177,6 +177,15 @@ std::string Field::asString() const {
   return node_.Scalar();
 }
 
+bool Field::asBool() const {
+  if (isPlain(node_)) {
+    const std::string l = lower(node_.Scalar());
+    if (l == "true") return true;
+    if (l == "false") return false;
+  }
+  failExpected("true or false");
+}
+
 std::size_t Field::asChoice(const std::vector<std::string_view>& choices) const {
   if (!present_ || !node_.IsScalar()) failExpected("one of " + quoteList(choices));
   const std::string& s = node_.Scalar();

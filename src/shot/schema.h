@@ -71,6 +71,7 @@ class Field {
   double asNumber(NumberRange range = {}) const;
   float asFloat(NumberRange range = {}) const { return static_cast<float>(asNumber(range)); }
   std::string asString() const;  // any scalar, as written; must not be empty
+  bool asBool() const;           // a plain `true` or `false` (YAML 1.2 core spelling)
   // Index of the value among `choices` (with a "did you mean" when it is close to one).
   std::size_t asChoice(const std::vector<std::string_view>& choices) const;
   std::vector<int> asInts(std::size_t count, IntRange range = {}) const;

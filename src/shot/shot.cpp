@@ -3,6 +3,7 @@
 
 #include "shot/camera_spec.h"
 #include "shot/output_pattern.h"
+#include "shot/projection_spec.h"
 #include "shot/schema.h"
 
 #include <fmt/format.h>
@@ -112,9 +113,11 @@ void readRender(const Field& f, const Shot& s, RenderSettings& r) {
     if (!r.writeExr && !r.writePng) v.fail("expected at least one of 'exr', 'png', got none");
   }
   if (const Field v = m["aovs"]) {
-    static const Aov aovs[] = {Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId};
+    static const Aov aovs[] = {Aov::Depth,    Aov::Normal,  Aov::Albedo,
+                               Aov::ObjectId, Aov::Weights, Aov::Displacement};
     r.aovs.clear();
-    for (std::size_t c : readChoiceSet(v, {"depth", "normal", "albedo", "object_id"}))
+    for (std::size_t c :
+         readChoiceSet(v, {"depth", "normal", "albedo", "object_id", "weights", "displacement"}))
       r.aovs.push_back(aovs[c]);
   }
   if (const Field v = m["background"]) r.background = v.asVec3OrSplat(NumberRange::atLeast(0));
@@ -201,8 +204,9 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
   const Field root = Field::root(docs[0], name);
   if (!root.isMap())
     root.fail(fmt::format("expected a map of shot keys at the top, got {}", root.describe()));
-  const Map top = root.asMap(
-      {"scene", "shot", "frames", "render", "camera", "boss", "lights", "default_lights"});
+  const Map top =
+      root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights", "default_lights",
+                  "illumination", "normalize", "lackeys", "constraints", "subdivision"});
 
   Shot s;
   s.file = file;
@@ -247,6 +251,15 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
                                           DefaultLights::Off};
     s.defaultLights = modes[v.asChoice({"auto", "on", "off"})];
   }
+
+  // The non-linear projection (docs/shot-format.md "Lackeys").
+  if (const Field v = top["illumination"])
+    s.illumination =
+        v.asChoice({"boss", "virtual"}) == 0 ? Illumination::Boss : Illumination::Virtual;
+  if (const Field v = top["normalize"]) s.normalize = v.asBool();
+  s.lackeys = shot::readLackeys(top["lackeys"]);
+  s.constraints = shot::readConstraints(top["constraints"]);
+  s.subdivision = shot::readSubdivision(top["subdivision"]);
   return s;
 }
 
