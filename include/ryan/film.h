@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace ryan {
@@ -16,10 +17,16 @@ struct Film {
   std::vector<glm::vec4> color;
   // AOVs: empty unless asked for. Values are those of the first sample's nearest hit that
   // is not fully transparent, averaged over samples for normal and albedo.
-  std::vector<float> depth;        // eye-space distance along the optical axis; +inf: none
-  std::vector<glm::vec3> normal;   // world-space shading normal
-  std::vector<glm::vec3> albedo;   // base colour (linear)
-  std::vector<float> objectId;     // Mesh::objectId of the first sample's hit; 0: none
+  std::vector<float> depth;       // eye-space distance along the optical axis; +inf: none
+  std::vector<glm::vec3> normal;  // world-space shading normal
+  std::vector<glm::vec3> albedo;  // base colour (linear)
+  std::vector<float> objectId;    // Mesh::objectId of the first sample's hit; 0: none
+  // Aov::Weights: weightNames.size() floats per pixel (pixel-major: weights[index * n + i]),
+  // each lackey's effective weight interpolated at the hit; 0 on the background. The names
+  // are the lackeys' (Deformation::lackeys); none without a deformation.
+  std::vector<std::string> weightNames;
+  std::vector<float> weights;
+  std::vector<float> displacement;  // Aov::Displacement: |P' - P| at the hit; 0: none
 
   std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }
 };

@@ -21,6 +21,10 @@ struct RenderStats {
   std::uint64_t primaryRays = 0;
   std::uint64_t shadowRays = 0;
   double renderSeconds = 0.0;  // trace + shade of the frame, not BVH build or output
+  // The deformed scene (Renderer::setDeformation): the last build or refit, and how many
+  // refits it has had since it was built (0: the last call built it).
+  double deformedBvhMs = 0.0;
+  int deformedRefits = 0;
   double mraysPerSecond() const {
     return renderSeconds > 0 ? double(primaryRays + shadowRays) / renderSeconds * 1e-6 : 0.0;
   }
@@ -32,6 +36,8 @@ using ProgressFn = std::function<void(int tilesDone, int tilesTotal)>;
 struct RenderOptions {
   RenderSettings settings;
   int threads = 0;  // 0: all cores
+  // The view vector of shading: towards the boss eye, or towards each point's virtual eye
+  // (Deformation::virtualEyes, interpolated at the hit). Without a deformation: the boss.
   Illumination illumination = Illumination::Boss;
   ProgressFn progress;
 };
@@ -46,7 +52,8 @@ struct Deformation {
 };
 
 // Evaluates weights and deformation of every mesh for one frame (src/projection does the
-// math; OpenMP over vertices). Never NaN or Inf.
+// math; OpenMP over vertices). Never NaN or Inf. A mesh no lackey gives a weight (all its
+// weights 0, so P' = P) keeps empty vectors: nothing to store, nothing to refit.
 Deformation deformScene(const ProjectionFrame& frame, const Scene& scene);
 
 // Owns the acceleration structures of one scene. Build once, render many frames.

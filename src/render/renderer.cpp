@@ -1,6 +1,8 @@
 // The tile renderer (DESIGN.md §2 "Speed"; docs/rendering.md): OpenMP tiles, coherent
 // packets of 8 camera rays (4x2 pixels, one sample), packets of shadow rays per light,
-// front-to-back compositing through BLEND surfaces.
+// front-to-back compositing through BLEND surfaces. With a Deformation (DESIGN.md §2, paper
+// §3.2) camera rays trace the deformed scene and a hit is shaded at the same triangle and
+// barycentrics of the undeformed one, whose scene also takes the shadow rays.
 #include <ryan/error.h>
 #include <ryan/render.h>
 
@@ -12,6 +14,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -69,15 +72,28 @@ shade::SurfaceInputs surfaceInputs(const Mesh& m, unsigned prim, float u, float 
   return in;
 }
 
+template <class T>
+T interpolate(const std::vector<T>& values, const glm::uvec3& t, float u, float v) {
+  return (1.0f - u - v) * values[t.x] + u * values[t.y] + v * values[t.z];
+}
+
+[[maybe_unused]] bool finite(const glm::vec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
 // Per-lane shading state of one layer of a packet.
 struct LaneShade {
   shade::SurfaceSample s;
-  glm::vec3 position{0.0f};
+  glm::vec3 position{0.0f};  // undeformed: shading and shadow rays start here
+  glm::vec3 seen{0.0f};      // the point the camera ray hit (deformed; == position without)
+  unsigned prim = 0;
+  float u = 0.0f, v = 0.0f;
   glm::vec3 geometricNormal{0.0f};
   glm::vec3 toViewer{0.0f};
   glm::vec3 radiance{0.0f};  // emission + ambient + direct light
   float t = 0.0f;            // hit distance along the camera ray
-  float eps = 0.0f;          // ray offset at this hit (trace::rayEpsilon)
+  float eps = 0.0f;          // shadow-ray offset at `position` (trace::rayEpsilon)
+  float seenEps = 0.0f;      // continuation offset at `seen`, in the scene camera rays trace
   float alpha = 1.0f;        // coverage of this layer
   bool blend = false;
 };
@@ -89,6 +105,7 @@ struct PixelAccum {
   glm::vec3 albedo{0.0f};
   float depth = std::numeric_limits<float>::infinity();
   float objectId = 0.0f;
+  float displacement = 0.0f;
 };
 
 }  // namespace
@@ -97,8 +114,14 @@ struct Renderer::Impl {
   const Scene* scene = nullptr;
   std::vector<Light> lights;
   std::vector<const Material*> materials;  // per mesh
-  std::unique_ptr<trace::Accel> accel;
+  std::unique_ptr<trace::Accel> accel;  // undeformed: shadow rays; camera rays without deformation
   Bounds bounds;
+  trace::AlphaFilter alphaFilter;               // the same MASK filters on both scenes
+  std::unique_ptr<trace::Accel> deformedAccel;  // refittable, built on the first deformation
+  std::vector<char> uploaded;  // per mesh: deformedAccel holds Deformation positions, not P
+  const Deformation* deformation = nullptr;
+
+  const trace::Accel& cameraAccel() const { return deformation ? *deformedAccel : *accel; }
 
   static float alphaAt(const void* user, unsigned geom, unsigned prim, float u, float v) {
     const auto* im = static_cast<const Impl*>(user);
@@ -111,7 +134,10 @@ struct Renderer::Impl {
     const RenderSettings* settings;
     Film* film;
     int strata;
-    bool wantDepth, wantNormal, wantAlbedo, wantId;
+    bool wantDepth, wantNormal, wantAlbedo, wantId, wantWeights, wantDisplacement;
+    const Deformation* deformation;  // nullptr: the linear view
+    bool virtualEyes;                // Illumination::Virtual with a deformation
+    Bounds cameraBounds;             // of the scene camera rays trace
   };
   struct Counters {
     std::uint64_t primary = 0, shadow = 0;
@@ -123,6 +149,18 @@ struct Renderer::Impl {
                    Counters& c) const;
   void shadeLayer(const Frame& f, const trace::RayHit8& rh, const trace::Valid8& hits,
                   LaneShade st[8], Counters& c) const;
+
+  // Aov::Weights at film pixel `i`: the hit triangle's vertex weights interpolated.
+  void writeWeights(const Frame& f, unsigned g, const LaneShade& l, std::size_t i) const {
+    const std::size_t n = f.film->weightNames.size();
+    if (n == 0 || g >= f.deformation->weights.size() || f.deformation->weights[g].empty()) return;
+    const std::vector<float>& w = f.deformation->weights[g];
+    const glm::uvec3 t = scene->meshes[g].triangles[l.prim];
+    const float b0 = 1.0f - l.u - l.v;
+    float* out = &f.film->weights[i * n];
+    for (std::size_t j = 0; j < n; ++j)
+      out[j] = b0 * w[t.x * n + j] + l.u * w[t.y * n + j] + l.v * w[t.z * n + j];
+  }
 };
 
 Renderer::Renderer(const Scene& scene, std::vector<Light> lights)
@@ -133,6 +171,7 @@ Renderer::Renderer(const Scene& scene, std::vector<Light> lights)
   trace::AlphaFilter alpha;
   alpha.alpha = &Impl::alphaAt;
   alpha.user = &im;
+  im.uploaded.assign(scene.meshes.size(), 0);
   for (const Mesh& m : scene.meshes) {
     const Material& mat = materialOf(scene, m);
     im.materials.push_back(&mat);
@@ -146,6 +185,7 @@ Renderer::Renderer(const Scene& scene, std::vector<Light> lights)
   // A MASK cutoff of 0 keeps everything (glTF): no filter needed, which the 0 above means.
   trace::AccelOptions accelOptions;
   accelOptions.quality = trace::BuildQuality::Medium;  // measured: docs/rendering.md "Speed"
+  im.alphaFilter = alpha;
   im.accel = std::make_unique<trace::Accel>(scene, accelOptions, std::move(alpha));
   im.bounds = im.accel->bounds();
 }
@@ -154,6 +194,56 @@ Renderer::~Renderer() = default;
 
 double Renderer::bvhBuildMs() const { return impl_->accel->buildMs(); }
 
+double Renderer::setDeformation(const Deformation* d) {
+  auto& im = *impl_;
+  if (!d) {
+    im.deformation = nullptr;
+    return 0.0;
+  }
+  const Scene& scene = *im.scene;
+  const std::size_t nMeshes = scene.meshes.size(), nLackeys = d->lackeys.size();
+  auto has = [](const auto& perMesh, std::size_t g) {
+    return g < perMesh.size() && !perMesh[g].empty();
+  };
+  for (std::size_t g = 0; g < nMeshes; ++g) {
+    const Mesh& m = scene.meshes[g];
+    const std::size_t n = m.positions.size();
+    if ((has(d->positions, g) && d->positions[g].size() != n) ||
+        (has(d->weights, g) && d->weights[g].size() != n * nLackeys) ||
+        (has(d->virtualEyes, g) && d->virtualEyes[g].size() != n))
+      throw RenderError(fmt::format(
+          "deformation of mesh '{}': per-vertex buffers do not match its {} vertices", m.name, n));
+#ifndef NDEBUG
+    if (has(d->positions, g))  // deformScene's contract: never NaN or Inf
+      for (const glm::vec3& p : d->positions[g]) assert(finite(p));
+#endif
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!im.deformedAccel) {
+    trace::AccelOptions options;
+    options.refittable = true;
+    im.deformedAccel = std::make_unique<trace::Accel>(scene, d->positions, options, im.alphaFilter);
+    for (std::size_t g = 0; g < nMeshes; ++g) im.uploaded[g] = has(d->positions, g);
+  } else {
+    // Same topology, only vertices move: refit. Meshes undeformed now and at the last upload
+    // are left alone.
+    for (std::size_t g = 0; g < nMeshes; ++g) {
+      const Mesh& m = scene.meshes[g];
+      if (m.triangles.empty() || m.positions.empty()) continue;  // no Embree geometry
+      const bool now = has(d->positions, g);
+      if (now)
+        im.deformedAccel->updateVertices(unsigned(g), d->positions[g]);
+      else if (im.uploaded[g])
+        im.deformedAccel->updateVertices(unsigned(g), m.positions);
+      im.uploaded[g] = now;
+    }
+    im.deformedAccel->commit();
+  }
+  im.deformation = d;
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const trace::Valid8& hits,
                                 LaneShade st[8], Counters& c) const {
   const RenderSettings& rs = *f.settings;
@@ -161,14 +251,43 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
     if (!hits.lane[k]) continue;
     const Mesh& mesh = scene->meshes[rh.geomID[k]];
     const Material& mat = *materials[rh.geomID[k]];
-    const shade::SurfaceInputs in = surfaceInputs(mesh, rh.primID[k], rh.u[k], rh.v[k]);
+    const unsigned g = rh.geomID[k], prim = rh.primID[k];
+    const float u = rh.u[k], v = rh.v[k];
+    // Shaded at the undeformed triangle whatever scene the ray hit (same topology).
+    const shade::SurfaceInputs in = surfaceInputs(mesh, prim, u, v);
     LaneShade& l = st[k];
-    l.toViewer = -glm::vec3(rh.ray.dirX[k], rh.ray.dirY[k], rh.ray.dirZ[k]);
-    l.s = shade::evaluateMaterial(*scene, mat, in, l.toViewer);
+    l.prim = prim, l.u = u, l.v = v;
     l.position = in.position;
-    l.geometricNormal = in.geometricNormal;
+    l.seen = in.position;
     l.t = rh.ray.tfar[k];
+    const Camera& cam = *f.camera;
+    // V towards the boss eye from the undeformed point (orthographic: the view axis).
+    l.toViewer = cam.type() == CameraType::Perspective ? glm::normalize(cam.eye() - l.position)
+                                                       : -cam.forward();
+    if (f.deformation) {
+      const glm::uvec3 tri = mesh.triangles[prim];
+      const Deformation& d = *f.deformation;
+      if (g < d.positions.size() && !d.positions[g].empty())
+        l.seen = interpolate(d.positions[g], tri, u, v);
+      if (f.virtualEyes && g < d.virtualEyes.size() && !d.virtualEyes[g].empty()) {
+        // DESIGN.md §2: one eye, the weight-interpolated eye. Interpolate its offset from the
+        // boss eye so that eyes equal to the boss's give exactly the boss's V.
+        const std::vector<glm::vec3>& e = d.virtualEyes[g];
+        const glm::vec3 b = cam.eye();
+        const glm::vec3 offset =
+            (1.0f - u - v) * (e[tri.x] - b) + u * (e[tri.y] - b) + v * (e[tri.z] - b);
+        if (offset != glm::vec3(0.0f)) {
+          const glm::vec3 toEye = b + offset - l.position;
+          const float len = glm::length(toEye);
+          if (len > 0.0f && std::isfinite(len)) l.toViewer = toEye / len;
+        }
+      }
+      l.seenEps = trace::rayEpsilon(f.cameraBounds, l.seen, l.t);
+    }
+    l.s = shade::evaluateMaterial(*scene, mat, in, l.toViewer);
+    l.geometricNormal = in.geometricNormal;
     l.eps = trace::rayEpsilon(bounds, l.position, l.t);
+    if (!f.deformation) l.seenEps = l.eps;
     l.blend = mat.alphaMode == AlphaMode::Blend;
     l.alpha = l.blend ? std::clamp(l.s.alpha, 0.0f, 1.0f) : 1.0f;
     // Ambient: constant radiance times albedo and occlusion; metals keep half (they have no
@@ -237,7 +356,7 @@ void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8
     const int n = active.count();
     if (n == 0) break;
     rh.clearHit();
-    accel->intersect8(active, rh, true);
+    cameraAccel().intersect8(active, rh, true);
     c.primary += std::uint64_t(n);
 
     trace::Valid8 hits;
@@ -264,14 +383,17 @@ void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8
         if (f.wantNormal) a.normal += l.s.normal;
         if (f.wantAlbedo) a.albedo += l.s.baseColor;
         if (sample == 0) {
-          if (f.wantDepth) a.depth = glm::dot(l.position - f.camera->eye(), f.camera->forward());
+          // Depth and displacement of what the boss sees: the deformed point.
+          if (f.wantDepth) a.depth = glm::dot(l.seen - f.camera->eye(), f.camera->forward());
           if (f.wantId) a.objectId = float(scene->meshes[rh.geomID[k]].objectId);
+          if (f.wantDisplacement) a.displacement = glm::length(l.seen - l.position);
+          if (f.wantWeights) writeWeights(f, rh.geomID[k], l, film.index(px[k], py[k]));
         }
       }
       if (!l.blend || coverage[k] >= kOpaque) {
         active.lane[k] = 0;
       } else {  // continue the same ray just past this hit
-        rh.ray.tnear[k] = l.t * (1.0f + 1e-5f) + l.eps;
+        rh.ray.tnear[k] = l.t * (1.0f + 1e-5f) + l.seenEps;
         rh.ray.tfar[k] = tfar0[k];
       }
     }
@@ -306,6 +428,7 @@ void Renderer::Impl::renderTile(const Frame& f, int x0, int y0, int x1, int y1, 
         if (f.wantNormal) film.normal[i] = acc[k].normal * inv;
         if (f.wantAlbedo) film.albedo[i] = acc[k].albedo * inv;
         if (f.wantId) film.objectId[i] = acc[k].objectId;
+        if (f.wantDisplacement) film.displacement[i] = acc[k].displacement;
       }
     }
   }
@@ -325,6 +448,7 @@ Film Renderer::render(const Camera& boss, const RenderOptions& options, RenderSt
   film.height = rs.height;
   const std::size_t pixels = std::size_t(rs.width) * std::size_t(rs.height);
   film.color.assign(pixels, glm::vec4(0.0f));
+  const Deformation* deformation = impl_->deformation;
   Impl::Frame f{&boss,
                 &rs,
                 &film,
@@ -332,11 +456,21 @@ Film Renderer::render(const Camera& boss, const RenderOptions& options, RenderSt
                 wants(Aov::Depth),
                 wants(Aov::Normal),
                 wants(Aov::Albedo),
-                wants(Aov::ObjectId)};
+                wants(Aov::ObjectId),
+                wants(Aov::Weights),
+                wants(Aov::Displacement),
+                deformation,
+                deformation != nullptr && options.illumination == Illumination::Virtual,
+                impl_->cameraAccel().bounds()};
   if (f.wantDepth) film.depth.assign(pixels, std::numeric_limits<float>::infinity());
   if (f.wantNormal) film.normal.assign(pixels, glm::vec3(0.0f));
   if (f.wantAlbedo) film.albedo.assign(pixels, glm::vec3(0.0f));
   if (f.wantId) film.objectId.assign(pixels, 0.0f);
+  if (f.wantDisplacement) film.displacement.assign(pixels, 0.0f);
+  if (f.wantWeights) {
+    if (deformation) film.weightNames = deformation->lackeys;
+    film.weights.assign(pixels * film.weightNames.size(), 0.0f);
+  }
 
   const int ts = rs.tileSize;
   const int tilesX = (rs.width + ts - 1) / ts, tilesY = (rs.height + ts - 1) / ts;
@@ -368,6 +502,10 @@ Film Renderer::render(const Camera& boss, const RenderOptions& options, RenderSt
   stats.shadowRays = shadow;
   stats.triangles = impl_->accel->triangles();
   stats.bvhBuildMs = impl_->accel->buildMs();
+  if (impl_->deformedAccel) {
+    stats.deformedBvhMs = impl_->deformedAccel->buildMs();
+    stats.deformedRefits = impl_->deformedAccel->refits();
+  }
   return film;
 }
 

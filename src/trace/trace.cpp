@@ -117,6 +117,7 @@ struct Accel::Impl {
   Bounds bounds;
   std::size_t triangles = 0;
   double buildMs = 0.0;
+  int refits = 0;
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
   }
@@ -124,6 +125,17 @@ struct Accel::Impl {
 
 Accel::Accel(const Scene& scene, const AccelOptions& options, AlphaFilter alpha)
     : impl_(std::make_unique<Impl>()) {
+  build(scene, {}, options, std::move(alpha));
+}
+
+Accel::Accel(const Scene& scene, std::span<const std::vector<glm::vec3>> positions,
+             const AccelOptions& options, AlphaFilter alpha)
+    : impl_(std::make_unique<Impl>()) {
+  build(scene, positions, options, std::move(alpha));
+}
+
+void Accel::build(const Scene& scene, std::span<const std::vector<glm::vec3>> positions,
+                  const AccelOptions& options, AlphaFilter alpha) {
   auto& im = *impl_;
   im.options = options;
   const RTCDevice dev = device();
@@ -148,6 +160,13 @@ Accel::Accel(const Scene& scene, const AccelOptions& options, AlphaFilter alpha)
   for (std::size_t g = 0; g < n; ++g) {
     const Mesh& mesh = scene.meshes[g];
     im.vertexCounts[g] = mesh.positions.size();
+    std::span<const glm::vec3> points = mesh.positions;
+    if (g < positions.size() && !positions[g].empty()) {
+      if (positions[g].size() != mesh.positions.size())
+        throw RenderError(fmt::format("mesh '{}': {} deformed positions for {} vertices", mesh.name,
+                                      positions[g].size(), mesh.positions.size()));
+      points = positions[g];
+    }
     if (mesh.triangles.empty() || mesh.positions.empty()) continue;  // no geometry: never hit
     for (const auto& tri : mesh.triangles)
       if (std::max({tri.x, tri.y, tri.z}) >= mesh.positions.size())
@@ -163,7 +182,7 @@ Accel::Accel(const Scene& scene, const AccelOptions& options, AlphaFilter alpha)
         rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                 sizeof(glm::uvec3), mesh.triangles.size()));
     check("allocating Embree buffers");
-    std::memcpy(v, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+    std::memcpy(v, points.data(), points.size() * sizeof(glm::vec3));
     std::memcpy(idx, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
     rtcSetGeometryBuildQuality(geom, options.refittable ? RTC_BUILD_QUALITY_REFIT : quality);
 
@@ -183,7 +202,7 @@ Accel::Accel(const Scene& scene, const AccelOptions& options, AlphaFilter alpha)
     rtcReleaseGeometry(geom);
     check("creating an Embree triangle geometry");
 
-    im.geomBounds[g] = boundsOf(mesh.positions);
+    im.geomBounds[g] = boundsOf(points);
     im.bounds.extend(im.geomBounds[g]);
     im.triangles += mesh.triangles.size();
   }
@@ -219,9 +238,11 @@ void Accel::commit() {
   im.bounds = Bounds{};
   for (const auto& b : im.geomBounds) im.bounds.extend(b);
   im.buildMs = msSince(t0);
+  ++im.refits;
 }
 
 double Accel::buildMs() const { return impl_->buildMs; }
+int Accel::refits() const { return impl_->refits; }
 std::size_t Accel::triangles() const { return impl_->triangles; }
 const Bounds& Accel::bounds() const { return impl_->bounds; }
 

@@ -98,6 +98,11 @@ class Accel {
   // Builds the BVH (timed: buildMs()). Throws InputError for a triangle whose index is out
   // of range, RenderError for an Embree failure.
   Accel(const Scene& scene, const AccelOptions& options = {}, AlphaFilter alpha = {});
+  // The same topology with other vertex positions (the deformed scene of a frame):
+  // positions[g], where present and non-empty, replaces mesh g's (same count, else
+  // RenderError); the others keep the mesh's own.
+  Accel(const Scene& scene, std::span<const std::vector<glm::vec3>> positions,
+        const AccelOptions& options, AlphaFilter alpha = {});
   ~Accel();
   Accel(const Accel&) = delete;
   Accel& operator=(const Accel&) = delete;
@@ -109,6 +114,7 @@ class Accel {
   void commit();
 
   double buildMs() const;  // of the last build or commit
+  int refits() const;      // commit() calls since the build (refittable scenes refit there)
   std::size_t triangles() const;
   const Bounds& bounds() const;  // of the vertices as last committed
 
@@ -125,6 +131,8 @@ class Accel {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  void build(const Scene& scene, std::span<const std::vector<glm::vec3>> positions,
+             const AccelOptions& options, AlphaFilter alpha);
 };
 
 // The bare-Embree baseline of bench/bench_trace.cpp: traces `packetCount` primary packets

@@ -1,0 +1,73 @@
+// One frame's deformed geometry (DESIGN.md §2): deformMesh per Scene mesh and the virtual
+// eye per vertex. The projection math is src/projection's; this only fills the buffers.
+#include <ryan/render.h>
+#include <ryan/weights.h>
+
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <span>
+
+namespace ryan {
+
+namespace {
+
+[[maybe_unused]] bool finite(const glm::vec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+// Whether some lackey can give this mesh a weight: selected, with a positive gain. Others
+// would get weight 0 everywhere (P' = P), so deformMesh is not run on them at all.
+bool touched(const ProjectionFrame& frame, const Mesh& mesh) {
+  for (std::size_t i = 0; i < frame.lackeyCount(); ++i) {
+    const Lackey& l = frame.setup().lackeys[i];
+    if (!frame.pathOnly(int(i)) && l.gain > 0.0f && selected(l, mesh.name)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
+  Deformation d;
+  const std::size_t nLackeys = frame.lackeyCount();
+  for (const Lackey& l : frame.setup().lackeys) d.lackeys.push_back(l.name);
+  const std::size_t nMeshes = scene.meshes.size();
+  d.positions.resize(nMeshes);
+  d.weights.resize(nMeshes);
+  d.virtualEyes.resize(nMeshes);
+  if (nLackeys == 0) return d;
+
+  for (std::size_t g = 0; g < nMeshes; ++g) {
+    const Mesh& mesh = scene.meshes[g];
+    const std::size_t n = mesh.positions.size();
+    if (n == 0 || !touched(frame, mesh)) continue;
+    std::vector<glm::vec3>& p = d.positions[g];
+    std::vector<float>& w = d.weights[g];
+    p.resize(n);
+    w.resize(n * nLackeys);
+    deformMesh(frame, MeshView::of(mesh), p, w);
+
+    bool any = false;
+    for (float x : w) any = any || x > 0.0f;
+    if (!any) {  // every weight 0 (e.g. outside every centre of interest): P' = P
+      std::vector<glm::vec3>().swap(p);
+      std::vector<float>().swap(w);
+      continue;
+    }
+    std::vector<glm::vec3>& eyes = d.virtualEyes[g];
+    eyes.resize(n);
+    const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t vi = 0; vi < count; ++vi) {
+      const auto v = static_cast<std::size_t>(vi);
+      eyes[v] = virtualEye(frame, std::span<const float>(&w[v * nLackeys], nLackeys));
+    }
+#ifndef NDEBUG
+    for (std::size_t v = 0; v < n; ++v) assert(finite(p[v]) && finite(eyes[v]));
+#endif
+  }
+  return d;
+}
+
+}  // namespace ryan
