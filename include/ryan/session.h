@@ -22,6 +22,17 @@ struct FrameRange {
 // "12", "1-24", "1-240:4". Throws InputError naming `what` (e.g. "--frames").
 FrameRange parseFrameRange(const std::string& text, const std::string& what);
 
+// What the job renders (docs/views.md): the non-linear projection through the boss (default),
+// the boss camera with the projection off, or one lackey's camera alone, over the whole image.
+struct ViewSpec {
+  enum class Kind { Boss, Linear, Lackey };
+  Kind kind = Kind::Boss;
+  std::string lackey;  // Kind::Lackey: the lackey's name
+};
+
+// "boss", "linear" or "lackey:NAME". Throws InputError naming `what` (e.g. "--view").
+ViewSpec parseView(const std::string& text, const std::string& what);
+
 struct RunOptions {
   std::filesystem::path input;       // SHOT.yaml or SCENE.gltf/.glb
   std::filesystem::path outputDir;   // created if missing
@@ -32,15 +43,21 @@ struct RunOptions {
   std::optional<bool> writeExr, writePng;  // --format
   std::optional<std::vector<Aov>> aovs;    // --aov
   bool skipExisting = false;
-  std::filesystem::path statsFile;  // --stats; empty: none
+  std::filesystem::path statsFile;          // --stats; empty: none
+  ViewSpec view;                            // --view
+  std::filesystem::path exportDeformedDir;  // --export-deformed: a .glb per frame; empty: none
 };
 
-// Parses "depth,normal,albedo,object_id" (also "Z", "N", "id"). Throws InputError.
+// Parses "depth,normal,albedo,object_id,weights,displacement" (also "Z", "N", "id"). Throws
+// InputError.
 std::vector<Aov> parseAovList(const std::string& text, const std::string& what);
 
 struct CameraReport {
-  std::string name;               // "boss" (later: lackey names)
+  std::string name;               // "boss" or the lackey's name
   glm::mat4 worldToScreen{1.0f};  // S
+  // A_i = S_b^-1 S_i (Con = identity) of a lackey that contributes on its own; empty for the
+  // boss and for lackeys that are only points on a chain's path.
+  std::optional<glm::dmat4> lackeyTransform;
 };
 
 struct FrameReport {
@@ -50,6 +67,7 @@ struct FrameReport {
   double writeSeconds = 0.0;
   std::size_t peakRssBytes = 0;
   std::vector<std::filesystem::path> files;
+  std::filesystem::path exported;  // --export-deformed's .glb; empty: none
   std::vector<CameraReport> cameras;
 };
 
@@ -72,6 +90,10 @@ struct RunCallbacks {
 // frame, then renders and writes each frame. Throws InputError (bad input, exit 2) or
 // RenderError (exit 1).
 RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks = {});
+
+// The same for a shot already in memory (options.input is not read): tests and tools that
+// build a Shot in code.
+RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& callbacks = {});
 
 // The boss camera of a shot in a scene: the shot's node or pose, else the scene's first
 // camera, else one framed on the scene bounds. Near/far left open are fitted to the scene.

@@ -103,7 +103,8 @@ int main(int argc, char** argv) {
   CLI::App app{"ryanrender: batch ray tracer for non-linear projections (Coleman & Singh, RYAN)",
                "ryanrender"};
   ryan::RunOptions opt;
-  std::string input, outDir, frames, frame, resolution, format, aovs, stats;
+  std::string input, outDir, frames, frame, resolution, format, aovs, stats, view = "boss",
+                                                                             exportDir;
   int spp = 0;
   bool quiet = false;
   app.add_option("input", input, "Shot file (.yaml) or glTF scene (.gltf, .glb)")->required();
@@ -115,7 +116,13 @@ int main(int argc, char** argv) {
   app.add_option("--threads", opt.threads, "Render threads (0: all cores)")
       ->check(CLI::Range(0, 4096));
   app.add_option("--format", format, "Output format")->check(CLI::IsMember({"exr", "png", "both"}));
-  app.add_option("--aov", aovs, "AOVs for the EXR: depth,normal,albedo,object_id");
+  app.add_option("--aov", aovs,
+                 "AOVs for the EXR: depth,normal,albedo,object_id,weights,displacement");
+  app.add_option("--view", view,
+                 "boss (the non-linear projection), linear (projection off) or lackey:NAME "
+                 "(that lackey's camera alone)");
+  app.add_option("--export-deformed", exportDir,
+                 "Write each frame's deformed scene as DIR/NAME.glb (positions, weights)");
   app.add_flag("--skip-existing", opt.skipExisting, "Skip frames whose every output file exists");
   app.add_option("--stats", stats, "Write per-frame statistics to FILE.json");
   app.add_flag("-q,--quiet", quiet, "No progress or summary (warnings and errors still shown)");
@@ -165,6 +172,8 @@ int main(int argc, char** argv) {
     if (format == "both") opt.writeExr = true, opt.writePng = true;
     if (!aovs.empty()) opt.aovs = ryan::parseAovList(aovs, "--aov");
     opt.statsFile = stats;
+    opt.view = ryan::parseView(view, "--view");
+    opt.exportDeformedDir = exportDir;
 
     Progress progress(quiet, ::isatty(STDERR_FILENO));
     ryan::RunCallbacks cb;

@@ -1,6 +1,10 @@
 // The render job: shot + scene in, frames on disk out. Everything that can be checked is
 // checked before the first frame, so a bad job fails in a second, not after an hour.
+#include "render/projection_setup.h"
+#include "render/subdivide_pass.h"
+
 #include <ryan/error.h>
+#include <ryan/gltf_export.h>
 #include <ryan/image_io.h>
 #include <ryan/log.h>
 #include <ryan/session.h>
@@ -90,11 +94,28 @@ void checkOutputFolder(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
-nlohmann::json matrixJson(const glm::mat4& m) {
+template <class Mat>
+nlohmann::json matrixJson(const Mat& m) {
   nlohmann::json a = nlohmann::json::array();
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) a.push_back(m[c][r]);  // column-major
   return a;
+}
+
+void writeBytes(const fs::path& file, const std::vector<std::uint8_t>& bytes) {
+  writeAtomically(file, [&](const fs::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    out.close();
+    if (!out) throw RenderError(fmt::format("{}: cannot write", file.string()));
+  });
+}
+
+std::string lackeyNames(const Shot& shot) {
+  std::string names;
+  for (const auto& l : shot.lackeys)
+    names += (names.empty() ? "" : ", ") + ("'" + l.lackey.name + "'");
+  return names.empty() ? "the shot has none" : names;
 }
 
 void writeStats(const fs::path& file, const RunReport& report) {
@@ -110,6 +131,8 @@ void writeStats(const fs::path& file, const RunReport& report) {
     jf["skipped"] = f.skipped;
     jf["triangles"] = f.stats.triangles;
     jf["bvh_build_ms"] = f.stats.bvhBuildMs;
+    jf["deformed_bvh_ms"] = f.stats.deformedBvhMs;
+    jf["deformed_refits"] = f.stats.deformedRefits;
     jf["primary_rays"] = f.stats.primaryRays;
     jf["shadow_rays"] = f.stats.shadowRays;
     jf["rays"] = f.stats.primaryRays + f.stats.shadowRays;
@@ -121,8 +144,12 @@ void writeStats(const fs::path& file, const RunReport& report) {
     for (const auto& p : f.files) files.push_back(p.string());
     jf["files"] = files;
     nlohmann::json cams = nlohmann::json::array();
-    for (const auto& c : f.cameras)
-      cams.push_back({{"name", c.name}, {"S", matrixJson(c.worldToScreen)}});
+    for (const auto& c : f.cameras) {
+      nlohmann::json jc = {{"name", c.name}, {"S", matrixJson(c.worldToScreen)}};
+      if (c.lackeyTransform) jc["A"] = matrixJson(*c.lackeyTransform);
+      cams.push_back(jc);
+    }
+    if (!f.exported.empty()) jf["exported"] = f.exported.string();
     jf["cameras"] = cams;
     j["frames"].push_back(jf);
   }
@@ -177,13 +204,34 @@ std::vector<Aov> parseAovList(const std::string& text, const std::string& what) 
       a = Aov::Albedo;
     else if (name == "object_id" || name == "id")
       a = Aov::ObjectId;
+    else if (name == "weights")
+      a = Aov::Weights;
+    else if (name == "displacement")
+      a = Aov::Displacement;
     else
-      throw InputError(fmt::format("{}: unknown AOV '{}' (known: depth, normal, albedo, object_id)",
-                                   what, name));
+      throw InputError(
+          fmt::format("{}: unknown AOV '{}' (known: depth, normal, albedo, object_id, "
+                      "weights, displacement)",
+                      what, name));
     if (std::find(aovs.begin(), aovs.end(), a) == aovs.end()) aovs.push_back(a);
     start = end + 1;
   }
   return aovs;
+}
+
+ViewSpec parseView(const std::string& text, const std::string& what) {
+  ViewSpec v;
+  if (text == "boss") return v;
+  if (text == "linear") {
+    v.kind = ViewSpec::Kind::Linear;
+    return v;
+  }
+  if (text.rfind("lackey:", 0) == 0 && text.size() > 7) {
+    v.kind = ViewSpec::Kind::Lackey;
+    v.lackey = text.substr(7);
+    return v;
+  }
+  throw InputError(fmt::format("{}: expected boss, linear or lackey:NAME, got '{}'", what, text));
 }
 
 Camera resolveBossCamera(const Shot& shot, const Scene& scene) {
@@ -227,9 +275,9 @@ Camera resolveBossCamera(const Shot& shot, const Scene& scene) {
                           glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)), aspect,
                           spec.near.value_or(autoNear), spec.far.value_or(autoFar), what);
   }
-  Camera framed = frameBounds(scene.bounds, aspect,
-                              glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)),
-                              scene.source.string());
+  Camera framed =
+      frameBounds(scene.bounds, aspect, glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)),
+                  scene.source.string());
   if (spec.near || spec.far) {
     framed = Camera::lookAt(framed.eye(), framed.eye() + framed.forward(), glm::vec3(0, 1, 0),
                             framed.yfov(), aspect, spec.near.value_or(framed.near()),
@@ -240,8 +288,6 @@ Camera resolveBossCamera(const Shot& shot, const Scene& scene) {
 
 RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
   const auto t0 = Clock::now();
-  RunReport report;
-
   const fs::path& input = options.input;
   std::error_code ec;
   if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
@@ -254,6 +300,15 @@ RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
     throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
                                  input.string()));
   }
+  const double parseSeconds = secondsSince(t0);
+  RunReport report = runShot(std::move(shot), options, callbacks);
+  report.loadSeconds += parseSeconds;
+  return report;
+}
+
+RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& callbacks) {
+  const auto t0 = Clock::now();
+  RunReport report;
   report.shot = shot.name;
 
   // Command-line overrides.
@@ -280,15 +335,43 @@ RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
   // Validate the name pattern once, before rendering; frames must not overwrite each other.
   if (frames.last > frames.first &&
       outputName(shot, frames.first) == outputName(shot, frames.first + frames.step))
-    throw InputError(fmt::format("{}: key 'render.output': pattern '{}' has no {{frame}}, so the "
-                                 "frames of {}-{} would overwrite each other",
-                                 shot.file.string(), rs.output, frames.first, frames.last));
+    throw InputError(
+        fmt::format("{}: key 'render.output': pattern '{}' has no {{frame}}, so the "
+                    "frames of {}-{} would overwrite each other",
+                    shot.file.string(), rs.output, frames.first, frames.last));
+
+  if (!options.exportDeformedDir.empty()) checkOutputFolder(options.exportDeformedDir);
 
   Scene scene = loadScene(shot.scene);
-  report.triangles = scene.triangleCount();
   if (scene.meshes.empty())
     warn(fmt::format("{}: the scene has no triangles", shot.scene.string()));
   Camera boss = resolveBossCamera(shot, scene);
+
+  // The undeformed scene: subdivided before deformation (the per-vertex model moves
+  // vertices). The pass keeps its Subdividers so an animated pose only re-interpolates.
+  const SubdividePass subdivide(shot.subdivision, scene);
+  if (subdivide.active()) scene = subdivide.apply(scene);
+  report.triangles = scene.triangleCount();
+
+  // Lackeys and constraints against the scene's names; a bad name fails here, not mid-job.
+  const ProjectionSetup setup = resolveProjection(shot, scene, boss);
+  const bool projecting = !setup.lackeys.empty();
+
+  // The camera of this view: --view lackey renders the lackey alone over the whole image, so
+  // its filmbox is reset (docs/views.md); its default aspect then follows the image.
+  Camera viewCamera = boss;
+  if (options.view.kind == ViewSpec::Kind::Lackey) {
+    auto it = std::find_if(setup.lackeys.begin(), setup.lackeys.end(),
+                           [&](const Lackey& l) { return l.name == options.view.lackey; });
+    if (it == setup.lackeys.end())
+      throw InputError(fmt::format("--view: no lackey named '{}' (lackeys: {})",
+                                   options.view.lackey, lackeyNames(shot)));
+    Lackey whole = *it;
+    whole.filmbox = glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
+    viewCamera = lackeyCamera(whole, boss);
+  }
+  const bool deformView = projecting && options.view.kind == ViewSpec::Kind::Boss;
+  const bool exporting = !options.exportDeformedDir.empty();
 
   std::vector<Light> lights = scene.lights;
   lights.insert(lights.end(), shot.lights.begin(), shot.lights.end());
@@ -311,28 +394,48 @@ RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
     if (rs.writeExr) targets.push_back(options.outputDir / (base + ".exr"));
     if (rs.writePng) targets.push_back(options.outputDir / (base + ".png"));
     fr.files = targets;
-    fr.cameras.push_back({"boss", boss.worldToScreen()});
+
+    // A static shot has the same setup every frame; built per frame all the same, because
+    // animated cameras and gains come next. Warnings once, on the first frame.
+    const ProjectionFrame projection = ProjectionFrame::build(setup, frame, index == 0);
+    fr.cameras.push_back({"boss", boss.worldToScreen(), std::nullopt});
+    for (std::size_t i = 0; i < setup.lackeys.size(); ++i) {
+      CameraReport cr{setup.lackeys[i].name, lackeyCamera(setup.lackeys[i], boss).worldToScreen(),
+                      std::nullopt};
+      for (const auto& term : projection.terms())
+        if (term.lackey == int(i) && !term.path.empty()) {
+          cr.worldToScreen = glm::mat4(term.path.back().s);
+          cr.lackeyTransform = term.path.back().a;
+        }
+      fr.cameras.push_back(cr);
+    }
 
     if (options.skipExisting && std::all_of(targets.begin(), targets.end(),
                                             [](const fs::path& p) { return fs::exists(p); })) {
       fr.skipped = true;
     } else {
+      Deformation deformation;
+      if (projecting && (deformView || exporting)) deformation = deformScene(projection, scene);
+
       if (!renderer) {
         renderer = std::make_unique<Renderer>(scene, lights);
         report.bvhBuildMs = renderer->bvhBuildMs();
       }
+      renderer->setDeformation(deformView ? &deformation : nullptr);
       RenderOptions ro;
       ro.settings = rs;
       ro.threads = options.threads;
       ro.progress = callbacks.tileProgress;
-      Film film = renderer->render(boss, ro, fr.stats);
+      // The linear and lackey views are plain linear renders: the boss's eye shades.
+      ro.illumination = deformView ? shot.illumination : Illumination::Boss;
+      Film film = renderer->render(viewCamera, ro, fr.stats);
       fr.stats.triangles = report.triangles;
       fr.stats.bvhBuildMs = index == 0 ? report.bvhBuildMs : 0.0;
 
       const auto tw = Clock::now();
       FrameMetadata meta;
-      meta.worldToCamera = boss.view();
-      meta.worldToNDC = boss.worldToClip();
+      meta.worldToCamera = viewCamera.view();
+      meta.worldToNDC = viewCamera.worldToClip();
       meta.shot = shot.name;
       meta.frame = frame;
       for (const auto& path : targets) {
@@ -340,6 +443,11 @@ RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
           writeExr(path, film, rs.aovs, meta);
         else
           writePng(path, film);
+      }
+      if (exporting) {
+        fr.exported = options.exportDeformedDir / (base + ".glb");
+        writeBytes(fr.exported, deformedSceneGlb(scene, deformation.positions, deformation.weights,
+                                                 deformation.lackeys));
       }
       fr.writeSeconds = secondsSince(tw);
     }

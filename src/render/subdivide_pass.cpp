@@ -1,0 +1,60 @@
+// Subdivision before deformation: the per-vertex projection moves vertices, so coarse meshes
+// are refined first (docs/subdivision.md). The Subdividers are kept: refining again for an
+// animated pose only interpolates.
+#include "render/subdivide_pass.h"
+
+#include <ryan/error.h>
+#include <ryan/weights.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace ryan {
+
+SubdividePass::SubdividePass(const std::vector<SubdivisionRule>& rules, const Scene& base) {
+  for (const auto& rule : rules)
+    for (const auto& pattern : rule.nodes) {
+      const bool any = std::any_of(base.meshes.begin(), base.meshes.end(),
+                                   [&](const Mesh& m) { return globMatch(pattern, m.name); });
+      if (!any) {
+        SourceLocation where = rule.nodesWhere;
+        if (where.file.empty()) where.file = "subdivision";
+        throw InputError(where, fmt::format("'{}' matches no mesh node in {}", pattern,
+                                            base.source.filename().string()));
+      }
+    }
+
+  subdividers_.resize(base.meshes.size());
+  for (std::size_t i = 0; i < base.meshes.size(); ++i) {
+    const Mesh& m = base.meshes[i];
+    auto rule = std::find_if(rules.begin(), rules.end(), [&](const SubdivisionRule& r) {
+      return r.nodes.empty() || std::any_of(r.nodes.begin(), r.nodes.end(),
+                                            [&](const auto& p) { return globMatch(p, m.name); });
+    });
+    if (rule == rules.end()) continue;
+    subdividers_[i].emplace(m, rule->level, rule->scheme);
+    active_ = true;
+  }
+}
+
+Scene SubdividePass::apply(const Scene& posed) const {
+  Scene out;
+  out.source = posed.source;
+  out.nodes = posed.nodes;
+  out.materials = posed.materials;
+  out.images = posed.images;
+  out.lights = posed.lights;
+  out.cameras = posed.cameras;
+  out.meshes.resize(posed.meshes.size());
+  for (std::size_t i = 0; i < posed.meshes.size(); ++i) {
+    if (i < subdividers_.size() && subdividers_[i])
+      subdividers_[i]->refine(posed.meshes[i], out.meshes[i]);
+    else
+      out.meshes[i] = posed.meshes[i];
+    for (const auto& p : out.meshes[i].positions) out.bounds.extend(p);
+  }
+  return out;
+}
+
+}  // namespace ryan
