@@ -127,5 +127,71 @@ TEST_F(DocsExample, DamagedCopiesGiveOnlyInputErrors) {
   EXPECT_GT(errors, 100);  // most damage is caught
 }
 
+// Every ```yaml block of the page, in order.
+std::vector<std::string> allYamlBlocks(const std::filesystem::path& markdown) {
+  std::ifstream in(markdown);
+  std::stringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  const std::string open = "```yaml\n";
+  std::vector<std::string> blocks;
+  for (std::size_t start = text.find(open); start != std::string::npos;
+       start = text.find(open, start + 1)) {
+    const std::size_t end = text.find("```", start + open.size());
+    if (end == std::string::npos) break;
+    blocks.push_back(text.substr(start + open.size(), end - start - open.size()));
+  }
+  return blocks;
+}
+
+// The `scene:` value of a block ("" when it has none).
+std::string sceneOf(const std::string& yaml) {
+  std::istringstream lines(yaml);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("scene: ", 0) == 0) return line.substr(7);
+  return "";
+}
+
+// Every example on the page parses (a block without `scene` gets `scene: model.glb`, and the
+// scene file a block names is created), so no example can rot.
+TEST_F(DocsExample, EveryYamlBlockParses) {
+  const std::vector<std::string> blocks =
+      allYamlBlocks(std::filesystem::path(RYAN_SOURCE_DIR) / "docs" / "shot-format.md");
+  ASSERT_GE(blocks.size(), 21u);  // the page has an example for each key and feature
+  int lackeyBlocks = 0;
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    std::string yaml = blocks[i];
+    std::string scene = sceneOf(yaml);
+    if (scene.empty()) {
+      yaml = "scene: model.glb\n" + yaml;
+      scene = "model.glb";
+    }
+    const std::filesystem::path file = write(yaml, "shots/block" + std::to_string(i) + ".yaml");
+    writeText((file.parent_path() / scene).lexically_normal(), "dummy scene");
+    Shot s;
+    try {
+      s = loadShot(file);
+    } catch (const InputError& e) {
+      ADD_FAILURE() << "block " << i << " does not parse: " << e.what() << "\n" << blocks[i];
+      continue;
+    }
+    // A block that spells out lackeys gives one lackey or constraint per `- name:` item.
+    if (blocks[i].find("lackeys:") != std::string::npos) {
+      ++lackeyBlocks;
+      std::size_t names = 0;
+      std::istringstream lines(blocks[i]);
+      for (std::string line; std::getline(lines, line);)
+        if (line.find("- name: ") != std::string::npos ||
+            line.find("- {name: ") != std::string::npos)
+          ++names;
+      std::size_t constraintNames = 0;
+      for (const LackeySpec& l : s.lackeys) constraintNames += l.constraints.size();
+      constraintNames += s.constraints.size();
+      EXPECT_EQ(s.lackeys.size() + constraintNames, names) << "block " << i << "\n" << blocks[i];
+    }
+  }
+  EXPECT_GE(lackeyBlocks, 9);
+}
+
 }  // namespace
 }  // namespace ryan::test

@@ -42,7 +42,8 @@ TEST_F(ShotErrors, UnknownKeyFarFromEveryAllowedKeyListsThem) {
   EXPECT_EQ(errorOf("scene: model.glb\nexposure: 2\n"),
             at(2, 1,
                "key 'exposure': unknown key; expected one of 'scene', 'shot', 'frames', 'render', "
-               "'camera', 'boss', 'lights', 'default_lights'"));
+               "'camera', 'boss', 'lights', 'default_lights', 'illumination', 'normalize', "
+               "'lackeys', 'constraints', 'subdivision'"));
 }
 
 TEST_F(ShotErrors, UnknownKeyInsideAListItemIsNamedByIndex) {
@@ -324,7 +325,7 @@ TEST_F(ShotErrors, FormatsAndAovs) {
   EXPECT_EQ(errorOf("scene: model.glb\nrender:\n  aovs: [depth, normals]\n"),
             at(3, 17,
                "key 'render.aovs[1]': expected one of 'depth', 'normal', 'albedo', 'object_id', "
-               "got \"normals\"; did you mean 'normal'?"));
+               "'weights', 'displacement', got \"normals\"; did you mean 'normal'?"));
 }
 
 TEST_F(ShotErrors, DefaultLightsChoice) {
