@@ -71,6 +71,16 @@ void writeWithOiio(const char* format, const fs::path& file, const OIIO::ImageSp
   if (!out->close()) throw std::runtime_error(out->geterror());
 }
 
+// EXR channel names are free text, but compositors split layers on '.' and choke on spaces:
+// keep [A-Za-z0-9_], replace the rest with '_'.
+std::string sanitizeChannel(const std::string& name) {
+  std::string out = name.empty() ? std::string("_") : name;
+  for (char& c : out)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'))
+      c = '_';
+  return out;
+}
+
 }  // namespace
 
 void writeAtomically(const fs::path& file, const std::function<void(const fs::path&)>& write) {
@@ -97,11 +107,16 @@ void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& ao
     checkFilm(film);
     auto wants = [&](Aov a) { return std::find(aovs.begin(), aovs.end(), a) != aovs.end(); };
     const bool depth = wants(Aov::Depth), normal = wants(Aov::Normal), albedo = wants(Aov::Albedo),
-               objectId = wants(Aov::ObjectId);
+               objectId = wants(Aov::ObjectId), weights = wants(Aov::Weights),
+               displacement = wants(Aov::Displacement);
     if (depth) checkAov(film, film.depth, "depth");
     if (normal) checkAov(film, film.normal, "normal");
     if (albedo) checkAov(film, film.albedo, "albedo");
     if (objectId) checkAov(film, film.objectId, "object id");
+    if (displacement) checkAov(film, film.displacement, "displacement");
+    const std::size_t nWeights = weights ? film.weightNames.size() : 0;
+    if (weights && film.weights.size() != film.color.size() * nWeights)
+      throw std::runtime_error("the weights AOV does not match the film's size and lackeys");
 
     std::vector<std::string> names{"R", "G", "B", "A"};
     std::vector<TypeDesc> formats(4, TypeDesc::HALF);
@@ -125,6 +140,15 @@ void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& ao
       add("albedo.B", TypeDesc::HALF);
     }
     if (objectId) add("id", TypeDesc::FLOAT);  // float: ids are exact integers up to 2^24
+    // Weights in [0, 1] would fit half, but float keeps w = 0 exact against tiny weights.
+    for (std::size_t j = 0; j < nWeights; ++j) {
+      std::string name = "weight." + sanitizeChannel(film.weightNames[j]);
+      // Two lackeys whose names sanitise alike: suffix the later one with its index.
+      if (std::find(names.begin(), names.end(), name) != names.end()) name += fmt::format("_{}", j);
+      names.push_back(name);
+      formats.push_back(TypeDesc::FLOAT);
+    }
+    if (displacement) add("displacement", TypeDesc::FLOAT);
 
     const int nc = int(names.size());
     OIIO::ImageSpec spec(film.width, film.height, nc, TypeDesc::HALF);
@@ -152,6 +176,8 @@ void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& ao
       if (albedo)
         for (int c = 0; c < 3; ++c) *p++ = film.albedo[i][c];
       if (objectId) *p++ = film.objectId[i];
+      for (std::size_t j = 0; j < nWeights; ++j) *p++ = film.weights[i * nWeights + j];
+      if (displacement) *p++ = film.displacement[i];
     }
     writeWithOiio("openexr", temp, spec, TypeDesc::FLOAT, pixels.data());
   });

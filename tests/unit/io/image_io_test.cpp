@@ -178,6 +178,45 @@ TEST(WriteExr, MissingAovIsARenderErrorAndLeavesNothing) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
+TEST(WriteExr, WeightChannelsPerLackeyAndDisplacementRoundTripExactly) {
+  ScratchDir dir;
+  Film film = makeFilm();
+  film.weightNames = {"key", "fill light", "rim.2"};
+  for (std::size_t i = 0; i < film.color.size(); ++i) {
+    film.weights.push_back(float(i) / 128.0f);
+    film.weights.push_back(1.0f / 3.0f + float(i) * 1e-4f);  // not a half value
+    film.weights.push_back(i % 2 ? 0.0f : 1.0f);
+    film.displacement.push_back(0.125f + float(i) * 1e-3f);
+  }
+  const auto file = dir / "frame.exr";
+  writeExr(file, film, {Aov::Weights, Aov::Displacement}, {});
+  const ReadImage img = readBack(file);
+  EXPECT_THAT(img.spec.channelnames,
+              UnorderedElementsAre("R", "G", "B", "A", "weight.key", "weight.fill_light",
+                                   "weight.rim_2", "displacement"));
+  EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("weight.key")), OIIO::TypeDesc::FLOAT);
+  EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("displacement")), OIIO::TypeDesc::FLOAT);
+  const char* names[] = {"weight.key", "weight.fill_light", "weight.rim_2"};
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const std::size_t i = film.index(x, y);
+      for (std::size_t j = 0; j < 3; ++j)
+        EXPECT_EQ(img.at(x, y, names[j]), film.weights[i * 3 + j]) << names[j];
+      EXPECT_EQ(img.at(x, y, "displacement"), film.displacement[i]);
+    }
+  // Without lackeys (no deformation) the weights AOV writes no channel.
+  Film none = makeFilm();
+  writeExr(file, none, {Aov::Weights}, {});
+  EXPECT_THAT(readBack(file).spec.channelnames, UnorderedElementsAre("R", "G", "B", "A"));
+  // Names that sanitise alike stay distinct; a buffer of the wrong size is an error.
+  film.weightNames = {"a b", "a-b", "c"};
+  writeExr(file, film, {Aov::Weights}, {});
+  EXPECT_THAT(readBack(file).spec.channelnames,
+              UnorderedElementsAre("R", "G", "B", "A", "weight.a_b", "weight.a_b_1", "weight.c"));
+  film.weights.pop_back();
+  EXPECT_THROW(writeExr(file, film, {Aov::Weights}, {}), RenderError);
+}
+
 // Independent of the code under test: the sRGB decode, used to check the encode inverts it.
 float srgbToLinear(float s) {
   return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);

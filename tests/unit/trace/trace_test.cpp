@@ -253,5 +253,33 @@ TEST(Baseline, CountsPrimaryAndShadowRays) {
   EXPECT_GT(r.seconds, 0.0);
 }
 
+TEST(Accel, OtherPositionsSameTopologyThenRefitCounts) {
+  Scene scene;
+  scene.meshes.push_back(unitTriangle(-1.0f));
+  scene.meshes.push_back(unitTriangle(-5.0f));
+  // Mesh 0 lifted to z = 1, mesh 1 as it is (no entry).
+  const std::vector<std::vector<glm::vec3>> positions = {{{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}};
+  AccelOptions options;
+  options.refittable = true;
+  Accel accel(scene, positions, options);
+  EXPECT_EQ(accel.refits(), 0);
+  EXPECT_FLOAT_EQ(accel.bounds().max.z, 1.0f);
+  Hit hit;
+  ASSERT_TRUE(accel.intersect1({0.25f, 0.25f, 3.0f}, {0, 0, -1}, 0.0f, kInfinity, hit));
+  EXPECT_EQ(hit.geomID, 0u);
+  EXPECT_FLOAT_EQ(hit.t, 2.0f);
+  // Refit mesh 0 below mesh 1: the ray now hits mesh 1 first.
+  accel.updateVertices(0, std::vector<glm::vec3>{{0, 0, -9}, {1, 0, -9}, {0, 1, -9}});
+  accel.commit();
+  EXPECT_EQ(accel.refits(), 1);
+  ASSERT_TRUE(accel.intersect1({0.25f, 0.25f, 3.0f}, {0, 0, -1}, 0.0f, kInfinity, hit));
+  EXPECT_EQ(hit.geomID, 1u);
+  EXPECT_FLOAT_EQ(hit.t, 8.0f);
+  EXPECT_FLOAT_EQ(accel.bounds().min.z, -9.0f);
+  // A position list of the wrong size is refused.
+  const std::vector<std::vector<glm::vec3>> bad = {{glm::vec3(0.0f)}};
+  EXPECT_THROW(Accel(scene, bad, options), RenderError);
+}
+
 }  // namespace
 }  // namespace ryan::trace
