@@ -48,8 +48,10 @@ void checkPatterns(const std::vector<std::string>& patterns, const Scene& scene,
                    const SourceLocation& where, const std::string& what) {
   for (const auto& p : patterns) {
     if (anyMeshMatches(scene, p)) continue;
+    // The key names the setting when the parser gave one; shots built in code get `what`.
+    const std::string prefix = where.key.empty() ? what + ": " : "";
     throw InputError(where,
-                     fmt::format("{}: '{}' matches no mesh node in {} (mesh nodes: {})", what, p,
+                     fmt::format("{}'{}' matches no mesh node in {} (mesh nodes: {})", prefix, p,
                                  scene.source.filename().string(),
                                  listNames(scene.meshes, [](const Mesh& m) { return m.name; })));
   }
