@@ -48,13 +48,21 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
     w.resize(n * nLackeys);
     deformMesh(frame, MeshView::of(mesh), p, w);
 
-    bool any = false;
-    for (float x : w) any = any || x > 0.0f;
+    bool any = false, moves = false;
+    for (std::size_t v = 0; v < n; ++v)
+      for (std::size_t i = 0; i < nLackeys; ++i)
+        if (w[v * nLackeys + i] > 0.0f) {
+          any = true;
+          moves = moves || frame.setup().lackeys[i].deform;
+        }
     if (!any) {  // every weight 0 (e.g. outside every centre of interest): P' = P
       std::vector<glm::vec3>().swap(p);
       std::vector<float>().swap(w);
       continue;
     }
+    // Only shade-only lackeys weigh here (deformMesh leaves P' = P): weights and eyes for the
+    // illumination, no positions, so the renderer neither copies nor refits this mesh.
+    if (!moves) std::vector<glm::vec3>().swap(p);
     std::vector<glm::vec3>& eyes = d.virtualEyes[g];
     eyes.resize(n);
     const auto count = static_cast<std::ptrdiff_t>(n);
@@ -64,7 +72,7 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
       eyes[v] = virtualEye(frame, std::span<const float>(&w[v * nLackeys], nLackeys));
     }
 #ifndef NDEBUG
-    for (std::size_t v = 0; v < n; ++v) assert(finite(p[v]) && finite(eyes[v]));
+    for (std::size_t v = 0; v < n; ++v) assert((p.empty() || finite(p[v])) && finite(eyes[v]));
 #endif
   }
   return d;

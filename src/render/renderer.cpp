@@ -121,7 +121,9 @@ struct Renderer::Impl {
   std::vector<char> uploaded;  // per mesh: deformedAccel holds Deformation positions, not P
   const Deformation* deformation = nullptr;
 
-  const trace::Accel& cameraAccel() const { return deformation ? *deformedAccel : *accel; }
+  bool moved = false;  // some mesh of `deformation` has positions (else P' = P everywhere)
+
+  const trace::Accel& cameraAccel() const { return deformation && moved ? *deformedAccel : *accel; }
 
   static float alphaAt(const void* user, unsigned geom, unsigned prim, float u, float v) {
     const auto* im = static_cast<const Impl*>(user);
@@ -198,6 +200,7 @@ double Renderer::setDeformation(const Deformation* d) {
   auto& im = *impl_;
   if (!d) {
     im.deformation = nullptr;
+    im.moved = false;
     return 0.0;
   }
   const Scene& scene = *im.scene;
@@ -218,6 +221,13 @@ double Renderer::setDeformation(const Deformation* d) {
       for (const glm::vec3& p : d->positions[g]) assert(finite(p));
 #endif
   }
+
+  im.deformation = d;
+  im.moved = false;
+  for (std::size_t g = 0; g < nMeshes; ++g) im.moved = im.moved || has(d->positions, g);
+  // Nothing moved (every weight 0, or shade-only lackeys without positions): camera rays keep
+  // the undeformed scene; no build, no refit.
+  if (!im.moved) return 0.0;
 
   const auto t0 = std::chrono::steady_clock::now();
   if (!im.deformedAccel) {
@@ -240,7 +250,6 @@ double Renderer::setDeformation(const Deformation* d) {
     }
     im.deformedAccel->commit();
   }
-  im.deformation = d;
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 

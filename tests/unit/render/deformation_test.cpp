@@ -7,8 +7,8 @@
 #include <ryan/projection.h>
 #include <ryan/render.h>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -396,8 +396,16 @@ TEST(DeformScene, ShadeOnlyLackeyWeighsButDoesNotMove) {
   const ProjectionFrame frame = ProjectionFrame::build(setup, {}, false);
   const Deformation d = deformScene(frame, scene);
   const glm::vec3 lackeyEye = lackeyCamera(l, setup.boss).eye();
+  // deformMesh itself leaves every point where it is (src/projection/deform.cpp)...
+  for (const Mesh& m : scene.meshes) {
+    std::vector<glm::vec3> p(m.positions.size());
+    deformMesh(frame, MeshView::of(m), p);
+    EXPECT_TRUE(sameBits(p, m.positions));
+  }
+  // ... so deformScene keeps no positions (P' = P), only weights and virtual eyes.
   for (std::size_t g = 0; g < scene.meshes.size(); ++g) {
-    EXPECT_TRUE(sameBits(d.positions[g], scene.meshes[g].positions));
+    EXPECT_TRUE(d.positions[g].empty());
+    ASSERT_EQ(d.weights[g].size(), scene.meshes[g].positions.size());
     for (float w : d.weights[g]) EXPECT_EQ(w, 1.0f);
     for (const glm::vec3& e : d.virtualEyes[g])
       for (int c = 0; c < 3; ++c) EXPECT_NEAR(e[c], lackeyEye[c], 1e-5f);
