@@ -3,6 +3,7 @@
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
 #include "support/image_compare.h"
 
+#include <ryan/scene.h>
 #include <ryan/session.h>
 
 #include <gtest/gtest.h>
@@ -17,6 +18,8 @@ struct GoldenCase {
   std::string name;   // reference file stem
   std::string input;  // shot or scene, relative to the repo ("@" prefix: the samples folder)
   int width = 160, height = 90, samples = 16;
+  // Projection shots: the `weights` channels to compare ("weight.close"), with displacement.
+  std::string weightChannels = "";
 };
 
 fs::path resolveInput(const std::string& input) {
@@ -46,6 +49,10 @@ TEST_P(Golden, MatchesReference) {
   opt.writePng = true;
   opt.aovs = std::vector<ryan::Aov>{ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::Albedo,
                                     ryan::Aov::ObjectId};
+  if (!c.weightChannels.empty()) {
+    opt.aovs->push_back(ryan::Aov::Weights);
+    opt.aovs->push_back(ryan::Aov::Displacement);
+  }
   ryan::RunReport report = ryan::runJob(opt);
   ASSERT_EQ(report.frames.size(), 1u);
   fs::path png, exr;
@@ -77,6 +84,13 @@ TEST_P(Golden, MatchesReference) {
   auto id = ryan::test::compareImageChannels(exr.string(), refExr.string(), "id", 0.5f, 0.5f,
                                              (out / "diff-id.exr").string());
   EXPECT_TRUE(id.pass) << c.name << " object id: " << id.summary();
+  if (!c.weightChannels.empty()) {
+    // Weights in [0, 1] and displacement in scene units, both noise-free like depth.
+    auto w = ryan::test::compareImageChannels(exr.string(), refExr.string(),
+                                              c.weightChannels + ",displacement", 1e-3f, 0.5f,
+                                              (out / "diff-weights.exr").string());
+    EXPECT_TRUE(w.pass) << c.name << " weights: " << w.summary();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -88,7 +102,110 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"vertex_color", "@VertexColorTest/glTF-Binary/VertexColorTest.glb"},
         GoldenCase{"texture_transform", "@TextureTransformTest/glTF/TextureTransformTest.gltf"},
         GoldenCase{"lamp", "@LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"},
-        GoldenCase{"avocado", "@Avocado/glTF/Avocado.gltf"}),
+        GoldenCase{"avocado", "@Avocado/glTF/Avocado.gltf"},
+        // The non-linear projection (scenes/projection/README.md says what each shows).
+        GoldenCase{"projection_coi", "scenes/projection/coi.yaml", 320, 180, 16, "weight.close"},
+        GoldenCase{"projection_constraint", "scenes/projection/constraint.yaml", 320, 180, 16,
+                   "weight.side"},
+        GoldenCase{"projection_chain", "scenes/projection/chain.yaml", 320, 180, 16,
+                   "weight.side,weight.close"},
+        GoldenCase{"projection_painted", "scenes/projection/painted.yaml", 320, 180, 16,
+                   "weight.close"}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace
+
+// What the projection golden images must show, asserted on the object-id AOV rather than
+// only looked at: the boss view against the linear view of the same shot.
+namespace {
+
+struct Masks {
+  std::vector<float> id;  // per pixel
+  int width = 0, height = 0;
+};
+
+Masks renderIds(const std::string& shot, ryan::ViewSpec::Kind view, const std::string& tag) {
+  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
+  fs::remove_all(out);
+  ryan::RunOptions opt;
+  opt.input = fs::path(RYAN_SOURCE_DIR) / shot;
+  opt.outputDir = out;
+  opt.width = 160;
+  opt.height = 90;
+  opt.samples = 1;
+  opt.writeExr = true;
+  opt.writePng = false;
+  opt.aovs = std::vector<ryan::Aov>{ryan::Aov::ObjectId};
+  opt.view.kind = view;
+  const ryan::RunReport report = ryan::runJob(opt);
+  Masks m;
+  OIIO::ImageBuf buf(report.frames.at(0).files.at(0).string());
+  EXPECT_TRUE(buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << buf.geterror();
+  const int c = buf.spec().channelindex("id");
+  EXPECT_GE(c, 0);
+  m.width = buf.spec().width;
+  m.height = buf.spec().height;
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      float px[8] = {};
+      buf.getpixel(x, y, px, std::min(8, buf.spec().nchannels));
+      m.id.push_back(px[c]);
+    }
+  return m;
+}
+
+int objectId(const std::string& meshName) {
+  const ryan::Scene scene =
+      ryan::loadScene(fs::path(RYAN_SOURCE_DIR) / "scenes/projection/projection.glb");
+  for (const auto& m : scene.meshes)
+    if (m.name == meshName) return m.objectId;
+  ADD_FAILURE() << "no mesh " << meshName;
+  return -1;
+}
+
+// Pixel counts of `id` in a, in b, and in both.
+struct Overlap {
+  long a = 0, b = 0, both = 0;
+  double iou() const { return a + b - both > 0 ? double(both) / double(a + b - both) : 0.0; }
+};
+
+Overlap overlap(const Masks& a, const Masks& b, int id) {
+  Overlap o;
+  for (std::size_t i = 0; i < a.id.size(); ++i) {
+    const bool inA = a.id[i] == float(id), inB = b.id[i] == float(id);
+    o.a += inA;
+    o.b += inB;
+    o.both += inA && inB;
+  }
+  return o;
+}
+
+}  // namespace
+
+TEST(ProjectionEffect, ConstraintKeepsThePillarInPlaceWhileTheRestMoves) {
+  const auto boss = renderIds("scenes/projection/constraint.yaml", ryan::ViewSpec::Kind::Boss,
+                              "effect-constraint-boss");
+  const auto linear = renderIds("scenes/projection/constraint.yaml", ryan::ViewSpec::Kind::Linear,
+                                "effect-constraint-linear");
+  const Overlap pillar = overlap(boss, linear, objectId("Pillar"));
+  const Overlap table = overlap(boss, linear, objectId("Table"));
+  EXPECT_GT(pillar.a, 100);
+  EXPECT_GT(pillar.iou(), 0.7) << pillar.a << " " << pillar.b << " " << pillar.both;
+  EXPECT_LT(table.iou(), 0.4) << table.a << " " << table.b << " " << table.both;
+}
+
+TEST(ProjectionEffect, CentreOfInterestEnlargesTheBall) {
+  const auto boss =
+      renderIds("scenes/projection/coi.yaml", ryan::ViewSpec::Kind::Boss, "effect-coi-boss");
+  const auto linear =
+      renderIds("scenes/projection/coi.yaml", ryan::ViewSpec::Kind::Linear, "effect-coi-linear");
+  const Overlap ball = overlap(boss, linear, objectId("Ball"));
+  const Overlap crate = overlap(boss, linear, objectId("Crate"));
+  // CloseCam is about half as far from the ball as the boss: about twice the size, four
+  // times the area.
+  EXPECT_GT(ball.a, 2.5 * double(ball.b)) << ball.a << " vs " << ball.b;
+  // Far from the centre of interest (weight 0) the crate stays exactly where it was.
+  EXPECT_GT(crate.b, 50);
+  EXPECT_EQ(crate.a, crate.b);
+  EXPECT_EQ(crate.both, crate.b);
+}
