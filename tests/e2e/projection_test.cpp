@@ -227,6 +227,10 @@ TEST(Projection, BadLackeyInputIsAnErrorWithLineAndKey) {
        "lackeys:\n  - name: side\n    node: SideCam\nconstraints:\n  - objects: [Pillar]\n"
        "    from: {node: PillarTarget}\n    to: {node: NoSuchNode}\n",
        "constraints[0].to", "no node named 'NoSuchNode'"},
+      {"subdivision",
+       "lackeys:\n  - name: side\n    node: SideCam\nsubdivision:\n  - nodes: [Flor]\n"
+       "    level: 1\n",
+       "subdivision[0].nodes", "'Flor' matches no mesh node"},
   };
   for (const auto& c : cases) {
     const fs::path shot = writeShot(dir, c.name, c.yaml);
@@ -247,4 +251,22 @@ TEST(Projection, BadLackeyInputIsAnErrorWithLineAndKey) {
   RunResult bad = runCli(q(sceneDir() / "full.yaml") + " -o " + q(dir / "out") + " -q --view top");
   EXPECT_EQ(bad.exitCode, 2) << bad.output;
   EXPECT_THAT(bad.output, HasSubstr("expected boss, linear or lackey:NAME"));
+}
+
+// --view lackey:NAME renders the lackey over the whole image: its filmbox is reset, so a
+// lackey with a small filmbox gives the same image as the same lackey with the default one
+// (docs/views.md), and that image is not the boss's.
+TEST(Projection, LackeyViewResetsTheFilmbox) {
+  const fs::path dir = scratch();
+  const fs::path boxed = writeShot(dir, "boxed",
+                                   "lackeys:\n  - name: close\n    node: CloseCam\n"
+                                   "    filmbox: [0.5, 0.5, 0.4, 0.4]\n");
+  const fs::path whole = writeShot(dir, "whole", "lackeys:\n  - name: close\n    node: CloseCam\n");
+  const fs::path a = render(boxed, "lackey:close", dir, "boxed");
+  const fs::path b = render(whole, "lackey:close", dir, "whole");
+  const fs::path linear = render(whole, "linear", dir, "linear");
+  auto same = ryan::test::compareImages(a.string(), b.string(), 0.0f, 0.0f, "");
+  EXPECT_TRUE(same.pass) << same.summary();
+  auto differs = ryan::test::compareImages(a.string(), linear.string(), 0.05f, 5.0f, "");
+  EXPECT_FALSE(differs.pass) << differs.summary();
 }
