@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -189,6 +190,7 @@ TEST(ProjectionEffect, ConstraintKeepsThePillarInPlaceWhileTheRestMoves) {
                                 "effect-constraint-linear");
   const Overlap pillar = overlap(boss, linear, objectId("Pillar"));
   const Overlap table = overlap(boss, linear, objectId("Table"));
+  std::printf("pillar IoU %.3f (%ld px), table IoU %.3f\n", pillar.iou(), pillar.a, table.iou());
   EXPECT_GT(pillar.a, 100);
   EXPECT_GT(pillar.iou(), 0.7) << pillar.a << " " << pillar.b << " " << pillar.both;
   EXPECT_LT(table.iou(), 0.4) << table.a << " " << table.b << " " << table.both;
@@ -203,6 +205,7 @@ TEST(ProjectionEffect, CentreOfInterestEnlargesTheBall) {
   const Overlap crate = overlap(boss, linear, objectId("Crate"));
   // CloseCam is about half as far from the ball as the boss: about twice the size, four
   // times the area.
+  std::printf("ball %ld px in the boss view, %ld in the linear view\n", ball.a, ball.b);
   EXPECT_GT(ball.a, 2.5 * double(ball.b)) << ball.a << " vs " << ball.b;
   // Far from the centre of interest (weight 0) the crate stays exactly where it was.
   EXPECT_GT(crate.b, 50);
