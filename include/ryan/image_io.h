@@ -22,7 +22,8 @@ struct FrameMetadata {
 };
 
 // Linear half RGBA plus the AOV channels asked for: Z (float), N.x N.y N.z, albedo.R/G/B,
-// id (float). Throws RenderError naming the file on failure.
+// id (float), weight.<LACKEY> per Film::weightNames (float, name sanitised to
+// [A-Za-z0-9_]), displacement (float). Throws RenderError naming the file on failure.
 void writeExr(const std::filesystem::path& file, const Film& film, const std::vector<Aov>& aovs,
               const FrameMetadata& meta);
 
