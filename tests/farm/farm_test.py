@@ -1,0 +1,287 @@
+#!/usr/bin/env python3
+"""Farm and preview tests (docs/farm.md, docs/preview.md), run by ctest (tests/farm/).
+
+    farm_test.py CASE --cli RYANRENDER --source SOURCE_DIR --work WORK_DIR
+
+CASE is one of: openjd, slurm, contact-sheet, mp4. Exit 0 pass, 1 fail, 77 skip (ctest's
+SKIP_RETURN_CODE): openjd skips when openjd-cli cannot be installed (an offline machine),
+mp4 where ffmpeg is absent.
+"""
+
+import argparse
+import filecmp
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+SKIP = 77
+OPENJD_CLI = "openjd-cli==0.8.0"
+
+
+class Skip(Exception):
+    pass
+
+
+def check(cond, what):
+    if not cond:
+        raise AssertionError(what)
+
+
+def run(cmd, env=None, timeout=300):
+    print("+", " ".join(str(c) for c in cmd), flush=True)
+    full_env = dict(os.environ, **(env or {}))
+    return subprocess.run([str(c) for c in cmd], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          env=full_env, timeout=timeout)
+
+
+def fresh(path):
+    shutil.rmtree(path, ignore_errors=True)
+    os.makedirs(path)
+    return path
+
+
+def pngs(folder):
+    return sorted(n for n in os.listdir(folder) if n.endswith(".png"))
+
+
+def image_size(path):
+    out = run(["oiiotool", "--info", path]).stdout
+    m = re.search(r":\s*(\d+)\s*x\s*(\d+)", out)
+    check(m, f"oiiotool --info {path}: {out}")
+    return int(m.group(1)), int(m.group(2))
+
+
+def write_shot(work):
+    """A 3-frame shot of the demo scene. Its own size (96x54, 2 spp) differs from what the
+    runs ask for (--resolution 64x36 --spp 1) so the test sees the extra options arrive."""
+    path = os.path.join(work, "farm.yaml")
+    scene = os.path.join(A.source, "scenes", "demo", "demo.glb")
+    with open(path, "w") as f:
+        f.write(f"""scene: {scene}
+shot: farm
+frames: {{start: 1, end: 3, fps: 24}}
+render:
+  resolution: [96, 54]
+  samples: 2
+  formats: [png]
+camera: {{node: BossCam}}
+default_lights: auto
+""")
+    return path
+
+
+EXTRA = ["--resolution", "64x36", "--spp", "1"]
+FRAMES = ["farm.0001.png", "farm.0002.png", "farm.0003.png"]
+
+
+def direct_render(work, shot):
+    out = fresh(os.path.join(work, "direct"))
+    r = run([A.cli, shot, "-o", out, "--frames", "1-3", *EXTRA])
+    check(r.returncode == 0, f"direct render failed:\n{r.stdout}")
+    check(pngs(out) == FRAMES, f"direct render wrote {pngs(out)}")
+    return out
+
+
+def same_frames(a, b):
+    check(pngs(a) == pngs(b), f"{a} has {pngs(a)}, {b} has {pngs(b)}")
+    for name in pngs(a):
+        # Rendering is deterministic: the farm's frame is the direct frame, byte for byte.
+        check(filecmp.cmp(os.path.join(a, name), os.path.join(b, name), shallow=False),
+              f"{name} differs between {a} and {b}")
+        check(image_size(os.path.join(b, name)) == (64, 36), f"{b}/{name}: --resolution did not reach ryanrender")
+
+
+def mtimes(folder):
+    return {n: os.stat(os.path.join(folder, n)).st_mtime_ns for n in pngs(folder)}
+
+
+def openjd_exe(work):
+    """openjd-cli in a venv under the build folder, installed on first use."""
+    venv = os.path.join(work, "openjd-venv")
+    exe = os.path.join(venv, "bin", "openjd")
+    if os.path.exists(exe) and run([exe, "--version"]).returncode == 0:
+        return exe
+    shutil.rmtree(venv, ignore_errors=True)
+    r = run([sys.executable, "-m", "venv", venv])
+    if r.returncode != 0:
+        raise Skip(f"cannot make a venv for {OPENJD_CLI} (Debian: apt-get install python3-venv):\n{r.stdout}")
+    r = run([os.path.join(venv, "bin", "pip"), "install", "--disable-pip-version-check", "-q", OPENJD_CLI],
+            timeout=600)
+    if r.returncode != 0:
+        shutil.rmtree(venv, ignore_errors=True)
+        raise Skip(f"cannot install {OPENJD_CLI} from PyPI (offline?):\n{r.stdout[-2000:]}")
+    return exe
+
+
+def case_openjd(work):
+    template = os.path.join(A.source, "tools", "farm", "ryanrender.openjd.yaml")
+    openjd = openjd_exe(work)
+    r = run([openjd, "check", template])
+    check(r.returncode == 0 and "passes validation" in r.stdout, f"openjd check failed:\n{r.stdout}")
+
+    shot = write_shot(work)
+    direct = direct_render(work, shot)
+    farm = os.path.join(work, "openjd-out")
+    shutil.rmtree(farm, ignore_errors=True)  # ryanrender creates it
+    job = [openjd, "run", template, "-p", f"ShotFile={shot}", "-p", f"OutputDir={farm}", "-p", "Frames=1-3",
+           "-p", "ChunkSize=2", "-p", f"Executable={A.cli}", "-p", "ExtraArgs=" + " ".join(EXTRA)]
+    r = run(job)
+    print(r.stdout)
+    check(r.returncode == 0, "openjd run failed")
+    # ChunkSize 2 over 3 frames: two tasks, frames 1-2 and 3-3.
+    check(re.findall(r"Frame\(CHUNK\[INT\]\) = (\S+)", r.stdout) == ["1-2", "3-3"], "expected chunks 1-2 and 3-3")
+    check("Chunks run: 2" in r.stdout, "expected two chunks run")
+    same_frames(direct, farm)
+
+    # A retried job skips the frames it already wrote: none is rendered again.
+    before = mtimes(farm)
+    r = run(job)
+    check(r.returncode == 0, f"openjd run (retry) failed:\n{r.stdout}")
+    check(r.stdout.count("0 frame(s) rendered, 2 skipped") == 1 and r.stdout.count("0 frame(s) rendered, 1 skipped") == 1,
+          f"the retry should skip every frame:\n{r.stdout}")
+    check(mtimes(farm) == before, "the retry rewrote frames")
+
+    # Bad input fails the task with ryanrender's exit code 2 and writes nothing.
+    bad = os.path.join(work, "openjd-bad")
+    r = run([openjd, "run", template, "-p", f"ShotFile={os.path.join(work, 'missing.yaml')}", "-p",
+             f"OutputDir={bad}", "-p", "Frames=1-3", "-p", "ChunkSize=3", "-p", f"Executable={A.cli}"])
+    check(r.returncode != 0, "a job on a missing shot must fail")
+    check("exited with code: 2 " in r.stdout and "missing.yaml" in r.stdout, f"expected exit code 2:\n{r.stdout}")
+    check(not os.path.exists(bad) or not pngs(bad), "a failed job wrote frames")
+
+
+def case_slurm(work):
+    script = os.path.join(A.source, "tools", "farm", "ryanrender.slurm.sh")
+    r = run(["bash", "-n", script])
+    check(r.returncode == 0, f"bash -n {script}:\n{r.stdout}")
+    with open(script) as f:
+        text = f.read()
+    check(re.search(r"^#SBATCH --array=\d+-\d+:\d+$", text, re.M), "no #SBATCH --array=A-B:CHUNK line")
+
+    # No Slurm here: run the array's tasks as sbatch would, with its variables set.
+    # --array=1-3:2 gives tasks 1 (frames 1-2) and 3 (frame 3, clipped by LAST_FRAME).
+    shot = write_shot(work)
+    direct = direct_render(work, shot)
+    farm = os.path.join(work, "slurm-out")
+    shutil.rmtree(farm, ignore_errors=True)
+    for task in (1, 3):
+        env = {"SLURM_ARRAY_TASK_ID": str(task), "SLURM_ARRAY_TASK_STEP": "2", "LAST_FRAME": "3",
+               "SLURM_CPUS_PER_TASK": "2", "RYANRENDER": A.cli}
+        r = run(["bash", script, shot, farm, *EXTRA], env=env)
+        print(r.stdout)
+        check(r.returncode == 0, f"array task {task} failed")
+        want = "2 frame(s) rendered" if task == 1 else "1 frame(s) rendered"
+        check(want in r.stdout, f"array task {task}: expected '{want}'")
+    same_frames(direct, farm)
+
+    # Usage error and bad input exit 2; without sbatch's variables the script refuses to run.
+    r = run(["bash", script, shot], env={"SLURM_ARRAY_TASK_ID": "1"})
+    check(r.returncode == 2 and "usage" in r.stdout, f"expected usage and exit 2:\n{r.stdout}")
+    env = {"SLURM_ARRAY_TASK_ID": "1", "SLURM_ARRAY_TASK_STEP": "2", "RYANRENDER": A.cli}
+    r = run(["bash", script, os.path.join(work, "missing.yaml"), farm], env=env)
+    check(r.returncode == 2, f"a missing shot must exit 2:\n{r.stdout}")
+    r = run(["bash", script, shot, farm], env={"SLURM_ARRAY_TASK_ID": ""})
+    check(r.returncode != 0 and "sbatch --array" in r.stdout, f"expected a complaint about sbatch:\n{r.stdout}")
+
+
+def stats_colour(image, x, y, w, h):
+    out = run(["oiiotool", image, "--cut", f"{w}x{h}+{x}+{y}", "--printstats"]).stdout
+    m = re.search(r"Constant Color: ([-\d. ]+)", out)
+    check(m, f"{image} cell at {x},{y} is not one colour:\n{out}")
+    return tuple(round(float(v) * 255) for v in m.group(1).split())
+
+
+def case_contact_sheet(work):
+    tool = os.path.join(A.source, "tools", "contact_sheet.py")
+    frames = fresh(os.path.join(work, "sheet-frames"))
+    # Frames 1, 2, 3, 10, unpadded so name order differs from frame order, each its own red.
+    numbers = [10, 2, 1, 3]
+    for n in numbers:
+        r = run(["oiiotool", "--pattern", f"constant:color={n * 20 / 255:.6f},0,0,1", "8x4", "4", "-d", "uint8", "-o",
+                 os.path.join(frames, f"s.{n}.png")])
+        check(r.returncode == 0, r.stdout)
+    # Neither a temporary of a killed render nor a non-PNG is a frame.
+    open(os.path.join(frames, ".s.5.png.tmp-42-abcd"), "w").close()
+    open(os.path.join(frames, "s.6.exr"), "w").close()
+
+    sheet = os.path.join(work, "sheet.png")
+    r = run([sys.executable, tool, frames, sheet, "--columns", "3"])
+    check(r.returncode == 0, f"contact_sheet failed:\n{r.stdout}")
+    check(image_size(sheet) == (24, 8), f"3 columns x 2 rows of 8x4 tiles, got {image_size(sheet)}")
+    for i, n in enumerate([1, 2, 3, 10]):
+        x, y = (i % 3) * 8, (i // 3) * 4
+        check(stats_colour(sheet, x, y, 8, 4) == (n * 20, 0, 0, 255), f"tile {i} should be frame {n}")
+    for x in (8, 16):
+        check(stats_colour(sheet, x, 4, 8, 4) == (0, 0, 0, 0), "the empty tiles should be transparent")
+    check(not [n for n in os.listdir(work) if n.startswith(".sheet")], "temporary left behind")
+
+    # --width scales the tiles, keeping the aspect: 4x2 tiles, same colours.
+    r = run([sys.executable, tool, frames, sheet, "--columns", "2", "--width", "4"])
+    check(r.returncode == 0, r.stdout)
+    check(image_size(sheet) == (8, 4), f"2 columns x 2 rows of 4x2 tiles, got {image_size(sheet)}")
+    check(stats_colour(sheet, 4, 2, 4, 2) == (200, 0, 0, 255), "the last tile should be frame 10")
+
+    # On real frames: 3 renders of 64x36 at width 32, 2 columns: 2x2 tiles of 32x18.
+    shot = write_shot(work)
+    direct = direct_render(work, shot)
+    r = run([sys.executable, tool, direct, sheet, "--columns", "2", "--width", "32"])
+    check(r.returncode == 0, r.stdout)
+    check(image_size(sheet) == (64, 36), f"expected 64x36, got {image_size(sheet)}")
+
+    # Bad input exits 2 with a message.
+    empty = fresh(os.path.join(work, "sheet-empty"))
+    r = run([sys.executable, tool, empty, sheet])
+    check(r.returncode == 2 and "no numbered PNG frames" in r.stdout, f"expected exit 2:\n{r.stdout}")
+    r = run([sys.executable, tool, frames])
+    check(r.returncode == 2 and "nothing to do" in r.stdout, f"expected exit 2:\n{r.stdout}")
+    if not shutil.which("ffmpeg"):
+        r = run([sys.executable, tool, frames, "--mp4", os.path.join(work, "x.mp4")])
+        check(r.returncode == 2 and "apt-get install ffmpeg" in r.stdout, f"expected exit 2:\n{r.stdout}")
+
+
+def case_mp4(work):
+    if not shutil.which("ffmpeg") or not shutil.which("ffprobe"):
+        raise Skip("ffmpeg is not installed (optional: apt-get install ffmpeg)")
+    tool = os.path.join(A.source, "tools", "contact_sheet.py")
+    shot = write_shot(work)
+    direct = direct_render(work, shot)
+    movie = os.path.join(work, "preview.mp4")
+    r = run([sys.executable, tool, direct, "--mp4", movie, "--fps", "12"])
+    check(r.returncode == 0, f"--mp4 failed:\n{r.stdout}")
+    r = run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+             "stream=width,height,nb_read_frames,r_frame_rate", "-of", "default=noprint_wrappers=1", movie])
+    info = dict(line.split("=", 1) for line in r.stdout.split())
+    check(info.get("width") == "64" and info.get("height") == "36", f"size: {info}")
+    check(info.get("nb_read_frames") == "3", f"frames: {info}")
+    check(info.get("r_frame_rate") == "12/1", f"rate: {info}")
+
+
+CASES = {"openjd": case_openjd, "slurm": case_slurm, "contact-sheet": case_contact_sheet, "mp4": case_mp4}
+
+
+def main():
+    global A
+    p = argparse.ArgumentParser()
+    p.add_argument("case", choices=sorted(CASES))
+    p.add_argument("--cli", required=True)
+    p.add_argument("--source", required=True)
+    p.add_argument("--work", required=True)
+    A = p.parse_args()
+    work = os.path.join(A.work, A.case)
+    os.makedirs(work, exist_ok=True)
+    try:
+        CASES[A.case](work)
+    except Skip as e:
+        print(f"SKIP: {e}")
+        return SKIP
+    except AssertionError as e:
+        print(f"FAIL: {e}")
+        return 1
+    print("PASS")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
