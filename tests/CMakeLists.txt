@@ -51,3 +51,6 @@ foreach(_kind golden e2e)
     gtest_discover_tests(ryan_${_kind}_tests PROPERTIES LABELS ${_kind} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# Farm templates and preview tools, driven from Python (tests/farm/).
+add_subdirectory(farm)
