@@ -17,9 +17,11 @@
 #include <set>
 #include <sstream>
 
+#include "ryan/animation.h"
 #include "ryan/error.h"
 #include "ryan/log.h"
 #include "ryan/scene.h"
+#include "scene/animation_detail.h"
 #include "scene/geometry.h"
 
 namespace ryan {
@@ -79,8 +81,10 @@ int typeComponents(int type) {
       return 3;
     case TINYGLTF_TYPE_VEC4:
       return 4;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;  // inverse bind matrices only: vertex attributes never allow it
     default:
-      return 0;  // matrices are never vertex attributes
+      return 0;
   }
 }
 
@@ -145,6 +149,11 @@ struct Decoded {
   std::vector<glm::vec4> colors;
   std::map<std::string, CustomAttribute> custom;
   std::vector<glm::uvec3> triangles;
+  // Kept for posing only (Loader::keepAnimation_): joint influences and morph targets.
+  int influences = 0;
+  std::vector<glm::uvec4> joints;
+  std::vector<glm::vec4> weights;
+  std::vector<MorphTarget> targets;
   bool skip = false;
 };
 
@@ -172,7 +181,8 @@ bool imageCallback(tinygltf::Image* image, const int index, std::string*, std::s
 
 class Loader {
  public:
-  explicit Loader(const std::filesystem::path& file) : path_(file), file_(file.string()) {}
+  Loader(const std::filesystem::path& file, AnimatedScene* keep)
+      : path_(file), file_(file.string()), keep_(keep) {}
 
   Scene load() {
     parse();
@@ -181,6 +191,11 @@ class Loader {
     loadImages();
     loadMaterials();
     buildNodes();
+    if (keep_) {
+      keepRest();
+      keepSkins();
+      keepAnimations();
+    }
     traverse();
     if (skippedNonTriangles_ > 0)
       warn(fmt::format("{}: skipped {} point/line primitive(s); only triangles are rendered", file_,
@@ -785,7 +800,7 @@ class Loader {
     if (prim.material >= 0 && std::size_t(prim.material) >= model_.materials.size())
       fail(fmt::format("mesh {} primitive {}: material {} does not exist (the file has {})",
                        meshIndex, primIndex, prim.material, model_.materials.size()));
-    if (!prim.targets.empty())
+    if (!prim.targets.empty() && !keep_)
       warnOnce("morph", "morph targets are not supported; the base shape is used");
 
     constexpr unsigned kScalar = 1u << 1, kVec2 = 1u << 2, kVec3 = 1u << 3, kVec4 = 1u << 4;
@@ -846,12 +861,13 @@ class Loader {
       for (std::size_t i = 0; i < nv; ++i) indices[i] = std::uint32_t(i);
     }
     d.triangles = triangulate(mode, indices);
+    if (keep_) decodeAnimated(prim, where, d);
     return d;
   }
 
   // Puts one decoded primitive into the scene under `world`.
-  void emit(const Decoded& d, const glm::mat4& world, int node, int meshIndex, int primIndex,
-            int instance, int objectId, const std::string& name) {
+  void emit(const Decoded& d, const glm::mat4& world, const glm::mat4& instanceMatrix, int node,
+            int meshIndex, int primIndex, int instance, int objectId, const std::string& name) {
     const auto& prim = model_.meshes[std::size_t(meshIndex)].primitives[std::size_t(primIndex)];
     Mesh m;
     m.name = name;
@@ -924,6 +940,7 @@ class Loader {
     m.colors = d.colors;
     m.custom = d.custom;
     scene_.bounds.extend(b);
+    if (keep_) keepSource(d, m, linear, det, instanceMatrix, node);
     scene_.meshes.push_back(std::move(m));
   }
 
@@ -1057,7 +1074,7 @@ class Loader {
   }
 
   void traverse() {
-    if (!model_.animations.empty())
+    if (!model_.animations.empty() && !keep_)
       warnOnce("anim", "animations are not supported yet; the static pose is used");
     int nextObjectId = 1;
     std::vector<int> stack;
@@ -1072,7 +1089,11 @@ class Loader {
       addCamera(i);
       addLight(i);
       if (n.mesh < 0) continue;
-      if (n.skin >= 0) warnOnce("skin", "skins are not supported yet; meshes use the node pose");
+      if (n.skin >= 0 && !keep_)
+        warnOnce("skin", "skins are not supported yet; meshes use the node pose");
+      if (n.skin >= 0 && std::size_t(n.skin) >= model_.skins.size())
+        fail(fmt::format("node {} ('{}'): skin {} does not exist (the file has {})", i, n.name,
+                         n.skin, model_.skins.size()));
       const auto& mesh = model_.meshes[std::size_t(n.mesh)];
       const std::string name = !n.name.empty()      ? n.name
                                : !mesh.name.empty() ? mesh.name
@@ -1086,14 +1107,282 @@ class Loader {
         const int id = nextObjectId++;
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
           const Decoded& d = decode(n.mesh, int(p));
-          if (!d.skip) emit(d, world, int(i), n.mesh, int(p), int(k), id, name);
+          if (!d.skip)
+            emit(d, world, inst.empty() ? glm::mat4(1.0f) : inst[k], int(i), n.mesh, int(p), int(k),
+                 id, name);
         }
       }
     }
   }
 
+  // ---- animation (loadAnimatedScene only; docs/animation.md) -------------------------------
+
+  // Node TRS as the file gives it (localMatrix has checked it) and the default morph weights.
+  void keepRest() {
+    auto& rest = keep_->rest;
+    rest.resize(model_.nodes.size());
+    for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
+      const auto& n = model_.nodes[i];
+      NodeRest& r = rest[i];
+      if (!n.matrix.empty()) {
+        r.hasMatrix = true;
+        r.matrix = scene_.nodes[i].local;
+      } else {
+        if (n.translation.size() == 3)
+          r.translation = {f32(n.translation[0]), f32(n.translation[1]), f32(n.translation[2])};
+        if (n.rotation.size() == 4) {
+          const glm::quat q(f32(n.rotation[3]), f32(n.rotation[0]), f32(n.rotation[1]),
+                            f32(n.rotation[2]));
+          r.rotation = q / glm::length(q);
+        }
+        if (n.scale.size() == 3) r.scale = {f32(n.scale[0]), f32(n.scale[1]), f32(n.scale[2])};
+      }
+      if (n.mesh < 0) continue;
+      const auto& mesh = model_.meshes[std::size_t(n.mesh)];
+      std::size_t targets = 0;
+      for (const auto& prim : mesh.primitives) targets = std::max(targets, prim.targets.size());
+      r.weights.assign(targets, 0.0f);
+      const std::vector<double>& w = !n.weights.empty() ? n.weights : mesh.weights;
+      if (w.empty()) continue;
+      if (w.size() != targets)
+        fail(fmt::format("node {} ('{}'): {} morph weights for {} morph targets", i, n.name,
+                         w.size(), targets));
+      for (std::size_t k = 0; k < targets; ++k) {
+        r.weights[k] = f32(w[k]);
+        if (!std::isfinite(r.weights[k]))
+          fail(fmt::format("node {} ('{}'): a morph weight is not finite", i, n.name));
+      }
+    }
+  }
+
+  void keepSkins() {
+    for (std::size_t s = 0; s < model_.skins.size(); ++s) {
+      const auto& sk = model_.skins[s];
+      const std::string who = fmt::format("skin {} ('{}')", s, sk.name);
+      Skin out;
+      if (sk.joints.empty()) fail(who + ": no joints");
+      for (int j : sk.joints)
+        if (j < 0 || std::size_t(j) >= model_.nodes.size())
+          fail(fmt::format("{}: joint node {} does not exist (the file has {} nodes)", who, j,
+                           model_.nodes.size()));
+      out.joints = sk.joints;
+      out.skeleton = sk.skeleton;
+      out.inverseBind.assign(sk.joints.size(), glm::mat4(1.0f));
+      if (sk.inverseBindMatrices >= 0) {
+        const auto v = readFloats(sk.inverseBindMatrices, who + " inverseBindMatrices", 1u << 16);
+        if (v.size() / 16 < sk.joints.size())
+          fail(fmt::format("{}: {} inverse bind matrices for {} joints", who, v.size() / 16,
+                           sk.joints.size()));
+        for (std::size_t j = 0; j < sk.joints.size(); ++j) {
+          std::memcpy(glm::value_ptr(out.inverseBind[j]), &v[16 * j], 16 * sizeof(float));
+          if (!finite(out.inverseBind[j]))
+            fail(fmt::format("{}: inverse bind matrix {} is not finite", who, j));
+        }
+      }
+      keep_->skins.push_back(std::move(out));
+    }
+  }
+
+  void keepAnimations() {
+    constexpr unsigned kScalar = 1u << 1, kVec3 = 1u << 3, kVec4 = 1u << 4;
+    for (std::size_t a = 0; a < model_.animations.size(); ++a) {
+      const auto& an = model_.animations[a];
+      const std::string who = fmt::format("animation {} ('{}')", a, an.name);
+      Animation out;
+      out.name = an.name;
+      std::vector<int> accessorComponents;
+      for (std::size_t k = 0; k < an.samplers.size(); ++k) {
+        const auto& s = an.samplers[k];
+        const std::string sw = fmt::format("{} sampler {}", who, k);
+        AnimationSampler o;
+        if (s.interpolation == "STEP")
+          o.interpolation = Interpolation::Step;
+        else if (s.interpolation == "CUBICSPLINE")
+          o.interpolation = Interpolation::CubicSpline;
+        else if (s.interpolation == "LINEAR" || s.interpolation.empty())
+          o.interpolation = Interpolation::Linear;
+        else
+          fail(fmt::format("{}: unknown interpolation '{}'", sw, s.interpolation));
+        o.input = readFloats(s.input, sw + " input", kScalar);
+        for (std::size_t i = 0; i < o.input.size(); ++i)
+          if (!std::isfinite(o.input[i]) || (i > 0 && !(o.input[i] > o.input[i - 1])))
+            fail(fmt::format("{} input: key times are not finite and strictly increasing", sw));
+        o.output = readFloats(s.output, sw + " output", kScalar | kVec3 | kVec4, &o.components);
+        for (float v : o.output)
+          if (!std::isfinite(v)) fail(fmt::format("{} output: a value is not finite", sw));
+        accessorComponents.push_back(o.components);
+        out.samplers.push_back(std::move(o));
+      }
+      for (std::size_t c = 0; c < an.channels.size(); ++c) {
+        const auto& ch = an.channels[c];
+        const std::string cw = fmt::format("{} channel {}", who, c);
+        if (ch.target_node < 0) {
+          warnOnce("anim no node", cw + ": no target node (an extension's target?); ignored");
+          continue;
+        }
+        if (std::size_t(ch.target_node) >= model_.nodes.size())
+          fail(fmt::format("{}: node {} does not exist (the file has {})", cw, ch.target_node,
+                           model_.nodes.size()));
+        if (ch.sampler < 0 || std::size_t(ch.sampler) >= out.samplers.size())
+          fail(fmt::format("{}: sampler {} does not exist (the animation has {})", cw, ch.sampler,
+                           out.samplers.size()));
+        AnimationChannel o;
+        o.node = ch.target_node;
+        o.sampler = ch.sampler;
+        int comps = 0;
+        if (ch.target_path == "translation")
+          o.path = AnimationPath::Translation, comps = 3;
+        else if (ch.target_path == "rotation")
+          o.path = AnimationPath::Rotation, comps = 4;
+        else if (ch.target_path == "scale")
+          o.path = AnimationPath::Scale, comps = 3;
+        else if (ch.target_path == "weights")
+          o.path = AnimationPath::Weights, comps = 1;
+        else {
+          warnOnce("anim path " + ch.target_path,
+                   fmt::format("{}: path '{}' is not supported; ignored", cw, ch.target_path));
+          continue;
+        }
+        if (keep_->rest[std::size_t(o.node)].hasMatrix) {
+          warnOnce(fmt::format("anim matrix {}", o.node),
+                   fmt::format("{}: node {} has a matrix, which glTF forbids animating; ignored",
+                               cw, o.node));
+          continue;
+        }
+        AnimationSampler& s = out.samplers[std::size_t(o.sampler)];
+        const int given = accessorComponents[std::size_t(o.sampler)];
+        const std::size_t perKey = s.interpolation == Interpolation::CubicSpline ? 3 : 1;
+        std::size_t expected = s.input.size() * perKey * std::size_t(comps);
+        if (o.path == AnimationPath::Weights) {
+          const std::size_t targets = keep_->rest[std::size_t(o.node)].weights.size();
+          if (targets == 0) fail(fmt::format("{}: node {} has no morph targets", cw, o.node));
+          expected = s.input.size() * perKey * targets;
+          s.components = int(targets);  // one element per key holds every target's weight
+        }
+        if (given != comps || s.output.size() != expected)
+          fail(fmt::format("{}: output of sampler {} does not fit its {} keys for '{}'", cw,
+                           o.sampler, s.input.size(), ch.target_path));
+        out.channels.push_back(o);
+      }
+      keep_->animations.push_back(std::move(out));
+    }
+  }
+
+  // JOINTS_n/WEIGHTS_n (n = 0, 1) and morph targets of one primitive.
+  void decodeAnimated(const tinygltf::Primitive& prim, const std::string& where, Decoded& d) {
+    constexpr unsigned kVec3 = 1u << 3, kVec4 = 1u << 4;
+    const std::size_t nv = d.positions.size();
+    auto read = [&](const std::string& name, unsigned allowed) {
+      auto it = prim.attributes.find(name);
+      if (it == prim.attributes.end()) return std::vector<float>{};
+      auto v = readFloats(it->second, name + " " + where, allowed);
+      const std::size_t comps = allowed == kVec4 ? 4 : 3;
+      if (v.size() != nv * comps)
+        fail(fmt::format("accessor {} ({} {}): count {} differs from POSITION's {}", it->second,
+                         name, where, v.size() / comps, nv));
+      for (float x : v)
+        if (!std::isfinite(x))
+          fail(fmt::format("accessor {} ({} {}): a value is not finite", it->second, name, where));
+      return v;
+    };
+    std::vector<float> joints[2], weights[2];
+    int sets = 0;
+    for (; sets < 2; ++sets) {
+      joints[sets] = read(fmt::format("JOINTS_{}", sets), kVec4);
+      weights[sets] = read(fmt::format("WEIGHTS_{}", sets), kVec4);
+      if (joints[sets].empty() != weights[sets].empty())
+        fail(fmt::format("JOINTS_{0} and WEIGHTS_{0} {1}: one is missing", sets, where));
+      if (joints[sets].empty()) break;
+      for (float j : joints[sets])
+        if (j < 0.0f || j != std::floor(j))
+          fail(fmt::format("JOINTS_{} {}: a joint index is not a non-negative integer", sets,
+                           where));
+    }
+    d.influences = 4 * sets;
+    d.joints.resize(nv * std::size_t(sets));
+    d.weights.resize(nv * std::size_t(sets));
+    for (std::size_t v = 0; v < nv; ++v)
+      for (int k = 0; k < sets; ++k) {
+        const float* j = &joints[k][4 * v];
+        const float* w = &weights[k][4 * v];
+        d.joints[v * std::size_t(sets) + std::size_t(k)] = {j[0], j[1], j[2], j[3]};
+        d.weights[v * std::size_t(sets) + std::size_t(k)] = {w[0], w[1], w[2], w[3]};
+      }
+    for (std::size_t t = 0; t < prim.targets.size(); ++t) {
+      const auto& target = prim.targets[t];
+      MorphTarget mt;
+      auto delta = [&](const char* name, bool wanted) {
+        std::vector<glm::vec3> out;
+        auto it = target.find(name);
+        if (!wanted || it == target.end()) return out;
+        const std::string what = fmt::format("morph target {} {} {}", t, name, where);
+        const auto v = readFloats(it->second, what, kVec3);
+        if (v.size() != 3 * nv)
+          fail(fmt::format("accessor {} ({}): count {} differs from POSITION's {}", it->second,
+                           what, v.size() / 3, nv));
+        out.resize(nv);
+        for (std::size_t i = 0; i < nv; ++i) {
+          out[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+          if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z))
+            fail(fmt::format("accessor {} ({}): a delta is not finite", it->second, what));
+        }
+        return out;
+      };
+      mt.positions = delta("POSITION", true);
+      mt.normals = delta("NORMAL", !d.normals.empty());
+      mt.tangents = delta("TANGENT", !d.tangents.empty());
+      d.targets.push_back(std::move(mt));
+    }
+  }
+
+  // The local-space source of the Scene mesh `m` just emitted (same index).
+  void keepSource(const Decoded& d, const Mesh& m, const glm::mat3& linear, float det,
+                  const glm::mat4& instance, int node) {
+    MeshSource s;
+    s.node = node;
+    s.instance = instance;
+    s.skin = model_.nodes[std::size_t(node)].skin;
+    s.positions = d.positions;
+    s.normals = d.normals;
+    if (!m.tangents.empty() && det != 0.0f) {
+      // Tangents as the renderer has them (the file's, or generated for a normal map), back
+      // in local space: posing transforms them like the file's.
+      const glm::mat3 inv = glm::inverse(linear);
+      s.tangents.resize(m.tangents.size());
+      for (std::size_t i = 0; i < m.tangents.size(); ++i) {
+        glm::vec3 t = inv * glm::vec3(m.tangents[i]);
+        const float len = glm::length(t);
+        t = len > 1e-20f && std::isfinite(len) ? t / len : glm::vec3(m.tangents[i]);
+        s.tangents[i] = glm::vec4(t, det < 0.0f ? -m.tangents[i].w : m.tangents[i].w);
+      }
+    }
+    s.targets = d.targets;
+    if (s.skin >= 0) {
+      const Skin& skin = keep_->skins[std::size_t(s.skin)];
+      if (d.influences == 0) {
+        warnOnce("skin no joints",
+                 fmt::format("node {}: skinned mesh {} has no JOINTS_0/WEIGHTS_0; posed rigidly",
+                             node, m.gltfMesh));
+        s.skin = -1;
+      }
+      for (std::size_t i = 0; i < d.joints.size(); ++i)
+        for (int k = 0; k < 4; ++k)
+          if (d.weights[i][k] != 0.0f && d.joints[i][k] >= skin.joints.size())
+            fail(fmt::format("mesh {}: joint {} of vertex {} is not in skin {} ({} joints)",
+                             m.gltfMesh, d.joints[i][k], i / std::size_t(d.influences / 4), s.skin,
+                             skin.joints.size()));
+      s.influences = s.skin >= 0 ? d.influences : 0;
+      if (s.skin >= 0) {
+        s.joints = d.joints;
+        s.weights = d.weights;
+      }
+    }
+    keep_->sources.push_back(std::move(s));
+  }
+
   std::filesystem::path path_;
-  std::string file_;  // as the user named it: every message starts with it
+  std::string file_;               // as the user named it: every message starts with it
+  AnimatedScene* keep_ = nullptr;  // loadAnimatedScene: also keep what posing needs
   tinygltf::Model model_;
   ImageLog images_;
   Scene scene_;
@@ -1104,6 +1393,13 @@ class Loader {
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file) { return Loader(file).load(); }
+Scene loadScene(const std::filesystem::path& file) { return Loader(file, nullptr).load(); }
+
+AnimatedScene loadAnimatedScene(const std::filesystem::path& file) {
+  AnimatedScene anim;
+  anim.scene = Loader(file, &anim).load();
+  finishAnimatedScene(anim);
+  return anim;
+}
 
 }  // namespace ryan
