@@ -1,0 +1,48 @@
+# The bathroom shot (docs/demo-scenes.md), after the paper's Figure 12: the figure at the
+# sink in a tiled bathroom; the boss looks at the back wall from the front right.
+scene: bathroom.glb
+shot: bathroom
+frames: {start: 1, end: 24, fps: 24}
+render:
+  resolution: [640, 360]
+  samples: 8
+  background: [0.05, 0.05, 0.06]
+  ambient: [0.06, 0.06, 0.06]
+camera: {node: BossCam}
+default_lights: off
+illumination: virtual
+normalize: true
+lackeys:
+  - name: face
+    node: FaceCam
+    weights:
+      select: [FigHead*, FigEye*, FigNose, FigNeck*]
+      centre_of_interest: {point: [0.384, 1.656, -0.601], inner: 0.15, outer: 0.4, falloff: smooth}
+  # The mirror and the sink seen square on, inside a direction cone around MirrorCam's
+  # axis: the mirror turns towards the boss; the sink is pinned where the boss sees it.
+  - name: mirror
+    node: MirrorCam
+    weights:
+      select: [Mirror*, Sink*]
+      direction: {inner: 12, outer: 30, falloff: smooth}
+    constraints:
+      - {name: sink, objects: [Sink*], from: {node: SinkTarget}, to: {node: SinkTarget}}
+  # A chain: the boss -> `high` (path point, one in-between) -> `tub` (from above the rim,
+  # one in-between). The bathtub opens up so the boss sees into it.
+  - name: high
+    node: HighCam
+    inbetweens: 1
+  - name: tub
+    parent: high
+    node: TubCam
+    inbetweens: 1
+    weights:
+      select: [Bathtub*]
+      centre_of_interest: {point: [-1.395, 0.3, -0.620], inner: 0.6, outer: 1.6, falloff: smooth}
+subdivision:
+  - nodes: [Fig*]
+    level: 1
+    scheme: loop
+  - nodes: [Bathtub, Sink]
+    level: 2
+    scheme: bilinear
