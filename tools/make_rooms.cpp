@@ -437,8 +437,9 @@ void writeBathroom(const std::filesystem::path& file) {
   const glm::vec3 faceEye =
       f.head + 0.55f * glm::vec3(glm::mat4_cast(aboutY(10.0f)) * glm::vec4(bossEye - f.head, 0));
   addAimedCamera(b, "FaceCam", faceEye, f.head, bossEye, bossAt, fov);
-  // The mirror seen square on: its cone turns the mirror and the sink towards the boss.
-  addAimedCamera(b, "MirrorCam", {0.4f, 1.5f, 1.3f}, mirrorAt, bossEye, bossAt, fov);
+  // The mirror seen square on from 0.77 of the boss's distance: its cone turns the mirror
+  // (and the sink, which the shot pins) towards the boss.
+  addAimedCamera(b, "MirrorCam", {0.45f, 1.5f, 0.8f}, mirrorAt, bossEye, bossAt, fov);
   // A chain to the bathtub: from higher up (path point), then from above its rim, so the
   // boss sees into the tub.
   const glm::vec3 tubMiddle = tubAt + glm::vec3(0.0f, 0.3f, 0.0f);
