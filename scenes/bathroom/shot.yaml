@@ -1,5 +1,6 @@
 # The bathroom shot (docs/demo-scenes.md), after the paper's Figure 12: the figure at the
-# sink in a tiled bathroom; the boss looks at the back wall from the front right.
+# sink in a tiled bathroom; the boss looks at the back wall from the front right. The mirror
+# is a smooth metallic plane: it reflects once the renderer traces reflections.
 scene: bathroom.glb
 shot: bathroom
 frames: {start: 1, end: 24, fps: 24}
@@ -13,6 +14,8 @@ default_lights: off
 illumination: virtual
 normalize: true
 lackeys:
+  # The figure's face, seen from 1.8x nearer and a little more from the front: the head
+  # grows where the boss sees it.
   - name: face
     node: FaceCam
     weights:

@@ -14,22 +14,22 @@ default_lights: off
 illumination: virtual
 normalize: true
 lackeys:
-  # The figure's face, seen from closer and more from the front: the head grows where the
-  # boss sees it, the rest of the body falls off to the boss's view.
+  # The figure's face, seen from 2.5x nearer and a little more from the front: the head
+  # grows where the boss sees it (FaceCam is aimed so the head keeps its pixel).
   - name: face
     node: FaceCam
     weights:
       select: [FigHead*, FigEye*, FigNose, FigNeck*]
       centre_of_interest: {point: [0.530, 1.656, -0.448], inner: 0.15, outer: 0.4, falloff: smooth}
-  # The counter and the back wall, seen square on from the middle of the room, inside a
-  # direction cone around CounterCam's axis: they bend towards the viewer.
+  # The counter, seen more square on from the middle of the room, inside a direction cone
+  # around CounterCam's axis: it bends towards the viewer.
   - name: counter
     node: CounterCam
     weights:
       select: [Counter*]
       direction: {inner: 10, outer: 30, falloff: smooth}
   # A chain: the boss -> `aisle` (a high view, one generated in-between) -> `hero` (low,
-  # looking up at the figure). A wide centre of interest on the figure's chest drives it.
+  # looking up at the figure). A wide centre of interest on the figure's pelvis drives it.
   - name: aisle
     node: AisleCam
     inbetweens: 1
