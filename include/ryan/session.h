@@ -23,14 +23,15 @@ struct FrameRange {
 FrameRange parseFrameRange(const std::string& text, const std::string& what);
 
 // What the job renders (docs/views.md): the non-linear projection through the boss (default),
-// the boss camera with the projection off, or one lackey's camera alone, over the whole image.
+// the boss camera with the projection off, one lackey's camera alone, over the whole image, or
+// the overview: a third-person camera on the undeformed scene with every camera drawn.
 struct ViewSpec {
-  enum class Kind { Boss, Linear, Lackey };
+  enum class Kind { Boss, Linear, Lackey, Overview };
   Kind kind = Kind::Boss;
   std::string lackey;  // Kind::Lackey: the lackey's name
 };
 
-// "boss", "linear" or "lackey:NAME". Throws InputError naming `what` (e.g. "--view").
+// "boss", "linear", "overview" or "lackey:NAME". Throws InputError naming `what` (e.g. "--view").
 ViewSpec parseView(const std::string& text, const std::string& what);
 
 struct RunOptions {

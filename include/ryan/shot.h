@@ -103,7 +103,10 @@ struct Shot {
   int frameEnd = 1;
   double fps = 24.0;
   RenderSettings render;
-  CameraSpec camera;          // the boss
+  CameraSpec camera;  // the boss
+  // `overview:`: the third-person camera of --view overview (docs/views.md); unset: framed
+  // on the scene and every camera's eye.
+  std::optional<CameraSpec> overview;
   std::vector<Light> lights;  // extra lights, world space
   DefaultLights defaultLights = DefaultLights::Auto;
 

@@ -119,8 +119,9 @@ int main(int argc, char** argv) {
   app.add_option("--aov", aovs,
                  "AOVs for the EXR: depth,normal,albedo,object_id,weights,displacement");
   app.add_option("--view", view,
-                 "boss (the non-linear projection), linear (projection off) or lackey:NAME "
-                 "(that lackey's camera alone)");
+                 "boss (the non-linear projection), linear (projection off), lackey:NAME "
+                 "(that lackey's camera alone) or overview (a third-person view of every "
+                 "camera's frustum and filmbox)");
   app.add_option("--export-deformed", exportDir,
                  "Write each frame's deformed scene as DIR/NAME.glb (positions, weights)");
   app.add_flag("--skip-existing", opt.skipExisting, "Skip frames whose every output file exists");

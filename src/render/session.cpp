@@ -1,5 +1,6 @@
 // The render job: shot + scene in, frames on disk out. Everything that can be checked is
 // checked before the first frame, so a bad job fails in a second, not after an hour.
+#include "render/overview.h"
 #include "render/projection_setup.h"
 #include "render/subdivide_pass.h"
 
@@ -226,12 +227,17 @@ ViewSpec parseView(const std::string& text, const std::string& what) {
     v.kind = ViewSpec::Kind::Linear;
     return v;
   }
+  if (text == "overview") {
+    v.kind = ViewSpec::Kind::Overview;
+    return v;
+  }
   if (text.rfind("lackey:", 0) == 0 && text.size() > 7) {
     v.kind = ViewSpec::Kind::Lackey;
     v.lackey = text.substr(7);
     return v;
   }
-  throw InputError(fmt::format("{}: expected boss, linear or lackey:NAME, got '{}'", what, text));
+  throw InputError(
+      fmt::format("{}: expected boss, linear, overview or lackey:NAME, got '{}'", what, text));
 }
 
 Camera resolveBossCamera(const Shot& shot, const Scene& scene) {
@@ -370,6 +376,8 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
     whole.filmbox = glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
     viewCamera = lackeyCamera(whole, boss);
   }
+  const bool overview = options.view.kind == ViewSpec::Kind::Overview;
+  if (overview) viewCamera = overviewCamera(shot, scene, setup);
   const bool deformView = projecting && options.view.kind == ViewSpec::Kind::Boss;
   const bool exporting = !options.exportDeformedDir.empty();
 
@@ -428,7 +436,11 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
       ro.progress = callbacks.tileProgress;
       // The linear and lackey views are plain linear renders: the boss's eye shades.
       ro.illumination = deformView ? shot.illumination : Illumination::Boss;
+      // The overview's lines are depth-tested against the scene (docs/views.md).
+      if (overview && std::find(rs.aovs.begin(), rs.aovs.end(), Aov::Depth) == rs.aovs.end())
+        ro.settings.aovs.push_back(Aov::Depth);
       Film film = renderer->render(viewCamera, ro, fr.stats);
+      if (overview) drawLines(film, viewCamera, overviewLines(projection, scene.bounds));
       fr.stats.triangles = report.triangles;
       fr.stats.bvhBuildMs = index == 0 ? report.bvhBuildMs : 0.0;
 

@@ -204,9 +204,9 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
   const Field root = Field::root(docs[0], name);
   if (!root.isMap())
     root.fail(fmt::format("expected a map of shot keys at the top, got {}", root.describe()));
-  const Map top =
-      root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights", "default_lights",
-                  "illumination", "normalize", "lackeys", "constraints", "subdivision"});
+  const Map top = root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights",
+                              "default_lights", "illumination", "normalize", "lackeys",
+                              "constraints", "subdivision", "overview"});
 
   Shot s;
   s.file = file;
@@ -241,6 +241,9 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
   const Field& cam = boss ? boss : camera;
   s.camera = shot::readCameraSpec(cam.asMap(shot::cameraKeys()));
   if (!cam) s.camera.where = SourceLocation{name, 0, 0, "camera"};
+  // The camera of --view overview: the same keys as the boss's.
+  if (const Field ov = top["overview"])
+    s.overview = shot::readCameraSpec(ov.asMap(shot::cameraKeys()));
 
   std::size_t index = 0;
   for (const Field& item : top["lights"].present() ? top["lights"].asList() : std::vector<Field>{})

@@ -1,0 +1,78 @@
+// --view overview (paper §3.4, the "global view"; docs/views.md): a third-person camera that
+// renders the undeformed scene, with every camera's frustum, every lackey's filmbox and the
+// constraint frames F_f / F_t drawn over it as depth-tested lines.
+#pragma once
+
+#include <ryan/camera.h>
+#include <ryan/film.h>
+#include <ryan/projection.h>
+#include <ryan/scene.h>
+#include <ryan/shot.h>
+
+#include <glm/glm.hpp>
+
+#include <span>
+#include <vector>
+
+namespace ryan {
+
+// A world-space segment and its linear RGB colour.
+struct OverviewLine {
+  glm::vec3 a{0.0f};
+  glm::vec3 b{0.0f};
+  glm::vec3 color{1.0f};
+};
+
+// The legend of docs/views.md (linear RGB).
+namespace overview_colors {
+inline constexpr glm::vec3 kBoss{1.0f, 0.8f, 0.0f};  // yellow
+// Lackeys, by term (the shot's lackey order, path-only lackeys skipped), cycling.
+inline constexpr glm::vec3 kLackeys[] = {
+    {0.0f, 0.8f, 1.0f},   // cyan
+    {1.0f, 0.2f, 0.9f},   // magenta
+    {0.2f, 1.0f, 0.3f},   // green
+    {0.55f, 0.45f, 1.0f}  // violet
+};
+inline constexpr float kInbetween = 0.4f;  // chain in-betweens: the lackey's colour times this
+inline constexpr float kFrameFrom = 0.5f;  // F_f axes: RGB times this (F_t: full RGB)
+}  // namespace overview_colors
+
+// How far a camera's frustum is drawn along its axis: min(far, 1.2 x the axis distance of the
+// bounds' far side), and at least 2 x near (a far plane fitted to the scene is often huge).
+float frustumDisplayDistance(const Camera& camera, const Bounds& bounds);
+
+// The point of screen position (x, y) of `camera` (its S, so inside its filmbox) at eye-space
+// distance `distance` along its optical axis.
+glm::vec3 unprojectAtDistance(const Camera& camera, float x, float y, float distance);
+
+// The 12 edges of a frustum: eye (perspective; the near rectangle for orthographic) to the 4
+// far corners, the near rectangle and the far rectangle at `displayDistance`. The corners
+// are those of the camera's filmbox in screen space.
+void appendFrustum(std::vector<OverviewLine>& out, const Camera& camera, float displayDistance,
+                   const glm::vec3& color);
+
+// The rectangle [x0, y0, w, h] of `boss`'s screen space at eye-space distance `distance`:
+// a lackey's filmbox where it sits in the boss image.
+void appendScreenRect(std::vector<OverviewLine>& out, const Camera& boss, const glm::vec4& rect,
+                      float distance, const glm::vec3& color);
+
+// A frame's three axes from its origin, `length` long (the frame's scale ignored), red, green
+// and blue times `brightness`.
+void appendFrameAxes(std::vector<OverviewLine>& out, const ConstraintFrame& frame, float length,
+                     float brightness);
+
+// Every line of the overview for one frame: the boss (frustum), each term's path cameras
+// (frustum and filmbox; in-betweens dimmer), each constraint's F_t and F_f.
+std::vector<OverviewLine> overviewLines(const ProjectionFrame& frame, const Bounds& bounds);
+
+// The shot's `overview:` camera (node or eye/target), else one framed on the union of the
+// scene bounds and every camera's eye (frameBounds).
+Camera overviewCamera(const Shot& shot, const Scene& scene, const ProjectionSetup& setup);
+
+// Draws anti-aliased one-pixel lines into film.color through `camera`'s S, clipped to its
+// near plane. Where film.depth is present a line pixel is drawn only if its eye-space axis
+// distance is not behind the surface there (relative tolerance 1e-3), so the scene occludes
+// lines; without depth every line pixel is drawn. Alpha becomes 1 under a line.
+void drawLines(Film& film, const Camera& camera, std::span<const OverviewLine> lines);
+
+}  // namespace ryan
