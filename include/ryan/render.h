@@ -20,13 +20,16 @@ struct RenderStats {
   double bvhBuildMs = 0.0;
   std::uint64_t primaryRays = 0;
   std::uint64_t shadowRays = 0;
-  double renderSeconds = 0.0;  // trace + shade of the frame, not BVH build or output
+  std::uint64_t reflectionRays = 0;  // mirror rays (their shadow rays count in shadowRays)
+  double renderSeconds = 0.0;        // trace + shade of the frame, not BVH build or output
   // The deformed scene (Renderer::setDeformation): the last build or refit, and how many
   // refits it has had since it was built (0: the last call built it).
   double deformedBvhMs = 0.0;
   int deformedRefits = 0;
   double mraysPerSecond() const {
-    return renderSeconds > 0 ? double(primaryRays + shadowRays) / renderSeconds * 1e-6 : 0.0;
+    return renderSeconds > 0
+               ? double(primaryRays + shadowRays + reflectionRays) / renderSeconds * 1e-6
+               : 0.0;
   }
 };
 
@@ -36,10 +39,28 @@ using ProgressFn = std::function<void(int tilesDone, int tilesTotal)>;
 struct RenderOptions {
   RenderSettings settings;
   int threads = 0;  // 0: all cores
-  // The view vector of shading: towards the boss eye, or towards each point's virtual eye
-  // (Deformation::virtualEyes, interpolated at the hit). Without a deformation: the boss.
-  Illumination illumination = Illumination::Boss;
+  // The view vector of shading: towards the boss eye, towards each point's virtual eye
+  // (Deformation::virtualEyes, interpolated at the hit), or the blend of the boss's and the
+  // contributing lackeys' views (Deformation::terms). Without a deformation: the boss.
+  Illumination illumination = Illumination::Blend;
+  // Per Scene mesh (Shot::illuminationObjects resolved); empty: `illumination` everywhere.
+  std::vector<Illumination> meshIllumination;
+  // Fig. 9 comparison switch: Deformed traces shadow rays from the deformed point in the
+  // deformed scene (wrong, paper §3.2). Without a deformation both are the same.
+  ShadowSource shadows = ShadowSource::Undeformed;
+  // Mirror bounces of metallic smooth surfaces (docs/rendering-model.md "Reflections"):
+  // 0 turns reflections off; clamped to kMaxBounces.
+  int maxBounces = 1;
+  static constexpr int kMaxBounces = 2;
   ProgressFn progress;
+};
+
+// One view blended by Illumination::Blend (paper §3.3): a lackey's term, as the frame's
+// ProjectionTerm: the eyes of its path c1 .. cm (one eye for an unchained lackey; c0 is the
+// boss). Its weight is Deformation::weights[.. lackey].
+struct BlendTerm {
+  int lackey = -1;
+  std::vector<glm::vec3> eyes;
 };
 
 // One frame's deformed geometry: per Scene mesh, in the mesh's vertex order (the topology is
@@ -49,12 +70,20 @@ struct Deformation {
   std::vector<std::vector<glm::vec3>> positions;    // P' per vertex
   std::vector<std::vector<float>> weights;          // vertexCount * lackeys.size()
   std::vector<std::vector<glm::vec3>> virtualEyes;  // per vertex (Illumination::Virtual)
+  glm::vec3 bossEye{0.0f};                          // the boss eye the terms were built with (c0)
+  std::vector<BlendTerm> terms;  // ProjectionFrame::terms(): the views of Illumination::Blend
 };
 
 // Evaluates weights and deformation of every mesh for one frame (src/projection does the
 // math; OpenMP over vertices). Never NaN or Inf. A mesh no lackey gives a weight (all its
 // weights 0, so P' = P) keeps empty vectors: nothing to store, nothing to refit.
 Deformation deformScene(const ProjectionFrame& frame, const Scene& scene);
+
+// RenderOptions::meshIllumination for a shot: per Scene mesh, the mode of the first of
+// shot.illuminationObjects whose nodes match the mesh's node name, else shot.illumination.
+// Empty when the shot has no per-object rules. Throws InputError (at the rule) for a name or
+// glob that matches no mesh.
+std::vector<Illumination> meshIllumination(const Shot& shot, const Scene& scene);
 
 // Owns the acceleration structures of one scene. Build once, render many frames.
 class Renderer {

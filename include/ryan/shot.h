@@ -48,9 +48,22 @@ struct RenderSettings {
 
 enum class DefaultLights { Auto, On, Off };  // Auto: the rig only when there is no light
 
-// Which eye shades a point (paper §3.3): the boss's, or the weight-interpolated virtual eye
-// of the boss and the lackeys. `blend` (several views mixed) comes with the shading issue.
-enum class Illumination { Boss, Virtual };
+// Which eye shades a point (paper §3.3): the boss's; the weight-interpolated virtual eye of
+// the boss and the lackeys; or `Blend` (the default): shaded from the boss and from every
+// contributing lackey, mixed with the normalised weights (docs/rendering-model.md).
+enum class Illumination { Boss, Virtual, Blend };
+
+// Per-object illumination (`illumination: {default: .., objects: {GLOB: mode}}`): the first
+// rule whose nodes match a mesh's node name applies.
+struct IlluminationRule {
+  std::vector<std::string> nodes;  // node names / globs
+  Illumination mode = Illumination::Blend;
+  SourceLocation where;
+};
+
+// Which geometry casts shadows (paper §3.2, Fig. 9): the undeformed scene (right, the
+// default), or the deformed one from the deformed point (wrong: for comparison only).
+enum class ShadowSource { Undeformed, Deformed };
 
 // A constraint frame as the shot gives it: explicit TRS, or a glTF node's world frame
 // (`node`, resolved against the scene; then `frame` is unused).
@@ -114,7 +127,9 @@ struct Shot {
   std::vector<LackeySpec> lackeys;
   std::vector<ConstraintSpec> constraints;  // shared by every lackey (per object or global)
   bool normalize = false;                   // where the weights sum past 1, scale them to sum to 1
-  Illumination illumination = Illumination::Boss;
+  Illumination illumination = Illumination::Blend;  // for objects no rule names
+  std::vector<IlluminationRule> illuminationObjects;
+  ShadowSource shadows = ShadowSource::Undeformed;
   std::vector<SubdivisionRule> subdivision;  // the first rule matching a node applies
 };
 

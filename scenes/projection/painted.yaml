@@ -7,6 +7,8 @@ render:
   samples: 16
   background: [0.05, 0.05, 0.06]
 camera: {node: BossCam}
+# Shaded from the boss alone: the golden references predate blended illumination.
+illumination: boss
 lackeys:
   - name: close
     node: CloseCam

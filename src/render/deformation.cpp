@@ -1,7 +1,12 @@
 // One frame's deformed geometry (DESIGN.md §2): deformMesh per Scene mesh and the virtual
 // eye per vertex. The projection math is src/projection's; this only fills the buffers.
+#include <ryan/error.h>
 #include <ryan/render.h>
 #include <ryan/weights.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
 
 #include <cassert>
 #include <cmath>
@@ -32,6 +37,13 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
   Deformation d;
   const std::size_t nLackeys = frame.lackeyCount();
   for (const Lackey& l : frame.setup().lackeys) d.lackeys.push_back(l.name);
+  d.bossEye = frame.boss().eye();
+  for (const ProjectionTerm& t : frame.terms()) {
+    BlendTerm b;
+    b.lackey = t.lackey;
+    for (const PathCamera& c : t.path) b.eyes.push_back(c.camera.eye());
+    d.terms.push_back(std::move(b));
+  }
   const std::size_t nMeshes = scene.meshes.size();
   d.positions.resize(nMeshes);
   d.weights.resize(nMeshes);
@@ -76,6 +88,29 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
 #endif
   }
   return d;
+}
+
+std::vector<Illumination> meshIllumination(const Shot& shot, const Scene& scene) {
+  std::vector<Illumination> modes;
+  if (shot.illuminationObjects.empty()) return modes;
+  for (const IlluminationRule& rule : shot.illuminationObjects)
+    for (const std::string& pattern : rule.nodes)
+      if (std::none_of(scene.meshes.begin(), scene.meshes.end(),
+                       [&](const Mesh& m) { return globMatch(pattern, m.name); })) {
+        SourceLocation where = rule.where;
+        if (where.file.empty()) where.file = "illumination";
+        throw InputError(where, fmt::format("'{}' matches no mesh node in {}", pattern,
+                                            scene.source.filename().string()));
+      }
+  modes.assign(scene.meshes.size(), shot.illumination);
+  for (std::size_t g = 0; g < scene.meshes.size(); ++g)
+    for (const IlluminationRule& rule : shot.illuminationObjects)
+      if (std::any_of(rule.nodes.begin(), rule.nodes.end(),
+                      [&](const std::string& p) { return globMatch(p, scene.meshes[g].name); })) {
+        modes[g] = rule.mode;
+        break;
+      }
+  return modes;
 }
 
 }  // namespace ryan

@@ -6,7 +6,10 @@
 #include <ryan/error.h>
 #include <ryan/render.h>
 
+#include <ryan/projection.h>
+
 #include "render/sampling.h"
+#include "shade/brdf.h"
 #include "shade/shading.h"
 #include "trace/trace.h"
 
@@ -27,6 +30,14 @@ constexpr int kMaxLayers = 16;              // BLEND layers a camera ray passes 
 constexpr float kOpaque = 0.999f;           // accumulated alpha at which a ray stops
 constexpr float kBlendShadowCutoff = 0.5f;  // BLEND surfaces cast shadows where alpha >= this
 constexpr int kBlockW = 4, kBlockH = 2;     // a packet: 4x2 pixels
+constexpr int kMaxViews = 24;               // views one point blends (docs/rendering-model.md)
+// Mirror reflections (docs/rendering-model.md "Reflections"): weight metallic * (1 - r / this),
+// so rough or dielectric surfaces are unchanged.
+constexpr float kReflectRoughness = 0.35f;
+
+float reflectWeight(const shade::SurfaceSample& s) {
+  return s.metallic * std::clamp(1.0f - s.roughness / kReflectRoughness, 0.0f, 1.0f);
+}
 
 const Material& materialOf(const Scene& scene, const Mesh& mesh) {
   if (mesh.material >= 0 && std::size_t(mesh.material) < scene.materials.size())
@@ -89,12 +100,18 @@ struct LaneShade {
   unsigned prim = 0;
   float u = 0.0f, v = 0.0f;
   glm::vec3 geometricNormal{0.0f};
-  glm::vec3 toViewer{0.0f};
-  glm::vec3 radiance{0.0f};  // emission + ambient + direct light
-  float t = 0.0f;            // hit distance along the camera ray
-  float eps = 0.0f;          // shadow-ray offset at `position` (trace::rayEpsilon)
-  float seenEps = 0.0f;      // continuation offset at `seen`, in the scene camera rays trace
-  float alpha = 1.0f;        // coverage of this layer
+  glm::vec3 toViewer{0.0f};  // the material's view (boss, or the virtual eye)
+  // The views shading mixes (paper §3.3): one for boss / virtual, the boss and the lackeys'
+  // for blend; coefficients sum to 1.
+  int views = 1;
+  glm::vec3 view[kMaxViews];
+  float coef[kMaxViews];
+  glm::vec3 seenNormal{0.0f};  // the deformed triangle's (ShadowSource::Deformed)
+  glm::vec3 radiance{0.0f};    // emission + ambient + direct light
+  float t = 0.0f;              // hit distance along the camera ray
+  float eps = 0.0f;            // shadow-ray offset at `position` (trace::rayEpsilon)
+  float seenEps = 0.0f;        // continuation offset at `seen`, in the scene camera rays trace
+  float alpha = 1.0f;          // coverage of this layer
   bool blend = false;
 };
 
@@ -138,12 +155,27 @@ struct Renderer::Impl {
     int strata;
     bool wantDepth, wantNormal, wantAlbedo, wantId, wantWeights, wantDisplacement;
     const Deformation* deformation;  // nullptr: the linear view
-    bool virtualEyes;                // Illumination::Virtual with a deformation
-    Bounds cameraBounds;             // of the scene camera rays trace
+    Illumination illumination;       // for meshes meshIllumination does not name
+    const std::vector<Illumination>* meshIllumination;
+    bool deformedShadows;  // ShadowSource::Deformed with a moved deformation
+    int maxBounces;
+    Bounds cameraBounds;  // of the scene camera rays trace
   };
   struct Counters {
-    std::uint64_t primary = 0, shadow = 0;
+    std::uint64_t primary = 0, shadow = 0, reflection = 0;
   };
+
+  Illumination modeOf(const Frame& f, unsigned g) const {
+    if (!f.deformation) return Illumination::Boss;
+    if (g < f.meshIllumination->size()) return (*f.meshIllumination)[g];
+    return f.illumination;
+  }
+  void blendViews(const Frame& f, unsigned g, const glm::uvec3& tri, LaneShade& l) const;
+  glm::vec3 traceReflection(const Frame& f, const glm::vec3& org, const glm::vec3& dir, int depth,
+                            Counters& c) const;
+  glm::vec3 reflections(const Frame& f, const shade::SurfaceSample& s, const glm::vec3& position,
+                        const glm::vec3& geometricNormal, float eps, const glm::vec3* views,
+                        const float* coef, int n, int depth, Counters& c) const;
 
   void renderTile(const Frame& f, int x0, int y0, int x1, int y1, Counters& c) const;
   void tracePacket(const Frame& f, const int px[8], const int py[8], int sample,
@@ -253,6 +285,122 @@ double Renderer::setDeformation(const Deformation* d) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Illumination::Blend (paper §3.3): the boss's view and each contributing term's, with the
+// normalised weights [1 - Σw, w_1 .. w_n]; a chain at weight w blends only its two path
+// cameras around w (chainSegment; c0 = the boss), as its points do. Where Σw > 1 the boss
+// term is 0 and the rest are scaled to sum to 1. view[0] (the boss's) is already set.
+void Renderer::Impl::blendViews(const Frame& f, unsigned g, const glm::uvec3& tri,
+                                LaneShade& l) const {
+  const Deformation& d = *f.deformation;
+  l.views = 1;
+  l.coef[0] = 1.0f;
+  if (g >= d.weights.size() || d.weights[g].empty() || d.terms.empty()) return;
+  const std::size_t n = d.lackeys.size();
+  const std::vector<float>& w = d.weights[g];
+  const float b0 = 1.0f - l.u - l.v;
+  float boss = 1.0f;
+  auto add = [&](const glm::vec3& eye, float c) {
+    const glm::vec3 toEye = eye - l.position;
+    const float len = glm::length(toEye);
+    // Past kMaxViews (or an eye on the point) the share goes to the boss (documented).
+    if (l.views >= kMaxViews || !(len > 0.0f) || !std::isfinite(len)) {
+      boss += c;
+      return;
+    }
+    l.view[l.views] = toEye / len;
+    l.coef[l.views] = c;
+    ++l.views;
+  };
+  for (const BlendTerm& t : d.terms) {
+    if (t.lackey < 0 || std::size_t(t.lackey) >= n || t.eyes.empty()) continue;
+    const std::size_t j = std::size_t(t.lackey);
+    const float wt = b0 * w[tri.x * n + j] + l.u * w[tri.y * n + j] + l.v * w[tri.z * n + j];
+    if (!(wt > 0.0f)) continue;
+    int k = 0;
+    double fd = 0.0;
+    chainSegment(double(wt), int(t.eyes.size()), k, fd);
+    const float fr = float(fd);
+    if (k == 0) {
+      boss -= fr;  // between the boss (c0) and c1
+    } else {
+      boss -= 1.0f;
+      add(t.eyes[std::size_t(k - 1)], 1.0f - fr);
+    }
+    add(t.eyes[std::size_t(k)], fr);
+  }
+  float sum = std::max(boss, 0.0f);
+  l.coef[0] = sum;
+  for (int i = 1; i < l.views; ++i) {
+    l.coef[i] = std::max(l.coef[i], 0.0f);  // extrapolated chains (w > 1)
+    sum += l.coef[i];
+  }
+  if (sum > 0.0f && sum != 1.0f)
+    for (int i = 0; i < l.views; ++i) l.coef[i] /= sum;
+}
+
+// Radiance arriving along a reflection ray, traced in the undeformed scene: the hit shaded
+// with direct light (shadowed), ambient and emission, seen along -dir; mirrors at the hit
+// reflect again while depth < maxBounces. BLEND transparency is not followed (opaque).
+glm::vec3 Renderer::Impl::traceReflection(const Frame& f, const glm::vec3& org,
+                                          const glm::vec3& dir, int depth, Counters& c) const {
+  ++c.reflection;
+  trace::Hit h;
+  if (!accel->intersect1(org, dir, 0.0f, trace::kInfinity, h)) return f.settings->background;
+  const Mesh& mesh = scene->meshes[h.geomID];
+  const shade::SurfaceInputs in = surfaceInputs(mesh, h.primID, h.u, h.v);
+  const glm::vec3 toViewer = -dir;
+  const shade::SurfaceSample s =
+      shade::evaluateMaterial(*scene, *materials[h.geomID], in, toViewer);
+  const float eps = trace::rayEpsilon(bounds, in.position, h.t);
+  const float k = depth < f.maxBounces ? reflectWeight(s) : 0.0f;
+  const RenderSettings& rs = *f.settings;
+  glm::vec3 radiance =
+      s.emission + rs.ambient * s.baseColor * s.occlusion * (1.0f - 0.5f * s.metallic) * (1.0f - k);
+  for (const Light& light : lights) {
+    const shade::LightSample ls = shade::sampleLight(light, in.position);
+    if (glm::dot(s.normal, ls.toLight) <= 0.0f) continue;
+    const glm::vec3 contribution = shade::bsdfCos(s, toViewer, ls.toLight) * ls.radiance;
+    if (!(contribution.x > 0.0f || contribution.y > 0.0f || contribution.z > 0.0f)) continue;
+    const glm::vec3 n =
+        glm::dot(in.geometricNormal, ls.toLight) >= 0.0f ? in.geometricNormal : -in.geometricNormal;
+    ++c.shadow;
+    if (!accel->occluded1(in.position + eps * n, ls.toLight, 0.0f,
+                          std::isfinite(ls.distance) ? ls.distance - eps : trace::kInfinity))
+      radiance += contribution;
+  }
+  if (k > 0.0f) {
+    const float one = 1.0f;
+    radiance +=
+        reflections(f, s, in.position, in.geometricNormal, eps, &toViewer, &one, 1, depth + 1, c);
+  }
+  return radiance;
+}
+
+// The mirror term of a surface: per view, one ray along the view's reflection about N, times
+// the Schlick Fresnel of the specular colour (F0 = baseColor for metals) and reflectWeight.
+glm::vec3 Renderer::Impl::reflections(const Frame& f, const shade::SurfaceSample& s,
+                                      const glm::vec3& position, const glm::vec3& geometricNormal,
+                                      float eps, const glm::vec3* views, const float* coef, int n,
+                                      int depth, Counters& c) const {
+  const float k = reflectWeight(s);
+  glm::vec3 sum(0.0f);
+  if (!(k > 0.0f)) return sum;
+  const glm::vec3 f0 = shade::brdf::specularF0(s.baseColor, s.metallic);
+  for (int i = 0; i < n; ++i) {
+    if (!(coef[i] > 0.0f)) continue;
+    const glm::vec3& v = views[i];
+    const float nDotV = glm::dot(s.normal, v);
+    if (!(nDotV > 0.0f)) continue;
+    const glm::vec3 r = glm::normalize(2.0f * nDotV * s.normal - v);
+    if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z)) continue;
+    const glm::vec3 side =
+        glm::dot(geometricNormal, r) >= 0.0f ? geometricNormal : -geometricNormal;
+    const glm::vec3 l = traceReflection(f, position + eps * side, r, depth, c);
+    sum += coef[i] * k * shade::brdf::fresnelSchlick(f0, nDotV) * l;
+  }
+  return sum;
+}
+
 void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const trace::Valid8& hits,
                                 LaneShade st[8], Counters& c) const {
   const RenderSettings& rs = *f.settings;
@@ -268,17 +416,29 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
     l.prim = prim, l.u = u, l.v = v;
     l.position = in.position;
     l.seen = in.position;
+    l.seenNormal = in.geometricNormal;
     l.t = rh.ray.tfar[k];
     const Camera& cam = *f.camera;
     // V towards the boss eye from the undeformed point (orthographic: the view axis).
     l.toViewer = cam.type() == CameraType::Perspective ? glm::normalize(cam.eye() - l.position)
                                                        : -cam.forward();
+    l.view[0] = l.toViewer;
+    l.coef[0] = 1.0f;
+    l.views = 1;
     if (f.deformation) {
       const glm::uvec3 tri = mesh.triangles[prim];
       const Deformation& d = *f.deformation;
-      if (g < d.positions.size() && !d.positions[g].empty())
-        l.seen = interpolate(d.positions[g], tri, u, v);
-      if (f.virtualEyes && g < d.virtualEyes.size() && !d.virtualEyes[g].empty()) {
+      if (g < d.positions.size() && !d.positions[g].empty()) {
+        const std::vector<glm::vec3>& q = d.positions[g];
+        l.seen = interpolate(q, tri, u, v);
+        if (f.deformedShadows) {
+          const glm::vec3 ng = glm::cross(q[tri.y] - q[tri.x], q[tri.z] - q[tri.x]);
+          const float len = glm::length(ng);
+          if (len > 0.0f && std::isfinite(len)) l.seenNormal = ng / len;
+        }
+      }
+      const Illumination mode = modeOf(f, g);
+      if (mode == Illumination::Virtual && g < d.virtualEyes.size() && !d.virtualEyes[g].empty()) {
         // DESIGN.md §2: one eye, the weight-interpolated eye. Interpolate its offset from the
         // boss eye so that eyes equal to the boss's give exactly the boss's V.
         const std::vector<glm::vec3>& e = d.virtualEyes[g];
@@ -290,9 +450,13 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
           const float len = glm::length(toEye);
           if (len > 0.0f && std::isfinite(len)) l.toViewer = toEye / len;
         }
+        l.view[0] = l.toViewer;
+      } else if (mode == Illumination::Blend) {
+        blendViews(f, g, tri, l);
       }
       l.seenEps = trace::rayEpsilon(f.cameraBounds, l.seen, l.t);
     }
+    // The material once, seen from the boss (or virtual eye); the BRDF per view below.
     l.s = shade::evaluateMaterial(*scene, mat, in, l.toViewer);
     l.geometricNormal = in.geometricNormal;
     l.eps = trace::rayEpsilon(bounds, l.position, l.t);
@@ -300,11 +464,19 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
     l.blend = mat.alphaMode == AlphaMode::Blend;
     l.alpha = l.blend ? std::clamp(l.s.alpha, 0.0f, 1.0f) : 1.0f;
     // Ambient: constant radiance times albedo and occlusion; metals keep half (they have no
-    // diffuse lobe, but a constant environment would still reflect off them).
-    l.radiance =
-        l.s.emission + rs.ambient * l.s.baseColor * l.s.occlusion * (1.0f - 0.5f * l.s.metallic);
+    // diffuse lobe, but a constant environment would still reflect off them), mirrors less
+    // what their reflections bring instead.
+    const float mirror = f.maxBounces > 0 ? reflectWeight(l.s) : 0.0f;
+    l.radiance = l.s.emission + rs.ambient * l.s.baseColor * l.s.occlusion *
+                                    (1.0f - 0.5f * l.s.metallic) * (1.0f - mirror);
+    // Reflections leave the undeformed point, one per blended view, in the undeformed scene.
+    if (mirror > 0.0f && l.alpha > 0.0f)
+      l.radiance +=
+          reflections(f, l.s, l.position, l.geometricNormal, l.eps, l.view, l.coef, l.views, 1, c);
   }
 
+  // Shadow rays are shared by the views: visibility does not depend on the view (§3.2).
+  const trace::Accel& shadowAccel = f.deformedShadows ? cameraAccel() : *accel;
   trace::Ray8 sr;
   glm::vec3 contribution[8];
   for (const Light& light : lights) {
@@ -316,20 +488,32 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
       const shade::LightSample ls = shade::sampleLight(light, l.position);
       if (glm::dot(l.s.normal, ls.toLight) <= 0.0f) continue;
       if (ls.radiance.x <= 0.0f && ls.radiance.y <= 0.0f && ls.radiance.z <= 0.0f) continue;
-      contribution[k] = shade::bsdfCos(l.s, l.toViewer, ls.toLight) * ls.radiance;
+      glm::vec3 brdf(0.0f);
+      for (int i = 0; i < l.views; ++i)
+        if (l.coef[i] > 0.0f) brdf += l.coef[i] * shade::bsdfCos(l.s, l.view[i], ls.toLight);
+      contribution[k] = brdf * ls.radiance;
       // Nothing to gain (e.g. a single-sided surface seen from behind): no shadow ray.
       const glm::vec3& ck = contribution[k];
       if (!(ck.x > 0.0f || ck.y > 0.0f || ck.z > 0.0f)) continue;
-      // Leave from the light's side of the triangle, far enough not to hit it again.
-      const glm::vec3 n =
-          glm::dot(l.geometricNormal, ls.toLight) >= 0.0f ? l.geometricNormal : -l.geometricNormal;
-      sr.set(k, l.position + l.eps * n, ls.toLight, 0.0f,
-             std::isfinite(ls.distance) ? ls.distance - l.eps : trace::kInfinity);
+      if (f.deformedShadows) {
+        // Fig. 9's wrong shadows: from the deformed point, through the deformed scene.
+        const shade::LightSample ds = shade::sampleLight(light, l.seen);
+        const glm::vec3 n =
+            glm::dot(l.seenNormal, ds.toLight) >= 0.0f ? l.seenNormal : -l.seenNormal;
+        sr.set(k, l.seen + l.seenEps * n, ds.toLight, 0.0f,
+               std::isfinite(ds.distance) ? ds.distance - l.seenEps : trace::kInfinity);
+      } else {
+        // Leave from the light's side of the triangle, far enough not to hit it again.
+        const glm::vec3 n = glm::dot(l.geometricNormal, ls.toLight) >= 0.0f ? l.geometricNormal
+                                                                            : -l.geometricNormal;
+        sr.set(k, l.position + l.eps * n, ls.toLight, 0.0f,
+               std::isfinite(ls.distance) ? ls.distance - l.eps : trace::kInfinity);
+      }
       sv.lane[k] = -1;
     }
     const int n = sv.count();
     if (n == 0) continue;
-    accel->occluded8(sv, sr, true);
+    shadowAccel.occluded8(sv, sr, true);
     c.shadow += std::uint64_t(n);
     for (int k = 0; k < 8; ++k)
       if (sv.lane[k] && !sr.occluded(k)) st[k].radiance += contribution[k];
@@ -469,7 +653,10 @@ Film Renderer::render(const Camera& boss, const RenderOptions& options, RenderSt
                 wants(Aov::Weights),
                 wants(Aov::Displacement),
                 deformation,
-                deformation != nullptr && options.illumination == Illumination::Virtual,
+                options.illumination,
+                &options.meshIllumination,
+                deformation != nullptr && impl_->moved && options.shadows == ShadowSource::Deformed,
+                std::clamp(options.maxBounces, 0, RenderOptions::kMaxBounces),
                 impl_->cameraAccel().bounds()};
   if (f.wantDepth) film.depth.assign(pixels, std::numeric_limits<float>::infinity());
   if (f.wantNormal) film.normal.assign(pixels, glm::vec3(0.0f));
@@ -486,10 +673,10 @@ Film Renderer::render(const Camera& boss, const RenderOptions& options, RenderSt
   const int tiles = tilesX * tilesY;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   int done = 0;
-  std::uint64_t primary = 0, shadow = 0;
+  std::uint64_t primary = 0, shadow = 0, reflection = 0;
 
   const auto t0 = std::chrono::steady_clock::now();
-#pragma omp parallel num_threads(threads) reduction(+ : primary, shadow)
+#pragma omp parallel num_threads(threads) reduction(+ : primary, shadow, reflection)
   {
     trace::setFlushToZero();
     Impl::Counters c;
@@ -504,11 +691,13 @@ Film Renderer::render(const Camera& boss, const RenderOptions& options, RenderSt
     }
     primary += c.primary;
     shadow += c.shadow;
+    reflection += c.reflection;
   }
   stats.renderSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stats.primaryRays = primary;
   stats.shadowRays = shadow;
+  stats.reflectionRays = reflection;
   stats.triangles = impl_->accel->triangles();
   stats.bvhBuildMs = impl_->accel->buildMs();
   if (impl_->deformedAccel) {

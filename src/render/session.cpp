@@ -436,6 +436,8 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
       ro.progress = callbacks.tileProgress;
       // The linear and lackey views are plain linear renders: the boss's eye shades.
       ro.illumination = deformView ? shot.illumination : Illumination::Boss;
+      if (deformView) ro.meshIllumination = meshIllumination(shot, scene);  // per object
+      ro.shadows = shot.shadows;  // paper Fig. 9's comparison switch
       // The overview's lines are depth-tested against the scene (docs/views.md).
       if (overview && std::find(rs.aovs.begin(), rs.aovs.end(), Aov::Depth) == rs.aovs.end())
         ro.settings.aovs.push_back(Aov::Depth);

@@ -187,6 +187,61 @@ Light readLight(const Field& item, std::size_t index) {
   return light;
 }
 
+// `illumination:` a mode, or {default: MODE, objects: {GLOB: MODE} or [{nodes, mode}]}.
+Illumination readIlluminationMode(const Field& f) {
+  static const Illumination modes[] = {Illumination::Boss, Illumination::Virtual,
+                                       Illumination::Blend};
+  return modes[f.asChoice({"boss", "virtual", "blend"})];
+}
+
+void readIllumination(const Field& f, Shot& s) {
+  if (!f || f.isNull()) return;
+  if (!f.isMap()) {
+    s.illumination = readIlluminationMode(f);
+    return;
+  }
+  const Map m = f.asMap({"default", "objects"});
+  if (const Field v = m["default"]) s.illumination = readIlluminationMode(v);
+  const Field objects = m["objects"];
+  if (!objects || objects.isNull()) return;
+  if (objects.isMap()) {
+    // Any key is a glob: allow exactly the keys given (asMap still rejects duplicates and
+    // non-scalar keys), in document order.
+    std::vector<std::string> names;
+    for (const auto& kv : objects.node())
+      if (kv.first.IsScalar()) names.push_back(kv.first.Scalar());
+    const std::vector<std::string_view> allowed(names.begin(), names.end());
+    const Map om = objects.asMap(allowed);
+    for (const std::string& glob : names) {
+      const Field v = om[glob];
+      s.illuminationObjects.push_back({{glob}, readIlluminationMode(v), v.keyWhere()});
+    }
+    return;
+  }
+  if (!objects.isList())
+    objects.fail(
+        fmt::format("expected a map of node names to modes or a list of {{nodes, mode}}, "
+                    "got {}",
+                    objects.describe()));
+  for (const Field& item : objects.asList()) {
+    if (!item.isMap())
+      item.fail(fmt::format("expected a map of nodes, mode, got {}", item.describe()));
+    const Map im = item.asMap({"nodes", "mode"});
+    IlluminationRule rule;
+    rule.where = item.where();
+    const Field nodes = im.require("nodes");
+    if (nodes.isScalar()) {
+      rule.nodes.push_back(nodes.asString());
+    } else {
+      if (!nodes.isList())
+        nodes.fail(fmt::format("expected a name or a list of names, got {}", nodes.describe()));
+      for (const Field& n : nodes.asList()) rule.nodes.push_back(n.asString());
+    }
+    rule.mode = readIlluminationMode(im.require("mode"));
+    s.illuminationObjects.push_back(std::move(rule));
+  }
+}
+
 Shot parse(const std::filesystem::path& file, const std::string& text) {
   const std::string name = file.string();
   std::vector<YAML::Node> docs;
@@ -205,7 +260,7 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
   if (!root.isMap())
     root.fail(fmt::format("expected a map of shot keys at the top, got {}", root.describe()));
   const Map top = root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights",
-                              "default_lights", "illumination", "normalize", "lackeys",
+                              "default_lights", "illumination", "shadows", "normalize", "lackeys",
                               "constraints", "subdivision", "overview"});
 
   Shot s;
@@ -256,9 +311,10 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
   }
 
   // The non-linear projection (docs/shot-format.md "Lackeys").
-  if (const Field v = top["illumination"])
-    s.illumination =
-        v.asChoice({"boss", "virtual"}) == 0 ? Illumination::Boss : Illumination::Virtual;
+  readIllumination(top["illumination"], s);
+  if (const Field v = top["shadows"])
+    s.shadows = v.asChoice({"undeformed", "deformed"}) == 0 ? ShadowSource::Undeformed
+                                                            : ShadowSource::Deformed;
   if (const Field v = top["normalize"]) s.normalize = v.asBool();
   s.lackeys = shot::readLackeys(top["lackeys"]);
   s.constraints = shot::readConstraints(top["constraints"]);

@@ -42,8 +42,8 @@ TEST_F(ShotErrors, UnknownKeyFarFromEveryAllowedKeyListsThem) {
   EXPECT_EQ(errorOf("scene: model.glb\nexposure: 2\n"),
             at(2, 1,
                "key 'exposure': unknown key; expected one of 'scene', 'shot', 'frames', 'render', "
-               "'camera', 'boss', 'lights', 'default_lights', 'illumination', 'normalize', "
-               "'lackeys', 'constraints', 'subdivision'"));
+               "'camera', 'boss', 'lights', 'default_lights', 'illumination', 'shadows', "
+               "'normalize', 'lackeys', 'constraints', 'subdivision', 'overview'"));
 }
 
 TEST_F(ShotErrors, UnknownKeyInsideAListItemIsNamedByIndex) {

@@ -28,7 +28,9 @@ TEST_F(LackeyParse, DefaultsWhenAbsent) {
   EXPECT_TRUE(s.constraints.empty());
   EXPECT_TRUE(s.subdivision.empty());
   EXPECT_FALSE(s.normalize);
-  EXPECT_EQ(s.illumination, Illumination::Boss);
+  EXPECT_EQ(s.illumination, Illumination::Blend);  // paper §3.3: the default
+  EXPECT_TRUE(s.illuminationObjects.empty());
+  EXPECT_EQ(s.shadows, ShadowSource::Undeformed);
 
   const Shot empty = load("scene: model.glb\nlackeys:\nconstraints:\nsubdivision:\n");
   EXPECT_TRUE(empty.lackeys.empty());

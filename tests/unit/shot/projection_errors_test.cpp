@@ -328,8 +328,10 @@ TEST_F(ProjectionErrors, SubdivisionLevelAndScheme) {
 }
 
 TEST_F(ProjectionErrors, IlluminationNormalizeAndDeform) {
-  EXPECT_EQ(errorOf("scene: model.glb\nillumination: blend\n"),
-            at(2, 15, "key 'illumination': expected one of 'boss', 'virtual', got \"blend\""));
+  EXPECT_EQ(errorOf("scene: model.glb\nillumination: blended\n"),
+            at(2, 15,
+               "key 'illumination': expected one of 'boss', 'virtual', 'blend', got \"blended\"; "
+               "did you mean 'blend'?"));
   EXPECT_EQ(errorOf("scene: model.glb\nnormalize: yes\n"),
             at(2, 12, "key 'normalize': expected true or false, got \"yes\""));
   EXPECT_EQ(errorOf(lackey("    deform: 1\n")),
