@@ -195,6 +195,67 @@ TEST(Blend, AChainBlendsOnlyTheTwoPathCamerasAroundItsWeight) {
   expectMix(renderWith(r, s.cam, s.rs, Illumination::Blend), {{0.5f, &boss}, {0.5f, &f1}});
 }
 
+TEST(Blend, PerObjectModesApplyPerMesh) {
+  // Two halves of the floor: the left one in `boss`, the right one in the default `blend`,
+  // with a lackey of weight 1: left pixels are the boss image, right ones the lackey's view.
+  GlossyFloor s;
+  s.scene.meshes.clear();
+  s.scene.meshes.push_back(quadZ(-3, -3, 0, 3, 0.0f, 0, 1));
+  s.scene.meshes.push_back(quadZ(0, -3, 3, 3, 0.0f, 0, 2));
+  s.scene.meshes[0].name = "Left";
+  s.scene.meshes[1].name = "Right";
+  Shot shot;
+  shot.illuminationObjects.push_back({{"Le*"}, Illumination::Boss, {}});
+  const std::vector<Illumination> modes = meshIllumination(shot, s.scene);
+  ASSERT_EQ(modes, (std::vector<Illumination>{Illumination::Boss, Illumination::Blend}));
+
+  Renderer r(s.scene, {s.light});
+  const glm::vec3 eye(2.5f, 0.0f, 4.0f);
+  const Film boss = renderWith(r, s.cam, s.rs, Illumination::Boss);
+  const Deformation d = shadeOnly(s.scene, {1.0f}, {{0, {eye}}}, eye);
+  r.setDeformation(&d);
+  const Film lackey = renderWith(r, s.cam, s.rs, Illumination::Virtual);
+  RenderOptions o;
+  o.settings = s.rs;
+  o.threads = 1;
+  o.meshIllumination = modes;
+  RenderStats stats;
+  const Film mixed = r.render(s.cam, o, stats);
+  int left = 0, right = 0;
+  for (int y = 0; y < s.rs.height; ++y)
+    for (int x = 0; x < s.rs.width; ++x) {
+      const std::size_t i = mixed.index(x, y);
+      const int half = 2 * x + 1 - s.rs.width;  // < 0: left of the seam at x = 0
+      if (half < -2) {
+        EXPECT_EQ(mixed.color[i], boss.color[i]);
+        left += mixed.color[i] != lackey.color[i];
+      } else if (half > 2) {
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(mixed.color[i][k], lackey.color[i][k], 1e-5f);
+        right += mixed.color[i] != boss.color[i];
+      }
+    }
+  EXPECT_GT(left, 50);  // the halves do differ between the two views
+  EXPECT_GT(right, 50);
+}
+
+TEST(Blend, PerObjectRuleNamingNoMeshIsAnInputError) {
+  Scene scene;
+  scene.meshes.push_back(quadZ(-1, -1, 1, 1, 0.0f, 0));
+  scene.source = "room.glb";
+  Shot shot;
+  EXPECT_TRUE(meshIllumination(shot, scene).empty());  // no rules: one mode for all
+  shot.illuminationObjects.push_back({{"Tabel"}, Illumination::Boss, {"shot.yaml", 7, 5, ""}});
+  try {
+    meshIllumination(shot, scene);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shot.yaml:7:5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'Tabel' matches no mesh node in room.glb"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Blend, ShadeOnlyFacingLackeyKeepsTheGeometryAndLightsTheRim) {
   Scene scene;
   scene.materials.push_back(glossy(glm::vec3(0.7f), 0.0f, 0.3f));
