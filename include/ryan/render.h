@@ -89,13 +89,20 @@ std::vector<Illumination> meshIllumination(const Shot& shot, const Scene& scene)
 class Renderer {
  public:
   // Builds the BVH (timed into stats().bvhBuildMs). `lights` are world space and complete
-  // (scene lights + shot lights + default rig, as the caller decided).
-  Renderer(const Scene& scene, std::vector<Light> lights);
+  // (scene lights + shot lights + default rig, as the caller decided). `animated`: the
+  // undeformed BVH is built refittable, for updateScene().
+  Renderer(const Scene& scene, std::vector<Light> lights, bool animated = false);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
   double bvhBuildMs() const;
+
+  // The scene given to the constructor (the same object) has moved in place: same meshes and
+  // topology, new positions, normals and tangents (an animated pose, docs/animation.md).
+  // Refits the undeformed BVH; `lights` replace the lights. Requires `animated`. Returns the
+  // refit's milliseconds.
+  double updateScene(std::vector<Light> lights);
 
   // This frame's deformation (nullptr: none, the plain linear view). The deformed BVH is
   // built on first use and refitted afterwards; `deformation` must outlive the render calls.

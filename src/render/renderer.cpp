@@ -197,7 +197,7 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const Scene& scene, std::vector<Light> lights)
+Renderer::Renderer(const Scene& scene, std::vector<Light> lights, bool animated)
     : impl_(std::make_unique<Impl>()) {
   auto& im = *impl_;
   im.scene = &scene;
@@ -219,6 +219,7 @@ Renderer::Renderer(const Scene& scene, std::vector<Light> lights)
   // A MASK cutoff of 0 keeps everything (glTF): no filter needed, which the 0 above means.
   trace::AccelOptions accelOptions;
   accelOptions.quality = trace::BuildQuality::Medium;  // measured: docs/rendering.md "Speed"
+  accelOptions.refittable = animated;                  // updateScene() refits it per frame
   im.alphaFilter = alpha;
   im.accel = std::make_unique<trace::Accel>(scene, accelOptions, std::move(alpha));
   im.bounds = im.accel->bounds();
@@ -227,6 +228,23 @@ Renderer::Renderer(const Scene& scene, std::vector<Light> lights)
 Renderer::~Renderer() = default;
 
 double Renderer::bvhBuildMs() const { return impl_->accel->buildMs(); }
+
+double Renderer::updateScene(std::vector<Light> lights) {
+  auto& im = *impl_;
+  im.lights = std::move(lights);
+  const Scene& scene = *im.scene;
+  for (std::size_t g = 0; g < scene.meshes.size(); ++g) {
+    const Mesh& m = scene.meshes[g];
+    if (m.triangles.empty() || m.positions.empty()) continue;  // no Embree geometry
+    im.accel->updateVertices(unsigned(g), m.positions);
+  }
+  im.accel->commit();
+  im.bounds = im.accel->bounds();
+  // The deformed scene holds the last pose of the meshes the next deformation leaves alone:
+  // setDeformation uploads them again.
+  std::fill(im.uploaded.begin(), im.uploaded.end(), char(1));
+  return im.accel->buildMs();
+}
 
 double Renderer::setDeformation(const Deformation* d) {
   auto& im = *impl_;
