@@ -64,6 +64,14 @@ struct CameraReport {
 struct FrameReport {
   int frame = 0;
   bool skipped = false;  // --skip-existing found every output
+  double time = 0.0;     // seconds: (frame - Shot::frameStart) / Shot::fps
+  // An animated scene (docs/animation.md): the seconds spent posing it (animation, skinning,
+  // subdivision, cameras), and what became of the undeformed BVH: built on this frame (on the
+  // t = 0 pose), refitted to this frame's pose (and how long that took), or neither.
+  double animateSeconds = 0.0;
+  bool bvhBuilt = false;
+  bool bvhRefit = false;
+  double bvhRefitMs = 0.0;
   RenderStats stats;
   double writeSeconds = 0.0;
   std::size_t peakRssBytes = 0;
@@ -77,6 +85,7 @@ struct RunReport {
   std::size_t triangles = 0;
   double loadSeconds = 0.0;
   double bvhBuildMs = 0.0;
+  bool animated = false;  // the scene has animations: posed per frame
   std::vector<FrameReport> frames;
 };
 

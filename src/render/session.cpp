@@ -4,6 +4,7 @@
 #include "render/projection_setup.h"
 #include "render/subdivide_pass.h"
 
+#include <ryan/animation.h>
 #include <ryan/error.h>
 #include <ryan/gltf_export.h>
 #include <ryan/image_io.h>
@@ -125,11 +126,18 @@ void writeStats(const fs::path& file, const RunReport& report) {
   j["triangles"] = report.triangles;
   j["load_seconds"] = report.loadSeconds;
   j["bvh_build_ms"] = report.bvhBuildMs;
+  j["animated"] = report.animated;
   j["frames"] = nlohmann::json::array();
   for (const auto& f : report.frames) {
     nlohmann::json jf;
     jf["frame"] = f.frame;
     jf["skipped"] = f.skipped;
+    jf["time"] = f.time;
+    // The undeformed BVH of this frame: built (the first rendered frame), refitted to the
+    // frame's pose (animated), or kept.
+    jf["bvh"] = f.bvhBuilt ? "built" : f.bvhRefit ? "refit" : "kept";
+    jf["bvh_refit_ms"] = f.bvhRefitMs;
+    jf["animate_seconds"] = f.animateSeconds;
     jf["triangles"] = f.stats.triangles;
     jf["bvh_build_ms"] = f.stats.bvhBuildMs;
     jf["deformed_bvh_ms"] = f.stats.deformedBvhMs;
@@ -348,7 +356,11 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
 
   if (!options.exportDeformedDir.empty()) checkOutputFolder(options.exportDeformedDir);
 
-  Scene scene = loadScene(shot.scene);
+  // An animated file is posed per frame (docs/animation.md); a static one is loadScene's.
+  AnimatedScene anim = loadAnimatedScene(shot.scene);
+  const bool animated = anim.animated();
+  report.animated = animated;
+  Scene scene = animated ? anim.scene : std::move(anim.scene);
   if (scene.meshes.empty())
     warn(fmt::format("{}: the scene has no triangles", shot.scene.string()));
   Camera boss = resolveBossCamera(shot, scene);
@@ -356,38 +368,70 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
   // The undeformed scene: subdivided before deformation (the per-vertex model moves
   // vertices). The pass keeps its Subdividers so an animated pose only re-interpolates.
   const SubdividePass subdivide(shot.subdivision, scene);
+  Scene posedBase;  // animated and subdivided: the pose before refinement
+  if (animated && subdivide.active()) posedBase = scene;
   if (subdivide.active()) scene = subdivide.apply(scene);
+  // Poses `scene` at t seconds in place: same meshes, vertex order and topology (the renderer
+  // refits); with subdivision the base pose is refined again (the Subdividers only
+  // interpolate).
+  auto poseAt = [&](double t) {
+    if (!subdivide.active()) return poseScene(anim, t, scene);
+    poseScene(anim, t, posedBase);
+    Scene refined = subdivide.apply(posedBase);
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+      scene.meshes[i].positions = std::move(refined.meshes[i].positions);
+      scene.meshes[i].normals = std::move(refined.meshes[i].normals);
+      scene.meshes[i].tangents = std::move(refined.meshes[i].tangents);
+    }
+    scene.nodes = posedBase.nodes;
+    scene.cameras = posedBase.cameras;
+    scene.lights = posedBase.lights;
+    scene.bounds = refined.bounds;
+  };
   report.triangles = scene.triangleCount();
 
   // Lackeys and constraints against the scene's names; a bad name fails here, not mid-job.
-  const ProjectionSetup setup = resolveProjection(shot, scene, boss);
+  ProjectionSetup setup = resolveProjection(shot, scene, boss);
+  // A boss on a glTF camera node follows the node; one framed on the bounds stays where the
+  // t = 0 pose put it (it must not zoom as the scene moves).
+  const bool bossOnNode =
+      !shot.camera.node.empty() || (!shot.camera.explicitPose && !scene.cameras.empty());
   const bool projecting = !setup.lackeys.empty();
 
   // The camera of this view: --view lackey renders the lackey alone over the whole image, so
   // its filmbox is reset (docs/views.md); its default aspect then follows the image.
-  Camera viewCamera = boss;
-  if (options.view.kind == ViewSpec::Kind::Lackey) {
-    auto it = std::find_if(setup.lackeys.begin(), setup.lackeys.end(),
-                           [&](const Lackey& l) { return l.name == options.view.lackey; });
-    if (it == setup.lackeys.end())
-      throw InputError(fmt::format("--view: no lackey named '{}' (lackeys: {})",
-                                   options.view.lackey, lackeyNames(shot)));
-    Lackey whole = *it;
-    whole.filmbox = glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
-    viewCamera = lackeyCamera(whole, boss);
-  }
   const bool overview = options.view.kind == ViewSpec::Kind::Overview;
-  if (overview) viewCamera = overviewCamera(shot, scene, setup);
+  auto chooseView = [&]() {
+    Camera view = boss;
+    if (options.view.kind == ViewSpec::Kind::Lackey) {
+      auto it = std::find_if(setup.lackeys.begin(), setup.lackeys.end(),
+                             [&](const Lackey& l) { return l.name == options.view.lackey; });
+      if (it == setup.lackeys.end())
+        throw InputError(fmt::format("--view: no lackey named '{}' (lackeys: {})",
+                                     options.view.lackey, lackeyNames(shot)));
+      Lackey whole = *it;
+      whole.filmbox = glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
+      view = lackeyCamera(whole, boss);
+    }
+    if (overview) view = overviewCamera(shot, scene, setup);
+    return view;
+  };
+  Camera viewCamera = chooseView();
   const bool deformView = projecting && options.view.kind == ViewSpec::Kind::Boss;
   const bool exporting = !options.exportDeformedDir.empty();
 
-  std::vector<Light> lights = scene.lights;
-  lights.insert(lights.end(), shot.lights.begin(), shot.lights.end());
+  // The default rig is placed once, from the t = 0 pose: it must not swim with the bounds.
+  std::vector<Light> rig;
   if (shot.defaultLights == DefaultLights::On ||
-      (shot.defaultLights == DefaultLights::Auto && lights.empty())) {
-    auto rig = defaultLightRig(scene.bounds, boss);
-    lights.insert(lights.end(), rig.begin(), rig.end());
-  }
+      (shot.defaultLights == DefaultLights::Auto && scene.lights.empty() && shot.lights.empty()))
+    rig = defaultLightRig(scene.bounds, boss);
+  auto frameLights = [&]() {
+    std::vector<Light> l = scene.lights;
+    l.insert(l.end(), shot.lights.begin(), shot.lights.end());
+    l.insert(l.end(), rig.begin(), rig.end());
+    return l;
+  };
+  std::vector<Light> lights = frameLights();
   report.loadSeconds = secondsSince(t0);
 
   std::unique_ptr<Renderer> renderer;  // built on the first frame that is not skipped
@@ -402,6 +446,19 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
     if (rs.writeExr) targets.push_back(options.outputDir / (base + ".exr"));
     if (rs.writePng) targets.push_back(options.outputDir / (base + ".png"));
     fr.files = targets;
+
+    // Frame f is time (f - frameStart) / fps. Cameras, lackeys and lights on animated nodes
+    // follow the pose.
+    fr.time = double(frame - shot.frameStart) / shot.fps;
+    if (animated) {
+      const auto ta = Clock::now();
+      poseAt(fr.time);
+      if (bossOnNode) boss = resolveBossCamera(shot, scene);
+      setup = resolveProjection(shot, scene, boss);
+      viewCamera = chooseView();
+      lights = frameLights();
+      fr.animateSeconds = secondsSince(ta);
+    }
 
     // A static shot has the same setup every frame; built per frame all the same, because
     // animated cameras and gains come next. Warnings once, on the first frame.
@@ -426,8 +483,17 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
       if (projecting && (deformView || exporting)) deformation = deformScene(projection, scene);
 
       if (!renderer) {
-        renderer = std::make_unique<Renderer>(scene, lights);
+        // Animated: built on the t = 0 pose, then refitted to each frame's, so that a frame
+        // renders the same alone as inside a sequence (the BVH never depends on the range).
+        if (animated) poseAt(0.0);
+        renderer = std::make_unique<Renderer>(scene, lights, animated);
         report.bvhBuildMs = renderer->bvhBuildMs();
+        fr.bvhBuilt = true;
+        if (animated) poseAt(fr.time);
+      }
+      if (animated) {
+        fr.bvhRefitMs = renderer->updateScene(lights);
+        fr.bvhRefit = true;
       }
       renderer->setDeformation(deformView ? &deformation : nullptr);
       RenderOptions ro;

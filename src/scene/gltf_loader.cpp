@@ -191,6 +191,13 @@ class Loader {
     loadImages();
     loadMaterials();
     buildNodes();
+    // Nothing to pose: exactly loadScene's work (no local-space copies kept).
+    if (keep_ && model_.animations.empty() && model_.skins.empty() &&
+        std::none_of(model_.meshes.begin(), model_.meshes.end(), [](const tinygltf::Mesh& m) {
+          return std::any_of(m.primitives.begin(), m.primitives.end(),
+                             [](const tinygltf::Primitive& p) { return !p.targets.empty(); });
+        }))
+      keep_ = nullptr;
     if (keep_) {
       keepRest();
       keepSkins();

@@ -403,5 +403,28 @@ TEST(Animation, BadSamplerIsAnInputErrorNamingTheFile) {
   }
 }
 
+// A camera on a node whose translation is animated follows the node.
+TEST(Animation, CameraOnAnimatedNodeFollowsIt) {
+  GltfBuilder g;
+  g.triangleMesh();
+  g.node({{"mesh", 0}});
+  g.add("cameras", {{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.1}}}});
+  const int cam = g.node({{"camera", 0}, {"name", "shotcam"}, {"translation", {0, 0, 4}}});
+  const int in = g.floats({0, 1}, "SCALAR");
+  const int out = g.floats({0, 0, 4, 2, 0, 8}, "VEC3");
+  g.add("animations",
+        {{"samplers", json::array({{{"input", in}, {"output", out}}})},
+         {"channels",
+          json::array({{{"sampler", 0}, {"target", {{"node", cam}, {"path", "translation"}}}}})}});
+  const AnimatedScene anim = loadAnimatedScene(g.writeGltf(test::testDir(), "cam.gltf"));
+  ASSERT_EQ(anim.scene.cameras.size(), 1u);
+  Scene posed = anim.scene;
+  poseScene(anim, 0.25, posed);
+  EXPECT_NEAR(posed.cameras[0].cameraToWorld[3].x, 0.5f, 1e-6f);
+  EXPECT_NEAR(posed.cameras[0].cameraToWorld[3].z, 5.0f, 1e-6f);
+  // The static triangle is not touched.
+  EXPECT_EQ(posed.meshes[0].positions, anim.scene.meshes[0].positions);
+}
+
 }  // namespace
 }  // namespace ryan

@@ -1,0 +1,149 @@
+// End-to-end animation (docs/animation.md): a frame rendered alone is byte-identical to the
+// same frame rendered inside a sequence (the BVH is built on the t = 0 pose and refitted, never
+// built on whichever frame comes first); animated samples render differently at different
+// times; the statistics say which frames built and which refitted the BVH.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int runCli(const std::string& args, std::string* output = nullptr) {
+  const std::string cmd = quote(RYAN_CLI) + " " + args + " 2>&1 </dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return -1;
+  std::string out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int status = pclose(p);
+  if (output) *output = out;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+fs::path scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string("ryan-e2e-") + info->test_suite_name() + "-" + info->name();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+  const fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A shot of `model` at 4 frames per second (frames 1..6 span 0 to 1.25 s), tiny and fast.
+fs::path writeShot(const fs::path& dir, const fs::path& model) {
+  const fs::path shot = dir / "anim.yaml";
+  std::ofstream(shot) << "scene: " << model.string() << "\n"
+                      << "shot: anim\n"
+                      << "frames: {start: 1, end: 6, fps: 4}\n"
+                      << "render:\n"
+                      << "  resolution: [96, 64]\n"
+                      << "  samples: 2\n"
+                      << "  output: \"{shot}.{frame:04}\"\n"
+                      << "  formats: [png]\n";
+  return shot;
+}
+
+fs::path sample(const char* rel) { return fs::path(RYAN_GLTF_SAMPLES) / rel; }
+
+TEST(Animation, FrameAloneEqualsFrameInSequence) {
+  const fs::path model = sample("BoxAnimated/glTF-Binary/BoxAnimated.glb");
+  if (!fs::exists(model)) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
+  const fs::path dir = scratch();
+  const fs::path shot = writeShot(dir, model);
+  std::string out;
+  ASSERT_EQ(runCli(quote(shot.string()) + " -o " + quote((dir / "seq").string()) +
+                       " --frames 1-6 -q --stats " + quote((dir / "seq.json").string()),
+                   &out),
+            0)
+      << out;
+  // Alone, and with one thread: the same bytes (the renderer is deterministic per thread
+  // count too).
+  ASSERT_EQ(runCli(quote(shot.string()) + " -o " + quote((dir / "one").string()) +
+                       " --frame 4 -q --threads 1",
+                   &out),
+            0)
+      << out;
+  const std::string inSequence = bytes(dir / "seq" / "anim.0004.png");
+  const std::string alone = bytes(dir / "one" / "anim.0004.png");
+  ASSERT_FALSE(alone.empty());
+  EXPECT_TRUE(inSequence == alone) << "frame 4 differs between the sequence and a lone render";
+  // The box moves: frames 1 and 6 differ, and so do 3 and 4.
+  EXPECT_NE(bytes(dir / "seq" / "anim.0001.png"), bytes(dir / "seq" / "anim.0006.png"));
+  EXPECT_NE(bytes(dir / "seq" / "anim.0003.png"), bytes(dir / "seq" / "anim.0004.png"));
+
+  // Statistics: frame times (f - start) / fps, the BVH built on the first frame and refitted
+  // on every frame.
+  std::ifstream in(dir / "seq.json");
+  const auto stats = nlohmann::json::parse(in);
+  EXPECT_TRUE(stats["animated"].get<bool>());
+  ASSERT_EQ(stats["frames"].size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto& f = stats["frames"][i];
+    EXPECT_DOUBLE_EQ(f["time"].get<double>(), double(i) / 4.0);
+    EXPECT_EQ(f["bvh"], i == 0 ? "built" : "refit");
+  }
+}
+
+TEST(Animation, RiggedSimpleFramesDifferOverTime) {
+  const fs::path model = sample("RiggedSimple/glTF-Binary/RiggedSimple.glb");
+  if (!fs::exists(model)) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
+  const fs::path dir = scratch();
+  const fs::path shot = writeShot(dir, model);
+  std::string out;
+  ASSERT_EQ(
+      runCli(quote(shot.string()) + " -o " + quote(dir.string()) + " --frames 1-5:4 -q", &out), 0)
+      << out;
+  EXPECT_NE(bytes(dir / "anim.0001.png"), bytes(dir / "anim.0005.png"));
+  // Rendering the same frame twice gives the same bytes.
+  ASSERT_EQ(
+      runCli(quote(shot.string()) + " -o " + quote((dir / "again").string()) + " --frame 5 -q",
+             &out),
+      0)
+      << out;
+  EXPECT_EQ(bytes(dir / "anim.0005.png"), bytes(dir / "again" / "anim.0005.png"));
+}
+
+TEST(Animation, StaticSceneKeepsItsBvh) {
+  const fs::path model = sample("Box/glTF-Binary/Box.glb");
+  if (!fs::exists(model)) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
+  const fs::path dir = scratch();
+  const fs::path shot = writeShot(dir, model);
+  std::string out;
+  ASSERT_EQ(runCli(quote(shot.string()) + " -o " + quote(dir.string()) +
+                       " --frames 1-3 -q --stats " + quote((dir / "s.json").string()),
+                   &out),
+            0)
+      << out;
+  std::ifstream in(dir / "s.json");
+  const auto stats = nlohmann::json::parse(in);
+  EXPECT_FALSE(stats["animated"].get<bool>());
+  EXPECT_EQ(stats["frames"][0]["bvh"], "built");
+  EXPECT_EQ(stats["frames"][2]["bvh"], "kept");
+  EXPECT_EQ(bytes(dir / "anim.0001.png"), bytes(dir / "anim.0003.png"));
+}
+
+}  // namespace
