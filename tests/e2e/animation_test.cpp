@@ -54,7 +54,7 @@ std::string bytes(const fs::path& p) {
 }
 
 // A shot of `model` at 4 frames per second (frames 1..6 span 0 to 1.25 s), tiny and fast.
-fs::path writeShot(const fs::path& dir, const fs::path& model) {
+fs::path writeShot(const fs::path& dir, const fs::path& model, const std::string& extra = "") {
   const fs::path shot = dir / "anim.yaml";
   std::ofstream(shot) << "scene: " << model.string() << "\n"
                       << "shot: anim\n"
@@ -63,7 +63,8 @@ fs::path writeShot(const fs::path& dir, const fs::path& model) {
                       << "  resolution: [96, 64]\n"
                       << "  samples: 2\n"
                       << "  output: \"{shot}.{frame:04}\"\n"
-                      << "  formats: [png]\n";
+                      << "  formats: [png]\n"
+                      << extra;
   return shot;
 }
 
@@ -144,6 +145,35 @@ TEST(Animation, StaticSceneKeepsItsBvh) {
   EXPECT_EQ(stats["frames"][0]["bvh"], "built");
   EXPECT_EQ(stats["frames"][2]["bvh"], "kept");
   EXPECT_EQ(bytes(dir / "anim.0001.png"), bytes(dir / "anim.0003.png"));
+}
+
+// Subdivided and skinned: the base pose is refined again every frame (same topology), and a
+// frame alone still equals the frame in the sequence.
+TEST(Animation, SubdividedSkinFrameAloneEqualsFrameInSequence) {
+  const fs::path model = sample("RiggedSimple/glTF-Binary/RiggedSimple.glb");
+  if (!fs::exists(model)) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
+  const fs::path dir = scratch();
+  const fs::path shot = writeShot(
+      dir, model, "subdivision:\n  - nodes: [Cylinder]\n    level: 1\n    scheme: loop\n");
+  std::string out;
+  ASSERT_EQ(runCli(quote(shot.string()) + " -o " + quote((dir / "seq").string()) +
+                       " --frames 1-3 -q --stats " + quote((dir / "s.json").string()),
+                   &out),
+            0)
+      << out;
+  ASSERT_EQ(
+      runCli(quote(shot.string()) + " -o " + quote((dir / "one").string()) + " --frame 3 -q", &out),
+      0)
+      << out;
+  const std::string alone = bytes(dir / "one" / "anim.0003.png");
+  ASSERT_FALSE(alone.empty());
+  EXPECT_TRUE(bytes(dir / "seq" / "anim.0003.png") == alone);
+  EXPECT_NE(bytes(dir / "seq" / "anim.0001.png"), bytes(dir / "seq" / "anim.0003.png"));
+  std::ifstream in(dir / "s.json");
+  const auto stats = nlohmann::json::parse(in);
+  // Refined: more triangles than the file's 188.
+  EXPECT_GT(stats["triangles"].get<std::size_t>(), 188u);
+  EXPECT_EQ(stats["frames"][2]["bvh"], "refit");
 }
 
 }  // namespace
