@@ -62,8 +62,10 @@ class Progress {
       std::fprintf(stderr, "frame %d (%d/%d): skipped, exists: %s\n", f.frame, index_ + 1, count_,
                    files.c_str());
     } else {
-      std::fprintf(stderr, "frame %d (%d/%d): %.2f s, %.1f Mrays/s -> %s\n", f.frame, index_ + 1,
-                   count_, f.stats.renderSeconds, f.stats.mraysPerSecond(), files.c_str());
+      const char* bvh = f.bvhBuilt ? "BVH built" : f.bvhRefit ? "BVH refit" : "BVH kept";
+      std::fprintf(stderr, "frame %d (%d/%d): %.2f s, %.1f Mrays/s, %s -> %s\n", f.frame,
+                   index_ + 1, count_, f.stats.renderSeconds, f.stats.mraysPerSecond(), bvh,
+                   files.c_str());
     }
   }
 
