@@ -17,49 +17,19 @@
 #include <string>
 #include <thread>
 
+#include "support/cli.h"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
 namespace {
 
-struct RunResult {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string q(const fs::path& p) { return quote(p.string()); }
-
-RunResult runCli(const std::string& args) {
-  std::string cmd = quote(RYAN_CLI) + " " + args + " 2>&1 </dev/null";
-  RunResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  int status = pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
-
-// A fresh, empty folder per test.
-fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string("ryan-e2e-") + info->test_suite_name() + "-" + info->name();
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
-  fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using ryan::test::q;
+using ryan::test::quote;
+using ryan::test::runCli;
+using ryan::test::RunResult;
+using ryan::test::scratch;
 
 void writeFile(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
@@ -115,8 +85,10 @@ ImageStats imageStats(const fs::path& file, const std::string& infiniteOk = "") 
     for (int x = 0; x < spec.width; ++x) {
       buf.getpixel(x, y, px.data(), spec.nchannels);
       for (int c = 0; c < spec.nchannels; ++c) {
-        if (c == inf) s.depthNaN = s.depthNaN || std::isnan(px[c]);
-        else s.finite = s.finite && std::isfinite(px[c]);
+        if (c == inf)
+          s.depthNaN = s.depthNaN || std::isnan(px[c]);
+        else
+          s.finite = s.finite && std::isfinite(px[c]);
       }
       float l = (px[0] + px[1 % spec.nchannels] + px[2 % spec.nchannels]) / 3.0f;
       sum += l;
