@@ -85,17 +85,17 @@ struct CustomAttribute {
 
 // One glTF mesh primitive instanced by one node, in world space, as triangles.
 struct Mesh {
-  std::string name;    // the node's name (or the mesh's when the node has none)
-  int node = -1;       // index into Scene::nodes
-  int gltfMesh = -1;   // glTF mesh index
-  int primitive = 0;   // primitive index within the glTF mesh
-  int instance = 0;    // EXT_mesh_gpu_instancing instance, else 0
-  int objectId = 0;    // 1-based id per node instance, for the object-id AOV (0 = background)
-  int material = -1;   // index into Scene::materials; -1: the default material
+  std::string name;   // the node's name (or the mesh's when the node has none)
+  int node = -1;      // index into Scene::nodes
+  int gltfMesh = -1;  // glTF mesh index
+  int primitive = 0;  // primitive index within the glTF mesh
+  int instance = 0;   // EXT_mesh_gpu_instancing instance, else 0
+  int objectId = 0;   // 1-based id per node instance, for the object-id AOV (0 = background)
+  int material = -1;  // index into Scene::materials; -1: the default material
 
-  std::vector<glm::vec3> positions;  // world space
-  std::vector<glm::vec3> normals;    // world space, unit length (generated when absent)
-  std::vector<glm::vec4> tangents;   // world xyz, w = handedness; empty when not needed
+  std::vector<glm::vec3> positions;     // world space
+  std::vector<glm::vec3> normals;       // world space, unit length (generated when absent)
+  std::vector<glm::vec4> tangents;      // world xyz, w = handedness; empty when not needed
   std::vector<glm::vec2> texcoords[2];  // TEXCOORD_0/1; empty when absent
   std::vector<glm::vec4> colors;        // COLOR_0, linear RGBA; empty when absent
   std::map<std::string, CustomAttribute> custom;

@@ -32,7 +32,7 @@ struct SurfaceSample {
   float metallic = 0.0f;
   float roughness = 1.0f;  // perceptual; alpha_ggx = roughness^2
   float occlusion = 1.0f;
-  glm::vec3 emission{0.0f};  // linear radiance (factor * texture * strength)
+  glm::vec3 emission{0.0f};            // linear radiance (factor * texture * strength)
   glm::vec3 normal{0.0f, 0.0f, 1.0f};  // shading normal after the normal map, unit
 };
 
@@ -51,8 +51,8 @@ float evaluateAlpha(const Scene& scene, const Material& material, const SurfaceI
 struct LightSample {
   glm::vec3 toLight{0.0f, 0.0f, 1.0f};  // unit direction from the point to the light
   float distance = 0.0f;                // to the light; +inf for directional
-  glm::vec3 radiance{0.0f};  // irradiance on a surface facing the light (glTF units:
-                             // intensity / d^2 with range window, spot cone smoothstep)
+  glm::vec3 radiance{0.0f};             // irradiance on a surface facing the light (glTF units:
+                                        // intensity / d^2 with range window, spot cone smoothstep)
 };
 LightSample sampleLight(const Light& light, const glm::vec3& position);
 
