@@ -1,7 +1,7 @@
 // Golden images: small renders compared with references in tests/golden/refs/ using
 // OpenImageIO, at Cycles-like thresholds on the beauty and tight ones on the AOVs.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
-#include "support/image_compare.h"
+#include "support/golden.h"
 
 #include <ryan/scene.h>
 #include <ryan/session.h>
@@ -59,39 +59,8 @@ TEST_P(Golden, MatchesReference) {
   fs::path png, exr;
   for (const auto& f : report.frames[0].files) (f.extension() == ".png" ? png : exr) = f;
 
-  const fs::path refs = fs::path(RYAN_SOURCE_DIR) / "tests/golden/refs";
-  const fs::path refPng = refs / (c.name + ".png");
-  const fs::path refExr = refs / (c.name + ".exr");
-  if (ryan::test::goldenUpdateRequested()) {
-    fs::create_directories(refs);
-    fs::copy_file(png, refPng, fs::copy_options::overwrite_existing);
-    fs::copy_file(exr, refExr, fs::copy_options::overwrite_existing);
-    GTEST_SKIP() << "reference rewritten: " << refPng << " (look at it)";
-  }
-  ASSERT_TRUE(fs::exists(refPng)) << "no reference " << refPng << "; run ./dev golden-update";
-
-  // Beauty, 8-bit sRGB: idiff --fail 0.016 --failpercent 1 (Cycles' thresholds).
-  auto beauty = ryan::test::compareImages(png.string(), refPng.string(), 0.016f, 1.0f,
-                                          (out / "diff-beauty.png").string());
-  EXPECT_TRUE(beauty.pass) << c.name << " beauty: " << beauty.summary();
-  // Debug AOVs are noise-free: tighter. Depth in scene units, relative to the scene's size
-  // through the threshold below (every golden scene is metres-sized); normals are unit.
-  auto depth = ryan::test::compareImageChannels(exr.string(), refExr.string(), "Z", 1e-3f, 0.5f,
-                                                (out / "diff-depth.exr").string());
-  EXPECT_TRUE(depth.pass) << c.name << " depth: " << depth.summary();
-  auto normal = ryan::test::compareImageChannels(exr.string(), refExr.string(), "N.x,N.y,N.z",
-                                                 4e-3f, 0.5f, (out / "diff-normal.exr").string());
-  EXPECT_TRUE(normal.pass) << c.name << " normal: " << normal.summary();
-  auto id = ryan::test::compareImageChannels(exr.string(), refExr.string(), "id", 0.5f, 0.5f,
-                                             (out / "diff-id.exr").string());
-  EXPECT_TRUE(id.pass) << c.name << " object id: " << id.summary();
-  if (!c.weightChannels.empty()) {
-    // Weights in [0, 1] and displacement in scene units, both noise-free like depth.
-    auto w = ryan::test::compareImageChannels(exr.string(), refExr.string(),
-                                              c.weightChannels + ",displacement", 1e-3f, 0.5f,
-                                              (out / "diff-weights.exr").string());
-    EXPECT_TRUE(w.pass) << c.name << " weights: " << w.summary();
-  }
+  ryan::test::expectMatchesGolden(
+      c.name, png, exr, out, c.weightChannels.empty() ? "" : c.weightChannels + ",displacement");
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -2,7 +2,7 @@
 // at 320 × 180, and what their lackeys and constraints must do, asserted on the object-id
 // AOV of the boss view against the linear view of the same shot.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
-#include "support/image_compare.h"
+#include "support/golden.h"
 
 #include <ryan/scene.h>
 #include <ryan/session.h>
@@ -45,30 +45,7 @@ TEST_P(RoomGolden, MatchesReference) {
   fs::path png, exr;
   for (const auto& f : report.frames[0].files) (f.extension() == ".png" ? png : exr) = f;
 
-  const fs::path refs = fs::path(RYAN_SOURCE_DIR) / "tests/golden/refs";
-  const fs::path refPng = refs / (c.name + ".png");
-  const fs::path refExr = refs / (c.name + ".exr");
-  if (ryan::test::goldenUpdateRequested()) {
-    fs::create_directories(refs);
-    fs::copy_file(png, refPng, fs::copy_options::overwrite_existing);
-    fs::copy_file(exr, refExr, fs::copy_options::overwrite_existing);
-    GTEST_SKIP() << "reference rewritten: " << refPng << " (look at it)";
-  }
-  ASSERT_TRUE(fs::exists(refPng)) << "no reference " << refPng << "; run ./dev golden-update";
-  // The thresholds of golden_test.cpp (docs/testing.md): Cycles' on the beauty, tight on the
-  // noise-free AOVs.
-  auto beauty = ryan::test::compareImages(png.string(), refPng.string(), 0.016f, 1.0f,
-                                          (out / "diff-beauty.png").string());
-  EXPECT_TRUE(beauty.pass) << c.name << " beauty: " << beauty.summary();
-  auto depth = ryan::test::compareImageChannels(exr.string(), refExr.string(), "Z", 1e-3f, 0.5f,
-                                                (out / "diff-depth.exr").string());
-  EXPECT_TRUE(depth.pass) << c.name << " depth: " << depth.summary();
-  auto normal = ryan::test::compareImageChannels(exr.string(), refExr.string(), "N.x,N.y,N.z",
-                                                 4e-3f, 0.5f, (out / "diff-normal.exr").string());
-  EXPECT_TRUE(normal.pass) << c.name << " normal: " << normal.summary();
-  auto id = ryan::test::compareImageChannels(exr.string(), refExr.string(), "id", 0.5f, 0.5f,
-                                             (out / "diff-id.exr").string());
-  EXPECT_TRUE(id.pass) << c.name << " object id: " << id.summary();
+  ryan::test::expectMatchesGolden(c.name, png, exr, out);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rooms, RoomGolden,
