@@ -1,0 +1,354 @@
+// Golden images of the paper's figures (scenes/paper/figN/, docs/gallery.md) at 320 × 180,
+// and, per figure, the visual property the figure is about, measured on the rendered images:
+// Fig. 4 the number of highlights, Fig. 8 rim pixels brighter with the geometry unchanged,
+// Fig. 9 where the shadow falls, Fig. 10 the figure reflected twice in the sphere, Fig. 5
+// the table and the back wall kept in place by constraints.
+// `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
+#include "support/image_compare.h"
+
+#include <ryan/scene.h>
+#include <ryan/session.h>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct PaperCase {
+  std::string name;  // reference file stem
+  std::string shot;  // relative to the repo
+};
+
+// Renders frame 1 of `shot` at 320 × 180 with the depth, normal and object-id AOVs; returns
+// the EXR and PNG written.
+struct Rendered {
+  fs::path exr, png;
+};
+
+Rendered render(const std::string& shot, const std::string& tag,
+                ryan::ViewSpec::Kind view = ryan::ViewSpec::Kind::Boss) {
+  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
+  fs::remove_all(out);
+  ryan::RunOptions opt;
+  opt.input = fs::path(RYAN_SOURCE_DIR) / shot;
+  opt.outputDir = out;
+  opt.frames = ryan::FrameRange{1, 1, 1};
+  opt.width = 320;
+  opt.height = 180;
+  opt.samples = 16;
+  opt.writeExr = true;
+  opt.writePng = true;
+  opt.aovs = std::vector<ryan::Aov>{ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId};
+  opt.view.kind = view;
+  const ryan::RunReport report = ryan::runJob(opt);
+  Rendered r;
+  if (report.frames.size() != 1) {
+    ADD_FAILURE() << shot << ": " << report.frames.size() << " frames rendered";
+    return r;
+  }
+  for (const auto& f : report.frames[0].files) (f.extension() == ".png" ? r.png : r.exr) = f;
+  return r;
+}
+
+int objectId(const std::string& scene, const std::string& node) {
+  const ryan::Scene s = ryan::loadScene(fs::path(RYAN_SOURCE_DIR) / scene);
+  for (const auto& m : s.meshes)
+    if (m.name == node) return m.objectId;
+  ADD_FAILURE() << "no mesh node " << node << " in " << scene;
+  return -1;
+}
+
+// A rendered frame read back from its EXR: linear RGB, depth and object id per pixel.
+struct Frame {
+  int w = 0, h = 0;
+  std::vector<float> r, g, b, z, id, nx;
+  float lum(std::size_t i) const { return 0.2126f * r[i] + 0.7152f * g[i] + 0.0722f * b[i]; }
+};
+
+Frame readFrame(const std::string& file) {
+  Frame f;
+  OIIO::ImageBuf buf(file);
+  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) return f;
+  const auto& spec = buf.spec();
+  f.w = spec.width;
+  f.h = spec.height;
+  const int cr = spec.channelindex("R"), cg = spec.channelindex("G"), cb = spec.channelindex("B");
+  const int cz = spec.channelindex("Z"), ci = spec.channelindex("id");
+  const int cn = spec.channelindex("N.x");
+  std::vector<float> px(std::size_t(spec.nchannels));
+  for (int y = 0; y < f.h; ++y)
+    for (int x = 0; x < f.w; ++x) {
+      buf.getpixel(x, y, px.data(), int(px.size()));
+      auto at = [&](int c) { return c >= 0 ? px[std::size_t(c)] : 0.0f; };
+      f.r.push_back(at(cr));
+      f.g.push_back(at(cg));
+      f.b.push_back(at(cb));
+      f.z.push_back(at(cz));
+      f.id.push_back(at(ci));
+      f.nx.push_back(at(cn));
+    }
+  return f;
+}
+
+// Sizes of the 8-connected components of `mask` (w × h) with at least `minSize` pixels,
+// largest first.
+std::vector<int> blobs(const std::vector<char>& mask, int w, int h, int minSize) {
+  std::vector<char> seen(mask.size(), 0);
+  std::vector<int> sizes;
+  for (std::size_t s = 0; s < mask.size(); ++s) {
+    if (!mask[s] || seen[s]) continue;
+    int n = 0;
+    std::vector<std::size_t> stack{s};
+    seen[s] = 1;
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      ++n;
+      const int x = int(i % std::size_t(w)), y = int(i / std::size_t(w));
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const std::size_t j = std::size_t(ny) * std::size_t(w) + std::size_t(nx);
+          if (mask[j] && !seen[j]) {
+            seen[j] = 1;
+            stack.push_back(j);
+          }
+        }
+    }
+    if (n >= minSize) sizes.push_back(n);
+  }
+  std::sort(sizes.rbegin(), sizes.rend());
+  return sizes;
+}
+
+// Highlights: pixels of object `id` brighter than `threshold` (linear luminance).
+std::vector<int> highlights(const Frame& f, float id, float threshold) {
+  std::vector<char> mask(f.r.size(), 0);
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = f.id[i] == id && f.lum(i) > threshold;
+  return blobs(mask, f.w, f.h, 2);
+}
+
+// The reflected figure's shirt on the sphere: the widths of the runs of image columns holding
+// an orange pixel (red well over blue) of object `id`, runs split by gaps of more than 3
+// columns; runs of at least 3 columns.
+std::vector<int> orangeRuns(const Frame& f, float id) {
+  std::vector<char> column(std::size_t(f.w), 0);
+  for (std::size_t i = 0; i < f.r.size(); ++i)
+    if (f.id[i] == id && f.r[i] > 0.04f && f.r[i] > 1.6f * f.b[i]) column[i % std::size_t(f.w)] = 1;
+  std::vector<int> runs;
+  int start = -1, last = -100;
+  for (int x = 0; x < f.w; ++x) {
+    if (!column[std::size_t(x)]) continue;
+    if (x - last > 4) {
+      if (start >= 0 && last - start + 1 >= 3) runs.push_back(last - start + 1);
+      start = x;
+    }
+    last = x;
+  }
+  if (start >= 0 && last - start + 1 >= 3) runs.push_back(last - start + 1);
+  return runs;
+}
+
+// Shadow pixels: object `id` (the floor) darker than `threshold`.
+std::vector<char> shadowOn(const Frame& f, float id, float threshold) {
+  std::vector<char> mask(f.r.size(), 0);
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = f.id[i] == id && f.lum(i) < threshold;
+  return mask;
+}
+
+struct SetCompare {
+  long a = 0, b = 0, both = 0;
+  double iou() const { return a + b - both > 0 ? double(both) / double(a + b - both) : 1.0; }
+};
+
+SetCompare compareSets(const std::vector<char>& a, const std::vector<char>& b) {
+  SetCompare c;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    c.a += a[i];
+    c.b += b[i];
+    c.both += a[i] && b[i];
+  }
+  return c;
+}
+
+}  // namespace
+
+class PaperGolden : public ::testing::TestWithParam<PaperCase> {};
+
+TEST_P(PaperGolden, MatchesReference) {
+  const PaperCase& c = GetParam();
+  const Rendered r = render(c.shot, c.name);
+  ASSERT_FALSE(r.png.empty());
+  ASSERT_FALSE(r.exr.empty());
+  const fs::path out = r.exr.parent_path();
+  const fs::path refs = fs::path(RYAN_SOURCE_DIR) / "tests/golden/refs";
+  const fs::path refPng = refs / (c.name + ".png");
+  const fs::path refExr = refs / (c.name + ".exr");
+  if (ryan::test::goldenUpdateRequested()) {
+    fs::create_directories(refs);
+    fs::copy_file(r.png, refPng, fs::copy_options::overwrite_existing);
+    fs::copy_file(r.exr, refExr, fs::copy_options::overwrite_existing);
+    GTEST_SKIP() << "reference rewritten: " << refPng << " (look at it)";
+  }
+  ASSERT_TRUE(fs::exists(refPng)) << "no reference " << refPng << "; run ./dev golden-update";
+  // The thresholds of rooms_test.cpp (docs/testing.md).
+  auto beauty = ryan::test::compareImages(r.png.string(), refPng.string(), 0.016f, 1.0f,
+                                          (out / "diff-beauty.png").string());
+  EXPECT_TRUE(beauty.pass) << c.name << " beauty: " << beauty.summary();
+  auto depth = ryan::test::compareImageChannels(r.exr.string(), refExr.string(), "Z", 1e-3f, 0.5f,
+                                                (out / "diff-depth.exr").string());
+  EXPECT_TRUE(depth.pass) << c.name << " depth: " << depth.summary();
+  auto normal = ryan::test::compareImageChannels(r.exr.string(), refExr.string(), "N.x,N.y,N.z",
+                                                 4e-3f, 0.5f, (out / "diff-normal.exr").string());
+  EXPECT_TRUE(normal.pass) << c.name << " normal: " << normal.summary();
+  auto id = ryan::test::compareImageChannels(r.exr.string(), refExr.string(), "id", 0.5f, 0.5f,
+                                             (out / "diff-id.exr").string());
+  EXPECT_TRUE(id.pass) << c.name << " object id: " << id.summary();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Paper, PaperGolden,
+    ::testing::Values(PaperCase{"paper_fig4b", "scenes/paper/fig4/4b.yaml"},
+                      PaperCase{"paper_fig4c", "scenes/paper/fig4/4c.yaml"},
+                      PaperCase{"paper_fig4d", "scenes/paper/fig4/4d.yaml"},
+                      PaperCase{"paper_fig10", "scenes/paper/fig10/shot.yaml"},
+                      PaperCase{"paper_fig9_deformed", "scenes/paper/fig9/deformed.yaml"},
+                      PaperCase{"paper_fig9_undeformed", "scenes/paper/fig9/undeformed.yaml"},
+                      PaperCase{"paper_fig8_boss", "scenes/paper/fig8/boss.yaml"},
+                      PaperCase{"paper_fig8_rim", "scenes/paper/fig8/rim.yaml"},
+                      PaperCase{"paper_fig5_constrained", "scenes/paper/fig5/constrained.yaml"},
+                      PaperCase{"paper_fig5_unconstrained",
+                                "scenes/paper/fig5/unconstrained.yaml"}),
+    [](const auto& info) { return info.param.name; });
+
+// Fig. 4: boss illumination and the virtual eye each give two highlights (one per spotlight);
+// blending the boss's and the lackey's shading gives four, each attenuated.
+TEST(PaperFigure, Fig4BlendedIlluminationShowsFourHighlightsTheOthersTwo) {
+  const float ball = float(objectId("scenes/paper/fig4/fig4.glb", "Ball"));
+  const Frame b = readFrame(render("scenes/paper/fig4/4b.yaml", "paper-fig4b").exr.string());
+  const Frame c = readFrame(render("scenes/paper/fig4/4c.yaml", "paper-fig4c").exr.string());
+  const Frame d = readFrame(render("scenes/paper/fig4/4d.yaml", "paper-fig4d").exr.string());
+  const auto hb = highlights(b, ball, 0.5f), hc = highlights(c, ball, 0.5f),
+             hd = highlights(d, ball, 0.5f);
+  std::printf("fig4: highlights (px, luminance > 0.5): 4b %zu, 4c %zu, 4d %zu\n", hb.size(),
+              hc.size(), hd.size());
+  EXPECT_EQ(hb.size(), 2u);
+  EXPECT_EQ(hc.size(), 2u);
+  EXPECT_EQ(hd.size(), 4u);
+}
+
+// Fig. 10: the lackey sees the sphere from the other side of the figure; blended, the sphere
+// shows the figure's orange shirt in two separate column ranges, the linear view in one.
+TEST(PaperFigure, Fig10MirrorSphereShowsTheFigureTwice) {
+  const float sphere = float(objectId("scenes/paper/fig10/fig10.glb", "Sphere"));
+  const std::string shot = "scenes/paper/fig10/shot.yaml";
+  const Frame boss = readFrame(render(shot, "paper-fig10").exr.string());
+  const Frame linear =
+      readFrame(render(shot, "paper-fig10-linear", ryan::ViewSpec::Kind::Linear).exr.string());
+  const auto twice = orangeRuns(boss, sphere), once = orangeRuns(linear, sphere);
+  std::printf("fig10: reflected shirt in %zu column runs (linear view: %zu)\n", twice.size(),
+              once.size());
+  EXPECT_EQ(twice.size(), 2u);
+  EXPECT_EQ(once.size(), 1u);
+}
+
+// Fig. 9: shadows cast by the deformed tower fall elsewhere (and are larger) than those of the
+// undeformed tower; the undeformed shadow is the linear view's, but for what the moved tower
+// now hides.
+TEST(PaperFigure, Fig9DeformedShadowsMoveUndeformedOnesStay) {
+  const float floor = float(objectId("scenes/paper/fig9/fig9.glb", "Floor"));
+  const Frame def = readFrame(render("scenes/paper/fig9/deformed.yaml", "paper-fig9d").exr.string());
+  const Frame und =
+      readFrame(render("scenes/paper/fig9/undeformed.yaml", "paper-fig9u").exr.string());
+  const Frame lin = readFrame(
+      render("scenes/paper/fig9/undeformed.yaml", "paper-fig9l", ryan::ViewSpec::Kind::Linear)
+          .exr.string());
+  const auto sd = shadowOn(def, floor, 0.1f), su = shadowOn(und, floor, 0.1f),
+             sl = shadowOn(lin, floor, 0.1f);
+  const SetCompare du = compareSets(sd, su), ul = compareSets(su, sl);
+  std::printf("fig9: shadow px deformed %ld, undeformed %ld, both %ld (IoU %.3f); "
+              "undeformed vs linear IoU %.3f\n",
+              du.a, du.b, du.both, du.iou(), ul.iou());
+  EXPECT_GT(du.b, 300);
+  EXPECT_GT(du.a, 2 * du.b);
+  EXPECT_LT(du.iou(), 0.2);
+  EXPECT_GT(ul.iou(), 0.75);
+}
+
+// Fig. 8: shade-only lackeys move nothing (depth and object id equal without them), and the
+// surfaces facing them, the figure's edges as the boss sees it, get brighter: a rim light.
+TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
+  const std::string glb = "scenes/paper/fig8/fig8.glb";
+  const float floor = float(objectId(glb, "Floor"));
+  const Frame boss = readFrame(render("scenes/paper/fig8/boss.yaml", "paper-fig8b").exr.string());
+  const Frame rim = readFrame(render("scenes/paper/fig8/rim.yaml", "paper-fig8r").exr.string());
+  ASSERT_EQ(boss.r.size(), rim.r.size());
+  ASSERT_FALSE(boss.r.empty());
+  long moved = 0, figure = 0, brighter = 0, darker = 0, edge = 0;
+  double edgeBoss = 0, edgeRim = 0;
+  for (std::size_t i = 0; i < boss.r.size(); ++i) {
+    moved += boss.z[i] != rim.z[i] || boss.id[i] != rim.id[i];
+    if (boss.id[i] == 0.0f || boss.id[i] == floor) continue;
+    ++figure;
+    brighter += rim.lum(i) > boss.lum(i) + 0.02f;
+    darker += rim.lum(i) < boss.lum(i) - 0.02f;
+    if (std::abs(boss.nx[i]) > 0.8f) {  // facing sideways: the figure's edges
+      ++edge;
+      edgeBoss += std::min(boss.lum(i), 1.0f);
+      edgeRim += std::min(rim.lum(i), 1.0f);
+    }
+  }
+  std::printf("fig8: %ld px moved; figure %ld px, %ld brighter, %ld darker; edges %ld px, "
+              "mean luminance %.4f -> %.4f\n",
+              moved, figure, brighter, darker, edge, edgeBoss / double(std::max(edge, 1L)),
+              edgeRim / double(std::max(edge, 1L)));
+  EXPECT_EQ(moved, 0);
+  EXPECT_GT(figure, 2000);
+  EXPECT_GT(brighter, 200);
+  EXPECT_LT(darker, brighter / 10);
+  EXPECT_GT(edge, 300);
+  EXPECT_GT(edgeRim, 1.08 * edgeBoss);
+}
+
+// Fig. 5: under a strong lackey, the constraints keep the table and the back wall about where
+// the boss sees them (object-id overlap with the linear view); without them the table flies
+// off and grows, and the wall caves in.
+TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallInPlace) {
+  const std::string glb = "scenes/paper/fig5/fig5.glb";
+  const Frame pinned =
+      readFrame(render("scenes/paper/fig5/constrained.yaml", "paper-fig5c").exr.string());
+  const Frame loose =
+      readFrame(render("scenes/paper/fig5/unconstrained.yaml", "paper-fig5u").exr.string());
+  const Frame linear = readFrame(
+      render("scenes/paper/fig5/constrained.yaml", "paper-fig5l", ryan::ViewSpec::Kind::Linear)
+          .exr.string());
+  auto mask = [](const Frame& f, float id) {
+    std::vector<char> m(f.id.size(), 0);
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] = f.id[i] == id;
+    return m;
+  };
+  const float table = float(objectId(glb, "Table")), wall = float(objectId(glb, "BackWall"));
+  const SetCompare tp = compareSets(mask(pinned, table), mask(linear, table));
+  const SetCompare tl = compareSets(mask(loose, table), mask(linear, table));
+  const SetCompare wp = compareSets(mask(pinned, wall), mask(linear, wall));
+  const SetCompare wl = compareSets(mask(loose, wall), mask(linear, wall));
+  std::printf("fig5: table %ld px linear; IoU with the linear view %.3f constrained (%ld px), "
+              "%.3f unconstrained (%ld px); back wall IoU %.3f vs %.3f\n",
+              tp.b, tp.iou(), tp.a, tl.iou(), tl.a, wp.iou(), wl.iou());
+  EXPECT_GT(tp.b, 800);
+  EXPECT_GT(tp.iou(), tl.iou() + 0.12);
+  EXPECT_GT(tp.iou(), 2.0 * tl.iou());
+  EXPECT_GT(double(tl.a), 1.5 * double(tp.b));  // unconstrained, the table comes near and grows
+  EXPECT_GT(wp.iou(), wl.iou() + 0.1);
+}

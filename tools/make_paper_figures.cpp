@@ -1,0 +1,142 @@
+// make_paper_figures [ROOT]   (default scenes/paper)
+//
+// The small scenes of the paper's figures 4, 5, 8, 9 and 10 (Coleman & Singh, RYAN;
+// scenes/paper/figN/README.md), one .glb per figure, written as ROOT/figN/figN.glb. Only
+// geometry and materials: the cameras and lights of each figure are in its shot files, so
+// they can be read beside the figure's README. Metres, +Y up.
+#include "gltf_builder.h"
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+using namespace ryan::tools;
+namespace fs = std::filesystem;
+
+void report(const fs::path& out, const GltfBuilder& b) {
+  std::printf("%s: %zu nodes, %zu meshes\n", out.string().c_str(), b.model().nodes.size(),
+              b.model().meshes.size());
+}
+
+// A character-like figure of capsules and spheres, standing on y = 0, facing +Z.
+void addFigure(GltfBuilder& b, const std::string& prefix, glm::vec3 at, int bodyMat, int headMat) {
+  MeshData body;
+  appendMesh(body, makeCapsule(0.16f, 0.35f, 12, 24), trs({0.0f, 0.85f, 0.0f}));
+  for (float s : {-1.0f, 1.0f}) {
+    appendMesh(body, makeCapsule(0.06f, 0.45f, 8, 16), trs({s * 0.09f, 0.3f, 0.0f}));
+    appendMesh(body, makeCapsule(0.05f, 0.4f, 8, 16),
+               trs({s * 0.24f, 0.85f, 0.0f},
+                   glm::angleAxis(glm::radians(s * 15.0f), glm::vec3(0, 0, 1))));
+  }
+  b.addNode(prefix + "Body", b.addMesh(prefix + "Body", body, bodyMat), at);
+  b.addNode(prefix + "Head", b.addMesh(prefix + "Head", makeUvSphere(0.13f, 16, 32), headMat),
+            at + glm::vec3(0.0f, 1.33f, 0.0f));
+}
+
+// Fig. 4: one glossy sphere on nothing (the two spotlights are in the shots).
+void fig4(const fs::path& root) {
+  GltfBuilder b;
+  const int mat = b.addMaterial("Plastic", {0.55f, 0.12f, 0.1f, 1}, 0.0f, 0.18f);
+  b.addNode("Ball", b.addMesh("Ball", makeUvSphere(0.6f, 48, 96), mat), {0.0f, 0.0f, 0.0f});
+  const fs::path out = root / "fig4/fig4.glb";
+  b.write(out);
+  report(out, b);
+}
+
+// Fig. 10: a mirror sphere on a floor, a figure in front of it.
+void fig10(const fs::path& root) {
+  GltfBuilder b;
+  const int floorMat = b.addMaterial("Floor", {0.45f, 0.45f, 0.5f, 1}, 0.0f, 0.9f);
+  const int mirrorMat = b.addMaterial("Mirror", {0.95f, 0.95f, 0.95f, 1}, 1.0f, 0.0f);
+  const int bodyMat = b.addMaterial("Shirt", {0.9f, 0.55f, 0.05f, 1}, 0.0f, 0.6f);
+  const int headMat = b.addMaterial("Skin", {0.85f, 0.6f, 0.45f, 1}, 0.0f, 0.6f);
+  b.addNode("Floor", b.addMesh("Floor", makePlane({8.0f, 8.0f}, 16), floorMat));
+  b.addNode("Sphere", b.addMesh("Sphere", makeUvSphere(0.6f, 48, 96), mirrorMat),
+            {0.0f, 0.6f, 0.0f});
+  addFigure(b, "Fig", {0.0f, 0.0f, 1.6f}, bodyMat, headMat);
+  const fs::path out = root / "fig10/fig10.glb";
+  b.write(out);
+  report(out, b);
+}
+
+// Fig. 9: a tall box standing on a tessellated floor, lit from the side.
+void fig9(const fs::path& root) {
+  GltfBuilder b;
+  const int floorMat = b.addMaterial("Floor", {0.7f, 0.7f, 0.7f, 1}, 0.0f, 0.9f);
+  const int boxMat = b.addMaterial("Box", {0.2f, 0.4f, 0.8f, 1}, 0.0f, 0.5f);
+  b.addNode("Floor", b.addMesh("Floor", makePlane({8.0f, 8.0f}, 32), floorMat));
+  MeshData tower;
+  // Stacked boxes so the deformation has vertices to move along the height.
+  for (int i = 0; i < 8; ++i)
+    appendMesh(tower, makeBox({0.4f, 0.2f, 0.4f}), trs({0.0f, 0.1f + 0.2f * float(i), 0.0f}));
+  b.addNode("Tower", b.addMesh("Tower", tower, boxMat));
+  const fs::path out = root / "fig9/fig9.glb";
+  b.write(out);
+  report(out, b);
+}
+
+// Fig. 8: a figure on a floor, for rim lighting by shade-only lackeys.
+void fig8(const fs::path& root) {
+  GltfBuilder b;
+  const int floorMat = b.addMaterial("Floor", {0.3f, 0.3f, 0.32f, 1}, 0.0f, 0.9f);
+  const int bodyMat = b.addMaterial("Shirt", {0.3f, 0.5f, 0.8f, 1}, 0.0f, 0.35f);
+  const int headMat = b.addMaterial("Skin", {0.85f, 0.6f, 0.45f, 1}, 0.0f, 0.35f);
+  b.addNode("Floor", b.addMesh("Floor", makePlane({8.0f, 8.0f}, 8), floorMat));
+  addFigure(b, "Fig", {0.0f, 0.0f, 0.0f}, bodyMat, headMat);
+  const fs::path out = root / "fig8/fig8.glb";
+  b.write(out);
+  report(out, b);
+}
+
+// Fig. 5: a room (floor, back wall, ceiling) and a table, with empty frame nodes for the
+// constraints of the table, the back wall and the ceiling.
+void fig5(const fs::path& root) {
+  GltfBuilder b;
+  const int floorMat = b.addMaterial("Floor", {0.55f, 0.5f, 0.45f, 1}, 0.0f, 0.8f);
+  const int wallMat = b.addMaterial("Wall", {0.6f, 0.7f, 0.6f, 1}, 0.0f, 0.9f);
+  const int ceilMat = b.addMaterial("Ceiling", {0.85f, 0.85f, 0.9f, 1}, 0.0f, 0.9f);
+  const int woodMat = b.addMaterial("Wood", {0.45f, 0.25f, 0.1f, 1}, 0.0f, 0.5f);
+  b.addNode("Floor", b.addMesh("Floor", makePlane({6.0f, 6.0f}, 24), floorMat));
+  b.addNode("BackWall", b.addMesh("BackWall", makePlane({6.0f, 3.0f}, 24), wallMat),
+            {0.0f, 1.5f, -3.0f}, glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0)));
+  b.addNode("Ceiling", b.addMesh("Ceiling", makePlane({6.0f, 6.0f}, 24), ceilMat),
+            {0.0f, 3.0f, 0.0f}, glm::angleAxis(glm::radians(180.0f), glm::vec3(1, 0, 0)));
+  b.addNode("WallAnchor", -1, {0.0f, 1.5f, -3.0f});
+  b.addNode("CeilingAnchor", -1, {0.0f, 3.0f, -1.0f});
+  MeshData table;
+  const float w = 1.4f, d = 0.8f, top = 0.06f, height = 0.75f;
+  appendMesh(table, makeBox({w, top, d}), trs({0.0f, height - 0.5f * top, 0.0f}));
+  for (float sx : {-1.0f, 1.0f})
+    for (float sz : {-1.0f, 1.0f})
+      appendMesh(table, makeCylinder(0.035f, height - top, 12),
+                 trs({sx * (0.5f * w - 0.1f), 0.5f * (height - top), sz * (0.5f * d - 0.1f)}));
+  b.addNode("Table", b.addMesh("Table", table, woodMat), {0.0f, 0.0f, -0.5f});
+  b.addNode("TableAnchor", -1, {0.0f, 0.4f, -0.5f});
+  const fs::path out = root / "fig5/fig5.glb";
+  b.write(out);
+  report(out, b);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 2) {
+    std::fprintf(stderr, "usage: make_paper_figures [ROOT]\n");
+    return 2;
+  }
+  const fs::path root = argc == 2 ? argv[1] : "scenes/paper";
+  try {
+    fig4(root);
+    fig10(root);
+    fig9(root);
+    fig8(root);
+    fig5(root);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "make_paper_figures: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
