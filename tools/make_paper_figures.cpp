@@ -1,6 +1,6 @@
 // make_paper_figures [ROOT]   (default scenes/paper)
 //
-// The small scenes of the paper's figures 4, 5, 8, 9 and 10 (Coleman & Singh, RYAN;
+// The small scenes of the paper's figures 4, 5, 6, 8, 9 and 10 (Coleman & Singh, RYAN;
 // scenes/paper/figN/README.md), one .glb per figure, written as ROOT/figN/figN.glb. Only
 // geometry and materials: the cameras and lights of each figure are in its shot files, so
 // they can be read beside the figure's README. Metres, +Y up.
@@ -120,6 +120,24 @@ void fig5(const fs::path& root) {
   report(out, b);
 }
 
+// Fig. 6: a pillar of stacked drums on a floor, with a frame node `PillarFrom` on its axis at
+// mid-height (the constraint's F_f) and `PillarTo` beside it (F_t).
+void fig6(const fs::path& root) {
+  GltfBuilder b;
+  const int floorMat = b.addMaterial("Floor", {0.55f, 0.5f, 0.45f, 1}, 0.0f, 0.8f);
+  const int stoneMat = b.addMaterial("Stone", {0.7f, 0.35f, 0.3f, 1}, 0.0f, 0.7f);
+  b.addNode("Floor", b.addMesh("Floor", makePlane({6.0f, 6.0f}, 24), floorMat));
+  MeshData pillar;
+  for (int i = 0; i < 8; ++i)
+    appendMesh(pillar, makeCylinder(0.18f, 0.2f, 24), trs({0.0f, 0.1f + 0.2f * float(i), 0.0f}));
+  b.addNode("Pillar", b.addMesh("Pillar", pillar, stoneMat));
+  b.addNode("PillarFrom", -1, {0.0f, 0.8f, 0.0f});
+  b.addNode("PillarTo", -1, {0.8f, 0.8f, 0.0f});
+  const fs::path out = root / "fig6/fig6.glb";
+  b.write(out);
+  report(out, b);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -134,6 +152,7 @@ int main(int argc, char** argv) {
     fig9(root);
     fig8(root);
     fig5(root);
+    fig6(root);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make_paper_figures: %s\n", e.what());
     return 1;

@@ -2,7 +2,8 @@
 // and, per figure, the visual property the figure is about, measured on the rendered images:
 // Fig. 4 the number of highlights, Fig. 8 rim pixels brighter with the geometry unchanged,
 // Fig. 9 where the shadow falls, Fig. 10 the figure reflected twice in the sphere, Fig. 5
-// the table and the back wall kept in place by constraints.
+// the table and the back wall kept in place by constraints, Fig. 6 a pillar moved to F_t and
+// both constraint frames drawn in the overview.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
 #include "support/image_compare.h"
 
@@ -27,6 +28,7 @@ namespace {
 struct PaperCase {
   std::string name;  // reference file stem
   std::string shot;  // relative to the repo
+  ryan::ViewSpec::Kind view = ryan::ViewSpec::Kind::Boss;
 };
 
 // Renders frame 1 of `shot` at 320 × 180 with the depth, normal and object-id AOVs; returns
@@ -188,7 +190,7 @@ class PaperGolden : public ::testing::TestWithParam<PaperCase> {};
 
 TEST_P(PaperGolden, MatchesReference) {
   const PaperCase& c = GetParam();
-  const Rendered r = render(c.shot, c.name);
+  const Rendered r = render(c.shot, c.name, c.view);
   ASSERT_FALSE(r.png.empty());
   ASSERT_FALSE(r.exr.empty());
   const fs::path out = r.exr.parent_path();
@@ -229,7 +231,10 @@ INSTANTIATE_TEST_SUITE_P(
                       PaperCase{"paper_fig8_rim", "scenes/paper/fig8/rim.yaml"},
                       PaperCase{"paper_fig5_constrained", "scenes/paper/fig5/constrained.yaml"},
                       PaperCase{"paper_fig5_unconstrained",
-                                "scenes/paper/fig5/unconstrained.yaml"}),
+                                "scenes/paper/fig5/unconstrained.yaml"},
+                      PaperCase{"paper_fig6", "scenes/paper/fig6/shot.yaml"},
+                      PaperCase{"paper_fig6_overview", "scenes/paper/fig6/shot.yaml",
+                                ryan::ViewSpec::Kind::Overview}),
     [](const auto& info) { return info.param.name; });
 
 // Fig. 4: boss illumination and the virtual eye each give two highlights (one per spotlight);
@@ -351,4 +356,43 @@ TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallInPlace) {
   EXPECT_GT(tp.iou(), 2.0 * tl.iou());
   EXPECT_GT(double(tl.a), 1.5 * double(tp.b));  // unconstrained, the table comes near and grows
   EXPECT_GT(wp.iou(), wl.iou() + 0.1);
+}
+
+// Fig. 6: the position constraint moves the pillar, which has the lackey's appearance, over to
+// F_t (0.8 m to the right of its axis): its pixels move right against the linear view. The
+// overview draws F_t (full-bright axes) and F_f (half-bright).
+TEST(PaperFigure, Fig6PillarMovesToTheTargetFrameAndTheOverviewShowsBothFrames) {
+  const std::string shot = "scenes/paper/fig6/shot.yaml";
+  const float pillar = float(objectId("scenes/paper/fig6/fig6.glb", "Pillar"));
+  const Frame boss = readFrame(render(shot, "paper-fig6").exr.string());
+  const Frame linear =
+      readFrame(render(shot, "paper-fig6-linear", ryan::ViewSpec::Kind::Linear).exr.string());
+  const Frame overview =
+      readFrame(render(shot, "paper-fig6-overview", ryan::ViewSpec::Kind::Overview).exr.string());
+  auto centroidX = [&](const Frame& f, long& n) {
+    double sx = 0;
+    n = 0;
+    for (std::size_t i = 0; i < f.id.size(); ++i)
+      if (f.id[i] == pillar) {
+        sx += double(i % std::size_t(f.w));
+        ++n;
+      }
+    return n > 0 ? sx / double(n) : 0.0;
+  };
+  long nb = 0, nl = 0;
+  const double xb = centroidX(boss, nb), xl = centroidX(linear, nl);
+  long bright = 0, dim = 0;
+  for (std::size_t i = 0; i < overview.r.size(); ++i) {
+    const float r = overview.r[i], g = overview.g[i], b = overview.b[i];
+    bright += r > 0.6f && g < 0.12f && b < 0.12f;
+    dim += r > 0.3f && r < 0.6f && g < 0.08f && b < 0.08f;
+  }
+  std::printf("fig6: pillar centroid x %.1f (%ld px) linear, %.1f (%ld px) constrained; "
+              "overview: %ld full-red px (F_t), %ld half-red px (F_f)\n",
+              xl, nl, xb, nb, bright, dim);
+  EXPECT_GT(nl, 300);
+  EXPECT_GT(nb, 300);
+  EXPECT_GT(xb, xl + 20.0);
+  EXPECT_GE(bright, 8);
+  EXPECT_GE(dim, 4);
 }
