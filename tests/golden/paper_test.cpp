@@ -5,7 +5,7 @@
 // the table and the back wall kept in place by constraints, Fig. 6 a pillar moved to F_t and
 // both constraint frames drawn in the overview.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
-#include "support/image_compare.h"
+#include "support/golden.h"
 
 #include <ryan/scene.h>
 #include <ryan/session.h>
@@ -194,29 +194,7 @@ TEST_P(PaperGolden, MatchesReference) {
   ASSERT_FALSE(r.png.empty());
   ASSERT_FALSE(r.exr.empty());
   const fs::path out = r.exr.parent_path();
-  const fs::path refs = fs::path(RYAN_SOURCE_DIR) / "tests/golden/refs";
-  const fs::path refPng = refs / (c.name + ".png");
-  const fs::path refExr = refs / (c.name + ".exr");
-  if (ryan::test::goldenUpdateRequested()) {
-    fs::create_directories(refs);
-    fs::copy_file(r.png, refPng, fs::copy_options::overwrite_existing);
-    fs::copy_file(r.exr, refExr, fs::copy_options::overwrite_existing);
-    GTEST_SKIP() << "reference rewritten: " << refPng << " (look at it)";
-  }
-  ASSERT_TRUE(fs::exists(refPng)) << "no reference " << refPng << "; run ./dev golden-update";
-  // The thresholds of rooms_test.cpp (docs/testing.md).
-  auto beauty = ryan::test::compareImages(r.png.string(), refPng.string(), 0.016f, 1.0f,
-                                          (out / "diff-beauty.png").string());
-  EXPECT_TRUE(beauty.pass) << c.name << " beauty: " << beauty.summary();
-  auto depth = ryan::test::compareImageChannels(r.exr.string(), refExr.string(), "Z", 1e-3f, 0.5f,
-                                                (out / "diff-depth.exr").string());
-  EXPECT_TRUE(depth.pass) << c.name << " depth: " << depth.summary();
-  auto normal = ryan::test::compareImageChannels(r.exr.string(), refExr.string(), "N.x,N.y,N.z",
-                                                 4e-3f, 0.5f, (out / "diff-normal.exr").string());
-  EXPECT_TRUE(normal.pass) << c.name << " normal: " << normal.summary();
-  auto id = ryan::test::compareImageChannels(r.exr.string(), refExr.string(), "id", 0.5f, 0.5f,
-                                             (out / "diff-id.exr").string());
-  EXPECT_TRUE(id.pass) << c.name << " object id: " << id.summary();
+  ryan::test::expectMatchesGolden(c.name, r.png, r.exr, out);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -230,8 +208,7 @@ INSTANTIATE_TEST_SUITE_P(
                       PaperCase{"paper_fig8_boss", "scenes/paper/fig8/boss.yaml"},
                       PaperCase{"paper_fig8_rim", "scenes/paper/fig8/rim.yaml"},
                       PaperCase{"paper_fig5_constrained", "scenes/paper/fig5/constrained.yaml"},
-                      PaperCase{"paper_fig5_unconstrained",
-                                "scenes/paper/fig5/unconstrained.yaml"},
+                      PaperCase{"paper_fig5_unconstrained", "scenes/paper/fig5/unconstrained.yaml"},
                       PaperCase{"paper_fig6", "scenes/paper/fig6/shot.yaml"},
                       PaperCase{"paper_fig6_overview", "scenes/paper/fig6/shot.yaml",
                                 ryan::ViewSpec::Kind::Overview}),
@@ -273,7 +250,8 @@ TEST(PaperFigure, Fig10MirrorSphereShowsTheFigureTwice) {
 // now hides.
 TEST(PaperFigure, Fig9DeformedShadowsMoveUndeformedOnesStay) {
   const float floor = float(objectId("scenes/paper/fig9/fig9.glb", "Floor"));
-  const Frame def = readFrame(render("scenes/paper/fig9/deformed.yaml", "paper-fig9d").exr.string());
+  const Frame def =
+      readFrame(render("scenes/paper/fig9/deformed.yaml", "paper-fig9d").exr.string());
   const Frame und =
       readFrame(render("scenes/paper/fig9/undeformed.yaml", "paper-fig9u").exr.string());
   const Frame lin = readFrame(
@@ -282,9 +260,10 @@ TEST(PaperFigure, Fig9DeformedShadowsMoveUndeformedOnesStay) {
   const auto sd = shadowOn(def, floor, 0.1f), su = shadowOn(und, floor, 0.1f),
              sl = shadowOn(lin, floor, 0.1f);
   const SetCompare du = compareSets(sd, su), ul = compareSets(su, sl);
-  std::printf("fig9: shadow px deformed %ld, undeformed %ld, both %ld (IoU %.3f); "
-              "undeformed vs linear IoU %.3f\n",
-              du.a, du.b, du.both, du.iou(), ul.iou());
+  std::printf(
+      "fig9: shadow px deformed %ld, undeformed %ld, both %ld (IoU %.3f); "
+      "undeformed vs linear IoU %.3f\n",
+      du.a, du.b, du.both, du.iou(), ul.iou());
   EXPECT_GT(du.b, 300);
   EXPECT_GT(du.a, 2 * du.b);
   EXPECT_LT(du.iou(), 0.2);
@@ -314,10 +293,11 @@ TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
       edgeRim += std::min(rim.lum(i), 1.0f);
     }
   }
-  std::printf("fig8: %ld px moved; figure %ld px, %ld brighter, %ld darker; edges %ld px, "
-              "mean luminance %.4f -> %.4f\n",
-              moved, figure, brighter, darker, edge, edgeBoss / double(std::max(edge, 1L)),
-              edgeRim / double(std::max(edge, 1L)));
+  std::printf(
+      "fig8: %ld px moved; figure %ld px, %ld brighter, %ld darker; edges %ld px, "
+      "mean luminance %.4f -> %.4f\n",
+      moved, figure, brighter, darker, edge, edgeBoss / double(std::max(edge, 1L)),
+      edgeRim / double(std::max(edge, 1L)));
   EXPECT_EQ(moved, 0);
   EXPECT_GT(figure, 2000);
   EXPECT_GT(brighter, 200);
@@ -348,9 +328,10 @@ TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallInPlace) {
   const SetCompare tl = compareSets(mask(loose, table), mask(linear, table));
   const SetCompare wp = compareSets(mask(pinned, wall), mask(linear, wall));
   const SetCompare wl = compareSets(mask(loose, wall), mask(linear, wall));
-  std::printf("fig5: table %ld px linear; IoU with the linear view %.3f constrained (%ld px), "
-              "%.3f unconstrained (%ld px); back wall IoU %.3f vs %.3f\n",
-              tp.b, tp.iou(), tp.a, tl.iou(), tl.a, wp.iou(), wl.iou());
+  std::printf(
+      "fig5: table %ld px linear; IoU with the linear view %.3f constrained (%ld px), "
+      "%.3f unconstrained (%ld px); back wall IoU %.3f vs %.3f\n",
+      tp.b, tp.iou(), tp.a, tl.iou(), tl.a, wp.iou(), wl.iou());
   EXPECT_GT(tp.b, 800);
   EXPECT_GT(tp.iou(), tl.iou() + 0.12);
   EXPECT_GT(tp.iou(), 2.0 * tl.iou());
@@ -387,9 +368,10 @@ TEST(PaperFigure, Fig6PillarMovesToTheTargetFrameAndTheOverviewShowsBothFrames) 
     bright += r > 0.6f && g < 0.12f && b < 0.12f;
     dim += r > 0.3f && r < 0.6f && g < 0.08f && b < 0.08f;
   }
-  std::printf("fig6: pillar centroid x %.1f (%ld px) linear, %.1f (%ld px) constrained; "
-              "overview: %ld full-red px (F_t), %ld half-red px (F_f)\n",
-              xl, nl, xb, nb, bright, dim);
+  std::printf(
+      "fig6: pillar centroid x %.1f (%ld px) linear, %.1f (%ld px) constrained; "
+      "overview: %ld full-red px (F_t), %ld half-red px (F_f)\n",
+      xl, nl, xb, nb, bright, dim);
   EXPECT_GT(nl, 300);
   EXPECT_GT(nb, 300);
   EXPECT_GT(xb, xl + 20.0);
