@@ -21,33 +21,7 @@ using testing::diffuse;
 using testing::directional;
 using testing::quadZ;
 using testing::settings;
-
-constexpr float kPi = 3.14159265358979f;
-
-// A UV sphere of radius r at c, outward normals, CCW from outside.
-Mesh sphere(const glm::vec3& c, float r, int material, int stacks = 24, int slices = 48) {
-  Mesh m;
-  m.name = "sphere";
-  m.material = material;
-  m.objectId = 3;
-  for (int i = 0; i <= stacks; ++i) {
-    const float th = kPi * float(i) / float(stacks);
-    for (int j = 0; j <= slices; ++j) {
-      const float ph = 2.0f * kPi * float(j) / float(slices);
-      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-      m.positions.push_back(c + r * n);
-      m.normals.push_back(n);
-    }
-  }
-  const unsigned row = unsigned(slices + 1);
-  for (unsigned i = 0; i < unsigned(stacks); ++i)
-    for (unsigned j = 0; j < unsigned(slices); ++j) {
-      const unsigned a = i * row + j, b = a + row;
-      m.triangles.push_back({a, a + 1, b});
-      m.triangles.push_back({a + 1, b + 1, b});
-    }
-  return m;
-}
+using testing::sphere;
 
 // The identity deformation: P' = P, weight 0 for every lackey, virtual eyes at `eye`.
 Deformation identity(const Scene& scene, const std::vector<std::string>& lackeys,
@@ -98,7 +72,7 @@ Scene shadowScene() {
 
 TEST(Deformation, PositionsEqualToTheUndeformedGiveTheSameImageBitForBit) {
   Scene scene = shadowScene();
-  scene.meshes.push_back(sphere({-3, 2, 1}, 1.0f, 1));
+  scene.meshes.push_back(sphere({-3, 2, 1}, 1.0f, 1, 24, 48));
   testing::finish(scene);
   const Camera cam = Camera::lookAt({1, -6, 8}, {0, 0, 0}, {0, 0, 1}, 0.9f, 1.5f, 0.1f, 100.0f);
   RenderSettings rs = settings(48, 32, 2);

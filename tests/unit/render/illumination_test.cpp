@@ -19,32 +19,7 @@ using testing::diffuse;
 using testing::emissive;
 using testing::quadZ;
 using testing::settings;
-
-constexpr float kPi = 3.14159265358979f;
-
-Mesh sphere(const glm::vec3& c, float r, int material, int stacks = 32, int slices = 64) {
-  Mesh m;
-  m.name = "sphere";
-  m.material = material;
-  m.objectId = 3;
-  for (int i = 0; i <= stacks; ++i) {
-    const float th = kPi * float(i) / float(stacks);
-    for (int j = 0; j <= slices; ++j) {
-      const float ph = 2.0f * kPi * float(j) / float(slices);
-      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-      m.positions.push_back(c + r * n);
-      m.normals.push_back(n);
-    }
-  }
-  const unsigned row = unsigned(slices + 1);
-  for (unsigned i = 0; i < unsigned(stacks); ++i)
-    for (unsigned j = 0; j < unsigned(slices); ++j) {
-      const unsigned a = i * row + j, b = a + row;
-      m.triangles.push_back({a, a + 1, b});
-      m.triangles.push_back({a + 1, b + 1, b});
-    }
-  return m;
-}
+using testing::sphere;
 
 Material glossy(const glm::vec3& base, float metallic, float roughness) {
   Material m = diffuse(base);
@@ -259,7 +234,7 @@ TEST(Blend, PerObjectRuleNamingNoMeshIsAnInputError) {
 TEST(Blend, ShadeOnlyFacingLackeyKeepsTheGeometryAndLightsTheRim) {
   Scene scene;
   scene.materials.push_back(glossy(glm::vec3(0.7f), 0.0f, 0.3f));
-  scene.meshes.push_back(sphere({0, 0, 0}, 1.0f, 0));
+  scene.meshes.push_back(sphere({0, 0, 0}, 1.0f, 0, 32, 64));
   testing::finish(scene);
   const Camera boss = Camera::lookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 0.6f, 1.0f, 0.1f, 100.0f);
   Light light;  // behind-right of the sphere: a side view sees its highlight near the rim
@@ -383,8 +358,8 @@ TEST(Reflections, NeverNaNAndRoughSurfacesAreUnchanged) {
   scene.materials.push_back(mirror());
   scene.materials.push_back(glossy(glm::vec3(0.8f, 0.5f, 0.2f), 1.0f, 1.0f));  // rough metal
   scene.materials.push_back(diffuse(glm::vec3(0.5f)));
-  scene.meshes.push_back(sphere({-0.6f, 0, 0}, 0.5f, 0));
-  scene.meshes.push_back(sphere({0.6f, 0, 0}, 0.5f, 1));
+  scene.meshes.push_back(sphere({-0.6f, 0, 0}, 0.5f, 0, 32, 64));
+  scene.meshes.push_back(sphere({0.6f, 0, 0}, 0.5f, 1, 32, 64));
   scene.meshes.push_back(quadZ(-3, -3, 3, 3, -0.5f, 2));
   testing::finish(scene);
   const Camera cam = Camera::lookAt({0, -3, 2}, {0, 0, 0}, {0, 0, 1}, 0.8f, 1.0f, 0.1f, 100.0f);

@@ -7,6 +7,8 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -32,6 +34,32 @@ inline Mesh quad(const glm::vec3& c, const glm::vec3& a, const glm::vec3& b, int
 inline Mesh quadZ(float x0, float y0, float x1, float y1, float z, int material, int objectId = 1) {
   return quad({0.5f * (x0 + x1), 0.5f * (y0 + y1), z}, {0.5f * (x1 - x0), 0, 0},
               {0, 0.5f * (y1 - y0), 0}, material, objectId);
+}
+
+// A UV sphere of radius r at c: stacks x slices quads, outward normals, CCW from outside.
+inline Mesh sphere(const glm::vec3& c, float r, int material, int stacks, int slices) {
+  constexpr float kPi = 3.14159265358979f;
+  Mesh m;
+  m.name = "sphere";
+  m.material = material;
+  m.objectId = 3;
+  for (int i = 0; i <= stacks; ++i) {
+    const float th = kPi * float(i) / float(stacks);
+    for (int j = 0; j <= slices; ++j) {
+      const float ph = 2.0f * kPi * float(j) / float(slices);
+      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+      m.positions.push_back(c + r * n);
+      m.normals.push_back(n);
+    }
+  }
+  const unsigned row = unsigned(slices + 1);
+  for (unsigned i = 0; i < unsigned(stacks); ++i)
+    for (unsigned j = 0; j < unsigned(slices); ++j) {
+      const unsigned a = i * row + j, b = a + row;
+      m.triangles.push_back({a, a + 1, b});
+      m.triangles.push_back({a + 1, b + 1, b});
+    }
+  return m;
 }
 
 inline Material diffuse(const glm::vec3& baseColor) {
