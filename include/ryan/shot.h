@@ -115,6 +115,9 @@ struct Shot {
   int frameStart = 1;
   int frameEnd = 1;
   double fps = 24.0;
+  // Animation time of frame f, in seconds: timeOffset + timeScale * (f - frameStart) / fps.
+  double timeOffset = 0.0;
+  double timeScale = 1.0;
   RenderSettings render;
   CameraSpec camera;  // the boss
   // `overview:`: the third-person camera of --view overview (docs/views.md); unset: framed
@@ -150,5 +153,8 @@ Shot shotForScene(const std::filesystem::path& gltf);
 // render.output expanded for one frame, without extension: "{shot}.{frame:04}" with shot
 // "hallway" and frame 7 gives "hallway.0007". Throws InputError for a malformed pattern.
 std::string outputName(const Shot& shot, int frame);
+
+// The glTF animation time of `frame` (seconds): timeOffset + timeScale * (frame - start) / fps.
+double frameTime(const Shot& shot, int frame);
 
 }  // namespace ryan

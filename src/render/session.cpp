@@ -447,9 +447,9 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
     if (rs.writePng) targets.push_back(options.outputDir / (base + ".png"));
     fr.files = targets;
 
-    // Frame f is time (f - frameStart) / fps. Cameras, lackeys and lights on animated nodes
-    // follow the pose.
-    fr.time = double(frame - shot.frameStart) / shot.fps;
+    // Frame f is time offset + scale * (f - frameStart) / fps. Cameras, lackeys and lights on
+    // animated nodes follow the pose.
+    fr.time = frameTime(shot, frame);
     if (animated) {
       const auto ta = Clock::now();
       poseAt(fr.time);

@@ -62,7 +62,7 @@ void readFrames(const Field& f, Shot& s) {
   }
   if (!f.isMap() && !f.isNull())
     f.fail(fmt::format("expected an integer or a map of start, end, fps, got {}", f.describe()));
-  const Map m = f.asMap({"start", "end", "fps"});
+  const Map m = f.asMap({"start", "end", "fps", "time_offset", "time_scale"});
   if (const Field start = m["start"]) s.frameStart = start.asInt();
   s.frameEnd = s.frameStart;  // a lone start renders that frame
   if (const Field end = m["end"]) {
@@ -72,6 +72,8 @@ void readFrames(const Field& f, Shot& s) {
                            m["start"].key(), end.describe()));
   }
   if (const Field fps = m["fps"]) s.fps = fps.asNumber(NumberRange::above(0));
+  if (const Field offset = m["time_offset"]) s.timeOffset = offset.asNumber();
+  if (const Field scale = m["time_scale"]) s.timeScale = scale.asNumber(NumberRange::above(0));
 }
 
 // A list of distinct names from `choices`, as their indices.
@@ -351,6 +353,10 @@ std::string outputName(const Shot& shot, int frame) {
     throw InputError(SourceLocation{shot.file.string(), 0, 0, "render.output"}, info.error);
   return fmt::format(fmt::runtime(shot.render.output), fmt::arg("shot", shot.name),
                      fmt::arg("frame", frame));
+}
+
+double frameTime(const Shot& shot, int frame) {
+  return shot.timeOffset + shot.timeScale * double(frame - shot.frameStart) / shot.fps;
 }
 
 }  // namespace ryan

@@ -85,6 +85,49 @@ TEST(Animation, FrameAloneEqualsFrameInSequence) {
   }
 }
 
+// frames.time_offset and time_scale map frames to other animation times: frame 1 at offset
+// 0.5 s, and frame 2 at double speed, show the pose the plain 4 fps shot shows at frame 3.
+TEST(Animation, TimeOffsetAndScaleMapFramesToAnimationTime) {
+  const fs::path model = sample("BoxAnimated/glTF-Binary/BoxAnimated.glb");
+  if (!fs::exists(model)) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
+  const fs::path dir = scratch();
+  std::string out;
+  ASSERT_EQ(runCli(quote(writeShot(dir, model).string()) + " -o " +
+                       quote((dir / "plain").string()) + " --frame 3 -q",
+                   &out),
+            0)
+      << out;
+  const std::string reference = bytes(dir / "plain" / "anim.0003.png");
+  ASSERT_FALSE(reference.empty());
+  struct Case {
+    std::string frames;
+    int frame;
+  };
+  for (const Case& c : {Case{"{start: 1, end: 1, fps: 4, time_offset: 0.5}", 1},
+                        Case{"{start: 1, end: 2, fps: 4, time_scale: 2}", 2}}) {
+    const fs::path sub = dir / ("case" + std::to_string(c.frame));
+    fs::create_directories(sub);
+    const fs::path shot = sub / "mapped.yaml";
+    std::ofstream(shot) << "scene: " << model.string() << "\nshot: anim\nframes: " << c.frames
+                        << "\nrender:\n  resolution: [96, 64]\n  samples: 2\n"
+                        << "  formats: [png]\n";
+    ASSERT_EQ(runCli(quote(shot.string()) + " -o " + quote((sub / "out").string()) + " --frame " +
+                         std::to_string(c.frame) + " -q",
+                     &out),
+              0)
+        << out;
+    char name[32];
+    std::snprintf(name, sizeof name, "anim.%04d.png", c.frame);
+    EXPECT_TRUE(bytes(sub / "out" / name) == reference) << c.frames;
+  }
+  // And an unmapped frame 1 is a different pose (the test can fail).
+  ASSERT_EQ(runCli(quote(writeShot(dir, model).string()) + " -o " +
+                       quote((dir / "plain").string()) + " --frame 1 -q",
+                   &out),
+            0);
+  EXPECT_FALSE(bytes(dir / "plain" / "anim.0001.png") == reference);
+}
+
 TEST(Animation, RiggedSimpleFramesDifferOverTime) {
   const fs::path model = sample("RiggedSimple/glTF-Binary/RiggedSimple.glb");
   if (!fs::exists(model)) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";

@@ -47,6 +47,28 @@ TEST_F(ShotParse, DefaultsWhenKeysAreAbsent) {
   EXPECT_EQ(s.defaultLights, DefaultLights::Auto);
 }
 
+TEST_F(ShotParse, TimeOffsetAndScaleMapFramesToSeconds) {
+  const Shot plain = loadShot(write("scene: model.glb\nframes: {start: 10, end: 20, fps: 25}\n"));
+  EXPECT_DOUBLE_EQ(plain.timeOffset, 0.0);
+  EXPECT_DOUBLE_EQ(plain.timeScale, 1.0);
+  EXPECT_DOUBLE_EQ(frameTime(plain, 10), 0.0);
+  EXPECT_DOUBLE_EQ(frameTime(plain, 15), 0.2);
+  const Shot s = loadShot(
+      write("scene: model.glb\nframes: {start: 10, end: 20, fps: 25, time_offset: 1.5, time_scale: "
+            "0.5}\n"));
+  EXPECT_DOUBLE_EQ(s.timeOffset, 1.5);
+  EXPECT_DOUBLE_EQ(s.timeScale, 0.5);
+  EXPECT_DOUBLE_EQ(frameTime(s, 10), 1.5);
+  EXPECT_DOUBLE_EQ(frameTime(s, 15), 1.5 + 0.5 * 5.0 / 25.0);
+  try {
+    loadShot(write("scene: model.glb\nframes: {start: 1, time_scale: 0}\n"));
+    FAIL() << "time_scale 0 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:32: key 'frames.time_scale'"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(ShotParse, EmptySectionsAreDefaults) {
   const Shot s = load("scene: model.glb\nrender:\ncamera:\nlights:\nframes: {}\n");
   EXPECT_EQ(s.render.samples, 16);
