@@ -292,7 +292,9 @@ TEST_F(ShotErrors, FramesEndBeforeStartAndWrongShape) {
   EXPECT_EQ(errorOf("scene: model.glb\nframes: 1.5\n"),
             at(2, 9, "key 'frames': expected an integer, got 1.5"));
   EXPECT_EQ(errorOf("scene: model.glb\nframes: {begin: 1}\n"),
-            at(2, 10, "key 'frames.begin': unknown key; expected one of 'start', 'end', 'fps'"));
+            at(2, 10,
+               "key 'frames.begin': unknown key; expected one of 'start', 'end', 'fps', "
+               "'time_offset', 'time_scale'"));
 }
 
 TEST_F(ShotErrors, OutputPattern) {
