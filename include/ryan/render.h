@@ -104,6 +104,9 @@ class Renderer {
   // refit's milliseconds.
   double updateScene(std::vector<Light> lights);
 
+  // Replaces the lights only (keyed shot lights on a static scene); no refit.
+  void setLights(std::vector<Light> lights);
+
   // This frame's deformation (nullptr: none, the plain linear view). The deformed BVH is
   // built on first use and refitted afterwards; `deformation` must outlive the render calls.
   // Returns the milliseconds spent building or refitting.

@@ -61,6 +61,18 @@ struct CameraReport {
   std::optional<glm::dmat4> lackeyTransform;
 };
 
+// Seconds of each stage of one frame (`--stats` "stages"; the sequence benchmark's shares).
+struct StageSeconds {
+  double shot = 0.0;       // keyed shot values, cameras and the projection's matrices
+  double animate = 0.0;    // glTF animation: TRS, morph targets, skins
+  double subdivide = 0.0;  // re-refining the posed base meshes
+  double deform = 0.0;     // weights and deformation of every vertex (deformScene)
+  double ghosts = 0.0;     // ghost copies (their own pose, projection and deformation)
+  double bvh = 0.0;        // undeformed and deformed BVH builds and refits
+  double render = 0.0;     // trace and shade
+  double write = 0.0;      // EXR, PNG, --export-deformed
+};
+
 struct FrameReport {
   int frame = 0;
   bool skipped = false;  // --skip-existing found every output
@@ -73,6 +85,7 @@ struct FrameReport {
   bool bvhRefit = false;
   double bvhRefitMs = 0.0;
   RenderStats stats;
+  StageSeconds stages;
   double writeSeconds = 0.0;
   std::size_t peakRssBytes = 0;
   std::vector<std::filesystem::path> files;

@@ -9,6 +9,7 @@
 #include <ryan/subdivision.h>
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,9 @@ struct RenderSettings {
   std::vector<Aov> aovs;
   glm::vec3 background{0.0f};  // linear RGB behind the scene (alpha 0 there)
   glm::vec3 ambient{0.03f};    // constant ambient radiance, times albedo and occlusion
+  // Mirror bounces of metallic smooth surfaces (`render.max_bounces`, 0 turns reflections
+  // off; at most RenderOptions::kMaxBounces).
+  int maxBounces = 1;
 };
 
 enum class DefaultLights { Auto, On, Off };  // Auto: the rig only when there is no light
@@ -108,6 +112,26 @@ struct SubdivisionRule {
   SourceLocation nodesWhere;
 };
 
+// `ghosts:` (paper Fig. 3, docs/shot-format.md "Ghosts"): a copy of the deformed geometry of
+// `objects` as it is at another frame (`offset`), or with one lackey value set otherwise
+// (`lackey` + `parameter` + `value`), drawn with `opacity` and composited front to back with
+// the frame's own geometry. Shade and shadows: the copy is shaded like its objects, casts no
+// shadow and is not seen in reflections.
+struct GhostSpec {
+  std::string name;                  // default "ghosts[i]"
+  double offset = 0.0;               // frames (may be fractional); the copy shows frame f + offset
+  std::string lackey;                // with `parameter`: the lackey whose value is changed
+  std::string parameter;             // a key path inside that lackey, e.g. "weights.gain", "eye"
+  std::vector<double> value;         // the parameter's value: 1 number or a vector
+  float opacity = 0.5f;              // (0, 1]
+  std::vector<std::string> objects;  // node names / globs; empty: every mesh
+  SourceLocation where;
+  SourceLocation lackeyWhere;   // of `lackey` (no lackey named ... errors)
+  SourceLocation objectsWhere;  // of `objects`
+};
+
+class ShotDocument;  // the parsed shot file, kept to evaluate keyed values at other frames
+
 struct Shot {
   std::filesystem::path file;   // the shot file ("" for a bare glTF)
   std::filesystem::path scene;  // resolved: relative to the shot file's folder
@@ -134,7 +158,27 @@ struct Shot {
   std::vector<IlluminationRule> illuminationObjects;
   ShadowSource shadows = ShadowSource::Undeformed;
   std::vector<SubdivisionRule> subdivision;  // the first rule matching a node applies
+  std::vector<GhostSpec> ghosts;
+
+  // Keyframes (docs/shot-format.md "Keyframes"): some value of the camera, overview, lights,
+  // lackeys, constraints or ghosts is a curve {keys: [[frame, value], ...], interp: ...}.
+  // The values above are those at `evaluatedFrame`; shotAtFrame gives other frames.
+  bool keyed = false;
+  double evaluatedFrame = 1.0;
+  std::shared_ptr<const ShotDocument> document;  // null for shots built in code
 };
+
+// The shot with its keyed values evaluated at `frame` (fractional frames are allowed: ghosts
+// use them). Everything else (scene, frames, render, subdivision, illumination, ghosts'
+// structure) is `shot`'s own, so command-line overrides applied to `shot.render` stay.
+// Without keys (or without a document) returns `shot` unchanged. Throws InputError at the key
+// for a value that is invalid at that frame (e.g. the camera's target reaching its eye).
+Shot shotAtFrame(const Shot& shot, double frame);
+
+// The shot a ghost shows at `frame`: shotAtFrame(shot, frame + ghost.offset), with
+// ghost.parameter of ghost.lackey set to ghost.value (before the value's checks, so an
+// out-of-range value fails at the ghost's `value`). Throws InputError.
+Shot ghostShot(const Shot& shot, const GhostSpec& ghost, int frame);
 
 // The pose of a lackey whose shot names a camera node (spec.cameraNode): the node's pose and
 // lens (lackeyPoseFromCamera), with the shot's fov, aspect, near and far where it gives them.

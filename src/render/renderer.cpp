@@ -246,6 +246,8 @@ double Renderer::updateScene(std::vector<Light> lights) {
   return im.accel->buildMs();
 }
 
+void Renderer::setLights(std::vector<Light> lights) { impl_->lights = std::move(lights); }
+
 double Renderer::setDeformation(const Deformation* d) {
   auto& im = *impl_;
   if (!d) {
