@@ -1,11 +1,12 @@
 // make_paper_figures [ROOT]   (default scenes/paper)
 //
-// The small scenes of the paper's figures 4, 5, 6, 8, 9 and 10 (Coleman & Singh, RYAN;
+// The small scenes of the paper's figures 3, 4, 5, 6, 8, 9 and 10 (Coleman & Singh, RYAN;
 // scenes/paper/figN/README.md), one .glb per figure, written as ROOT/figN/figN.glb. Only
 // geometry and materials: the cameras and lights of each figure are in its shot files, so
 // they can be read beside the figure's README. Metres, +Y up.
 #include "gltf_builder.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -27,13 +28,81 @@ void addFigure(GltfBuilder& b, const std::string& prefix, glm::vec3 at, int body
   appendMesh(body, makeCapsule(0.16f, 0.35f, 12, 24), trs({0.0f, 0.85f, 0.0f}));
   for (float s : {-1.0f, 1.0f}) {
     appendMesh(body, makeCapsule(0.06f, 0.45f, 8, 16), trs({s * 0.09f, 0.3f, 0.0f}));
-    appendMesh(body, makeCapsule(0.05f, 0.4f, 8, 16),
-               trs({s * 0.24f, 0.85f, 0.0f},
-                   glm::angleAxis(glm::radians(s * 15.0f), glm::vec3(0, 0, 1))));
+    appendMesh(
+        body, makeCapsule(0.05f, 0.4f, 8, 16),
+        trs({s * 0.24f, 0.85f, 0.0f}, glm::angleAxis(glm::radians(s * 15.0f), glm::vec3(0, 0, 1))));
   }
   b.addNode(prefix + "Body", b.addMesh(prefix + "Body", body, bodyMat), at);
   b.addNode(prefix + "Head", b.addMesh(prefix + "Head", makeUvSphere(0.13f, 16, 32), headMat),
             at + glm::vec3(0.0f, 1.33f, 0.0f));
+}
+
+// Appends `n` elements of `components` floats to buffer 0 as an accessor (animation data:
+// no buffer-view target); min/max when asked (glTF requires them on sampler inputs).
+int addFloats(GltfBuilder& b, const std::vector<float>& v, int components, bool bounds) {
+  tinygltf::Model& m = b.model();
+  auto& buffer = m.buffers[0].data;
+  buffer.resize((buffer.size() + 3) & ~std::size_t(3));
+  tinygltf::BufferView view;
+  view.buffer = 0;
+  view.byteOffset = buffer.size();
+  view.byteLength = v.size() * sizeof(float);
+  const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+  buffer.insert(buffer.end(), p, p + view.byteLength);
+  m.bufferViews.push_back(view);
+  tinygltf::Accessor a;
+  a.bufferView = int(m.bufferViews.size()) - 1;
+  a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  a.type = components == 1 ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC3;
+  a.count = v.size() / std::size_t(components);
+  if (bounds) {
+    a.minValues = {double(v.front())};
+    a.maxValues = {double(v.back())};
+  }
+  m.accessors.push_back(a);
+  return int(m.accessors.size()) - 1;
+}
+
+// Fig. 3: a figure running across a floor (a linear translation from x = -3 to x = 3 over the
+// first second) with a painted weight rising from its feet (0) to its head (1), so the
+// lackey of the shot bends its upper body; the ghosts of the shot trail behind it.
+void fig3(const fs::path& root) {
+  GltfBuilder b;
+  const int floorMat = b.addMaterial("Floor", {0.5f, 0.5f, 0.52f, 1}, 0.0f, 0.9f);
+  const int bodyMat = b.addMaterial("Runner", {0.9f, 0.45f, 0.08f, 1}, 0.0f, 0.5f);
+  b.addNode("Floor", b.addMesh("Floor", makePlane({10.0f, 6.0f}, 20), floorMat));
+  MeshData body;
+  appendMesh(body, makeCapsule(0.16f, 0.35f, 12, 24), trs({0.0f, 0.85f, 0.0f}));
+  for (float s : {-1.0f, 1.0f}) {
+    // Legs and arms mid-stride: swung forward / back about the hip and the shoulder.
+    const glm::quat leg = glm::angleAxis(glm::radians(s * 20.0f), glm::vec3(0, 0, 1));
+    appendMesh(body, makeCapsule(0.06f, 0.45f, 8, 16), trs({s * 0.09f, 0.3f, 0.0f}, leg));
+    const glm::quat arm = glm::angleAxis(glm::radians(-s * 35.0f), glm::vec3(0, 0, 1));
+    appendMesh(body, makeCapsule(0.05f, 0.4f, 8, 16), trs({s * 0.2f, 0.85f, 0.0f}, arm));
+  }
+  appendMesh(body, makeUvSphere(0.13f, 16, 32), trs({0.0f, 1.33f, 0.0f}));
+  CustomAttribute paint{"_WEIGHT", 1, {}};
+  for (const glm::vec3& p : body.positions) {
+    const float t = std::clamp((p.y - 0.2f) / 1.3f, 0.0f, 1.0f);
+    paint.values.push_back(t * t * (3.0f - 2.0f * t));
+  }
+  const int runner = b.addNode("Runner", b.addMesh("Runner", body, bodyMat, {paint}));
+  tinygltf::Animation anim;
+  anim.name = "Run";
+  tinygltf::AnimationSampler sampler;
+  sampler.input = addFloats(b, {0.0f, 1.0f}, 1, true);
+  sampler.output = addFloats(b, {-3.0f, 0.0f, 0.0f, 3.0f, 0.0f, 0.0f}, 3, false);
+  sampler.interpolation = "LINEAR";
+  anim.samplers.push_back(sampler);
+  tinygltf::AnimationChannel channel;
+  channel.sampler = 0;
+  channel.target_node = runner;
+  channel.target_path = "translation";
+  anim.channels.push_back(channel);
+  b.model().animations.push_back(anim);
+  const fs::path out = root / "fig3/fig3.glb";
+  b.write(out);
+  report(out, b);
 }
 
 // Fig. 4: one glossy sphere on nothing (the two spotlights are in the shots).
@@ -147,6 +216,7 @@ int main(int argc, char** argv) {
   }
   const fs::path root = argc == 2 ? argv[1] : "scenes/paper";
   try {
+    fig3(root);
     fig4(root);
     fig10(root);
     fig9(root);

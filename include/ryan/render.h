@@ -74,6 +74,27 @@ struct Deformation {
   std::vector<BlendTerm> terms;  // ProjectionFrame::terms(): the views of Illumination::Blend
 };
 
+// Ghost copies (paper §3.4, Fig. 3; docs/rendering-model.md "Ghosts"): meshes as they are at
+// another frame (or with other projection parameters), seen by camera rays only. A copy is
+// composited front to back with its opacity like a BLEND surface, shaded like its source
+// mesh (from its own undeformed pose, with the frame's lights), casts no shadow and is not
+// seen by reflection rays. Built per frame by src/render/ghosts.cpp.
+struct GhostCopy {
+  unsigned source = 0;   // the Scene mesh copied: material, object id, illumination mode
+  float opacity = 0.0f;  // (0, 1]; 0: hidden this frame (kept so the topology stays for refit)
+  int ghost = 0;         // index into GhostSet::views
+  std::vector<float> weights;          // vertexCount * views[ghost].lackeys.size(), or empty
+  std::vector<glm::vec3> virtualEyes;  // per vertex (Illumination::Virtual), or empty
+};
+
+struct GhostSet {
+  Scene scene;  // only `meshes`: per copy, its source mesh posed at the ghost's time
+  std::vector<std::vector<glm::vec3>> deformed;  // per copy: P' camera rays see; empty: the pose
+  std::vector<GhostCopy> copies;                 // per copy
+  // Per ghost: its projection's lackeys, bossEye and terms (the per-mesh vectors are empty).
+  std::vector<Deformation> views;
+};
+
 // Evaluates weights and deformation of every mesh for one frame (src/projection does the
 // math; OpenMP over vertices). Never NaN or Inf. A mesh no lackey gives a weight (all its
 // weights 0, so P' = P) keeps empty vectors: nothing to store, nothing to refit.
@@ -111,6 +132,11 @@ class Renderer {
   // built on first use and refitted afterwards; `deformation` must outlive the render calls.
   // Returns the milliseconds spent building or refitting.
   double setDeformation(const Deformation* deformation);
+
+  // This frame's ghost copies (nullptr: none). Their own BVH (camera rays only) is built on
+  // first use and refitted while the copies keep their count and vertex counts; `ghosts`
+  // must outlive the render calls. Returns the milliseconds spent building or refitting.
+  double setGhosts(const GhostSet* ghosts);
 
   // Renders the boss view. Deterministic: the same image for any thread count.
   Film render(const Camera& boss, const RenderOptions& options, RenderStats& stats);

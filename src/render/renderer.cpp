@@ -140,6 +140,21 @@ struct Renderer::Impl {
 
   bool moved = false;  // some mesh of `deformation` has positions (else P' = P everywhere)
 
+  // Ghost copies (GhostSet): their own scene, traced by camera rays only, so shadow and
+  // reflection rays never see them.
+  const GhostSet* ghosts = nullptr;
+  std::unique_ptr<trace::Accel> ghostAccel;
+  // (source mesh, vertex count) of the copies ghostAccel was built for: same list, refit.
+  std::vector<std::pair<unsigned, std::size_t>> ghostTopology;
+  bool ghostsVisible = false;  // some copy has opacity > 0
+
+  static float ghostAlphaAt(const void* user, unsigned geom, unsigned prim, float u, float v) {
+    const auto* im = static_cast<const Impl*>(user);
+    const Mesh& m = im->ghosts->scene.meshes[geom];
+    const unsigned src = im->ghosts->copies[geom].source;
+    return shade::evaluateAlpha(*im->scene, *im->materials[src], alphaInputs(m, prim, u, v));
+  }
+
   const trace::Accel& cameraAccel() const { return deformation && moved ? *deformedAccel : *accel; }
 
   static float alphaAt(const void* user, unsigned geom, unsigned prim, float u, float v) {
@@ -159,7 +174,8 @@ struct Renderer::Impl {
     const std::vector<Illumination>* meshIllumination;
     bool deformedShadows;  // ShadowSource::Deformed with a moved deformation
     int maxBounces;
-    Bounds cameraBounds;  // of the scene camera rays trace
+    Bounds cameraBounds;     // of the scene camera rays trace (and of the ghosts)
+    const GhostSet* ghosts;  // nullptr: none visible
   };
   struct Counters {
     std::uint64_t primary = 0, shadow = 0, reflection = 0;
@@ -170,7 +186,8 @@ struct Renderer::Impl {
     if (g < f.meshIllumination->size()) return (*f.meshIllumination)[g];
     return f.illumination;
   }
-  void blendViews(const Frame& f, unsigned g, const glm::uvec3& tri, LaneShade& l) const;
+  void blendViews(const std::vector<float>& w, std::size_t nLackeys,
+                  const std::vector<BlendTerm>& terms, const glm::uvec3& tri, LaneShade& l) const;
   glm::vec3 traceReflection(const Frame& f, const glm::vec3& org, const glm::vec3& dir, int depth,
                             Counters& c) const;
   glm::vec3 reflections(const Frame& f, const shade::SurfaceSample& s, const glm::vec3& position,
@@ -182,7 +199,7 @@ struct Renderer::Impl {
                    const trace::Valid8& valid, PixelAccum acc[8], LaneShade st[8],
                    Counters& c) const;
   void shadeLayer(const Frame& f, const trace::RayHit8& rh, const trace::Valid8& hits,
-                  LaneShade st[8], Counters& c) const;
+                  const bool ghost[8], LaneShade st[8], Counters& c) const;
 
   // Aov::Weights at film pixel `i`: the hit triangle's vertex weights interpolated.
   void writeWeights(const Frame& f, unsigned g, const LaneShade& l, std::size_t i) const {
@@ -305,18 +322,69 @@ double Renderer::setDeformation(const Deformation* d) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+double Renderer::setGhosts(const GhostSet* ghosts) {
+  auto& im = *impl_;
+  im.ghosts = ghosts;
+  im.ghostsVisible = false;
+  if (!ghosts) return 0.0;
+  const std::size_t n = ghosts->scene.meshes.size();
+  if (ghosts->copies.size() != n || ghosts->deformed.size() != n)
+    throw RenderError("ghosts: copies, deformed positions and meshes differ in count");
+  std::vector<std::pair<unsigned, std::size_t>> topology(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Mesh& m = ghosts->scene.meshes[i];
+    const GhostCopy& c = ghosts->copies[i];
+    if (c.source >= im.scene->meshes.size() ||
+        (!ghosts->deformed[i].empty() && ghosts->deformed[i].size() != m.positions.size()) ||
+        c.ghost < 0 || std::size_t(c.ghost) >= ghosts->views.size())
+      throw RenderError(fmt::format("ghost copy {} of mesh '{}': inconsistent buffers", i, m.name));
+    topology[i] = {c.source, m.positions.size()};
+    im.ghostsVisible = im.ghostsVisible || (c.opacity > 0.0f && !m.triangles.empty());
+  }
+  // A hidden copy (opacity 0) keeps its topology, collapsed onto one point so it is never
+  // hit: the copies of every frame then refit one BVH.
+  auto upload = [&](std::size_t i) {
+    const Mesh& m = ghosts->scene.meshes[i];
+    if (!(ghosts->copies[i].opacity > 0.0f) && !m.positions.empty())
+      return std::vector<glm::vec3>(m.positions.size(), m.positions.front());
+    return ghosts->deformed[i].empty() ? m.positions : ghosts->deformed[i];
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!im.ghostAccel || topology != im.ghostTopology) {
+    std::vector<std::vector<glm::vec3>> positions(n);
+    trace::AlphaFilter alpha;
+    alpha.alpha = &Impl::ghostAlphaAt;
+    alpha.user = &im;
+    for (std::size_t i = 0; i < n; ++i) {
+      positions[i] = upload(i);
+      const Material& mat = *im.materials[ghosts->copies[i].source];
+      alpha.intersectCutoff.push_back(mat.alphaMode == AlphaMode::Mask ? mat.alphaCutoff : 0.0f);
+    }
+    trace::AccelOptions options;
+    options.refittable = true;
+    im.ghostAccel = std::make_unique<trace::Accel>(ghosts->scene, positions, options, alpha);
+    im.ghostTopology = topology;
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Mesh& m = ghosts->scene.meshes[i];
+      if (m.triangles.empty() || m.positions.empty()) continue;  // no Embree geometry
+      im.ghostAccel->updateVertices(unsigned(i), upload(i));
+    }
+    im.ghostAccel->commit();
+  }
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // Illumination::Blend (paper §3.3): the boss's view and each contributing term's, with the
 // normalised weights [1 - Σw, w_1 .. w_n]; a chain at weight w blends only its two path
 // cameras around w (chainSegment; c0 = the boss), as its points do. Where Σw > 1 the boss
 // term is 0 and the rest are scaled to sum to 1. view[0] (the boss's) is already set.
-void Renderer::Impl::blendViews(const Frame& f, unsigned g, const glm::uvec3& tri,
+void Renderer::Impl::blendViews(const std::vector<float>& w, std::size_t n,
+                                const std::vector<BlendTerm>& terms, const glm::uvec3& tri,
                                 LaneShade& l) const {
-  const Deformation& d = *f.deformation;
   l.views = 1;
   l.coef[0] = 1.0f;
-  if (g >= d.weights.size() || d.weights[g].empty() || d.terms.empty()) return;
-  const std::size_t n = d.lackeys.size();
-  const std::vector<float>& w = d.weights[g];
+  if (w.empty() || terms.empty()) return;
   const float b0 = 1.0f - l.u - l.v;
   float boss = 1.0f;
   auto add = [&](const glm::vec3& eye, float c) {
@@ -331,7 +399,7 @@ void Renderer::Impl::blendViews(const Frame& f, unsigned g, const glm::uvec3& tr
     l.coef[l.views] = c;
     ++l.views;
   };
-  for (const BlendTerm& t : d.terms) {
+  for (const BlendTerm& t : terms) {
     if (t.lackey < 0 || std::size_t(t.lackey) >= n || t.eyes.empty()) continue;
     const std::size_t j = std::size_t(t.lackey);
     const float wt = b0 * w[tri.x * n + j] + l.u * w[tri.y * n + j] + l.v * w[tri.z * n + j];
@@ -358,42 +426,58 @@ void Renderer::Impl::blendViews(const Frame& f, unsigned g, const glm::uvec3& tr
     for (int i = 0; i < l.views; ++i) l.coef[i] /= sum;
 }
 
-// Radiance arriving along a reflection ray, traced in the undeformed scene: the hit shaded
-// with direct light (shadowed), ambient and emission, seen along -dir; mirrors at the hit
-// reflect again while depth < maxBounces. BLEND transparency is not followed (opaque).
+// Radiance arriving along a reflection ray, traced in the undeformed scene: each hit shaded
+// with direct light (shadowed), ambient and emission, seen along -dir; mirrors at a hit
+// reflect again while depth < maxBounces. BLEND surfaces are composited front to back like
+// camera rays (at most kMaxLayers), the background behind what they leave uncovered.
 glm::vec3 Renderer::Impl::traceReflection(const Frame& f, const glm::vec3& org,
                                           const glm::vec3& dir, int depth, Counters& c) const {
-  ++c.reflection;
-  trace::Hit h;
-  if (!accel->intersect1(org, dir, 0.0f, trace::kInfinity, h)) return f.settings->background;
-  const Mesh& mesh = scene->meshes[h.geomID];
-  const shade::SurfaceInputs in = surfaceInputs(mesh, h.primID, h.u, h.v);
-  const glm::vec3 toViewer = -dir;
-  const shade::SurfaceSample s =
-      shade::evaluateMaterial(*scene, *materials[h.geomID], in, toViewer);
-  const float eps = trace::rayEpsilon(bounds, in.position, h.t);
-  const float k = depth < f.maxBounces ? reflectWeight(s) : 0.0f;
   const RenderSettings& rs = *f.settings;
-  glm::vec3 radiance =
-      s.emission + rs.ambient * s.baseColor * s.occlusion * (1.0f - 0.5f * s.metallic) * (1.0f - k);
-  for (const Light& light : lights) {
-    const shade::LightSample ls = shade::sampleLight(light, in.position);
-    if (glm::dot(s.normal, ls.toLight) <= 0.0f) continue;
-    const glm::vec3 contribution = shade::bsdfCos(s, toViewer, ls.toLight) * ls.radiance;
-    if (!(contribution.x > 0.0f || contribution.y > 0.0f || contribution.z > 0.0f)) continue;
-    const glm::vec3 n =
-        glm::dot(in.geometricNormal, ls.toLight) >= 0.0f ? in.geometricNormal : -in.geometricNormal;
-    ++c.shadow;
-    if (!accel->occluded1(in.position + eps * n, ls.toLight, 0.0f,
-                          std::isfinite(ls.distance) ? ls.distance - eps : trace::kInfinity))
-      radiance += contribution;
+  const glm::vec3 toViewer = -dir;
+  glm::vec3 color(0.0f);
+  float coverage = 0.0f;
+  float tnear = 0.0f;
+  for (int layer = 0; layer < kMaxLayers; ++layer) {
+    ++c.reflection;
+    trace::Hit h;
+    if (!accel->intersect1(org, dir, tnear, trace::kInfinity, h)) break;
+    const Mesh& mesh = scene->meshes[h.geomID];
+    const Material& mat = *materials[h.geomID];
+    const shade::SurfaceInputs in = surfaceInputs(mesh, h.primID, h.u, h.v);
+    const shade::SurfaceSample s = shade::evaluateMaterial(*scene, mat, in, toViewer);
+    const float eps = trace::rayEpsilon(bounds, in.position, h.t);
+    const bool blend = mat.alphaMode == AlphaMode::Blend;
+    const float alpha = blend ? std::clamp(s.alpha, 0.0f, 1.0f) : 1.0f;
+    if (alpha > 0.0f) {
+      const float k = depth < f.maxBounces ? reflectWeight(s) : 0.0f;
+      glm::vec3 radiance = s.emission + rs.ambient * s.baseColor * s.occlusion *
+                                            (1.0f - 0.5f * s.metallic) * (1.0f - k);
+      for (const Light& light : lights) {
+        const shade::LightSample ls = shade::sampleLight(light, in.position);
+        if (glm::dot(s.normal, ls.toLight) <= 0.0f) continue;
+        const glm::vec3 contribution = shade::bsdfCos(s, toViewer, ls.toLight) * ls.radiance;
+        if (!(contribution.x > 0.0f || contribution.y > 0.0f || contribution.z > 0.0f)) continue;
+        const glm::vec3 n = glm::dot(in.geometricNormal, ls.toLight) >= 0.0f ? in.geometricNormal
+                                                                             : -in.geometricNormal;
+        ++c.shadow;
+        if (!accel->occluded1(in.position + eps * n, ls.toLight, 0.0f,
+                              std::isfinite(ls.distance) ? ls.distance - eps : trace::kInfinity))
+          radiance += contribution;
+      }
+      if (k > 0.0f) {
+        const float one = 1.0f;
+        radiance += reflections(f, s, in.position, in.geometricNormal, eps, &toViewer, &one, 1,
+                                depth + 1, c);
+      }
+      // Front-to-back "over", as tracePacket.
+      const float w = (1.0f - coverage) * alpha;
+      color += w * radiance;
+      coverage += w;
+    }
+    if (!blend || coverage >= kOpaque) break;
+    tnear = h.t * (1.0f + 1e-5f) + eps;  // on past this hit
   }
-  if (k > 0.0f) {
-    const float one = 1.0f;
-    radiance +=
-        reflections(f, s, in.position, in.geometricNormal, eps, &toViewer, &one, 1, depth + 1, c);
-  }
-  return radiance;
+  return color + (1.0f - coverage) * rs.background;
 }
 
 // The mirror term of a surface: per view, one ray along the view's reflection about N, times
@@ -422,13 +506,16 @@ glm::vec3 Renderer::Impl::reflections(const Frame& f, const shade::SurfaceSample
 }
 
 void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const trace::Valid8& hits,
-                                LaneShade st[8], Counters& c) const {
+                                const bool ghost[8], LaneShade st[8], Counters& c) const {
   const RenderSettings& rs = *f.settings;
   for (int k = 0; k < 8; ++k) {
     if (!hits.lane[k]) continue;
-    const Mesh& mesh = scene->meshes[rh.geomID[k]];
-    const Material& mat = *materials[rh.geomID[k]];
     const unsigned g = rh.geomID[k], prim = rh.primID[k];
+    // A ghost lane hit copy g of f.ghosts: shaded as its source mesh, at the copy's pose.
+    const GhostCopy* copy = ghost[k] ? &f.ghosts->copies[g] : nullptr;
+    const unsigned src = copy ? copy->source : g;
+    const Mesh& mesh = copy ? f.ghosts->scene.meshes[g] : scene->meshes[g];
+    const Material& mat = *materials[src];
     const float u = rh.u[k], v = rh.v[k];
     // Shaded at the undeformed triangle whatever scene the ray hit (same topology).
     const shade::SurfaceInputs in = surfaceInputs(mesh, prim, u, v);
@@ -445,7 +532,26 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
     l.view[0] = l.toViewer;
     l.coef[0] = 1.0f;
     l.views = 1;
-    if (f.deformation) {
+    if (copy) {
+      const glm::uvec3 tri = mesh.triangles[prim];
+      const Deformation& d = f.ghosts->views[std::size_t(copy->ghost)];
+      const std::vector<glm::vec3>& q = f.ghosts->deformed[g];
+      if (!q.empty()) l.seen = interpolate(q, tri, u, v);
+      const Illumination mode = modeOf(f, src);
+      if (mode == Illumination::Virtual && !copy->virtualEyes.empty()) {
+        // As below, the offset of the ghost's virtual eye from its boss eye.
+        const glm::vec3 offset = interpolate(copy->virtualEyes, tri, u, v) - d.bossEye;
+        if (offset != glm::vec3(0.0f)) {
+          const glm::vec3 toEye = cam.eye() + offset - l.position;
+          const float len = glm::length(toEye);
+          if (len > 0.0f && std::isfinite(len)) l.toViewer = toEye / len;
+        }
+        l.view[0] = l.toViewer;
+      } else if (mode == Illumination::Blend) {
+        blendViews(copy->weights, d.lackeys.size(), d.terms, tri, l);
+      }
+      l.seenEps = trace::rayEpsilon(f.cameraBounds, l.seen, l.t);
+    } else if (f.deformation) {
       const glm::uvec3 tri = mesh.triangles[prim];
       const Deformation& d = *f.deformation;
       if (g < d.positions.size() && !d.positions[g].empty()) {
@@ -471,8 +577,8 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
           if (len > 0.0f && std::isfinite(len)) l.toViewer = toEye / len;
         }
         l.view[0] = l.toViewer;
-      } else if (mode == Illumination::Blend) {
-        blendViews(f, g, tri, l);
+      } else if (mode == Illumination::Blend && g < d.weights.size()) {
+        blendViews(d.weights[g], d.lackeys.size(), d.terms, tri, l);
       }
       l.seenEps = trace::rayEpsilon(f.cameraBounds, l.seen, l.t);
     }
@@ -480,9 +586,13 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
     l.s = shade::evaluateMaterial(*scene, mat, in, l.toViewer);
     l.geometricNormal = in.geometricNormal;
     l.eps = trace::rayEpsilon(bounds, l.position, l.t);
-    if (!f.deformation) l.seenEps = l.eps;
+    if (!f.deformation && !copy) l.seenEps = l.eps;
     l.blend = mat.alphaMode == AlphaMode::Blend;
     l.alpha = l.blend ? std::clamp(l.s.alpha, 0.0f, 1.0f) : 1.0f;
+    if (copy) {  // a ghost is a BLEND layer of its opacity times the material's coverage
+      l.blend = true;
+      l.alpha *= std::clamp(copy->opacity, 0.0f, 1.0f);
+    }
     // Ambient: constant radiance times albedo and occlusion; metals keep half (they have no
     // diffuse lobe, but a constant environment would still reflect off them), mirrors less
     // what their reflections bring instead.
@@ -515,6 +625,11 @@ void Renderer::Impl::shadeLayer(const Frame& f, const trace::RayHit8& rh, const 
       // Nothing to gain (e.g. a single-sided surface seen from behind): no shadow ray.
       const glm::vec3& ck = contribution[k];
       if (!(ck.x > 0.0f || ck.y > 0.0f || ck.z > 0.0f)) continue;
+      if (ghost[k] && f.deformedShadows) {
+        // Fig. 9's comparison mode has no deformed point for a copy to shadow: unshadowed.
+        l.radiance += ck;
+        continue;
+      }
       if (f.deformedShadows) {
         // Fig. 9's wrong shadows: from the deformed point, through the deformed scene.
         const shade::LightSample ds = shade::sampleLight(light, l.seen);
@@ -571,6 +686,24 @@ void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8
     rh.clearHit();
     cameraAccel().intersect8(active, rh, true);
     c.primary += std::uint64_t(n);
+    bool ghost[8] = {false, false, false, false, false, false, false, false};
+    if (f.ghosts) {
+      // The same rays against the ghost copies, up to the scene's hit: a nearer copy is this
+      // layer instead (the scene's hit comes again on the continued ray).
+      trace::RayHit8 gh;
+      gh.ray = rh.ray;
+      gh.clearHit();
+      ghostAccel->intersect8(active, gh, true);
+      c.primary += std::uint64_t(n);
+      for (int k = 0; k < 8; ++k) {
+        if (!active.lane[k] || !gh.hit(k) || !(ghosts->copies[gh.geomID[k]].opacity > 0.0f))
+          continue;
+        ghost[k] = true;
+        rh.geomID[k] = gh.geomID[k], rh.primID[k] = gh.primID[k];
+        rh.u[k] = gh.u[k], rh.v[k] = gh.v[k];
+        rh.ray.tfar[k] = gh.ray.tfar[k];
+      }
+    }
 
     trace::Valid8 hits;
     for (int k = 0; k < 8; ++k) {
@@ -581,7 +714,7 @@ void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8
         active.lane[k] = 0;  // background from here on
     }
     if (hits.count() == 0) break;
-    shadeLayer(f, rh, hits, st, c);
+    shadeLayer(f, rh, hits, ghost, st, c);
 
     // Front-to-back "over": this layer covers what the layers before it left uncovered.
     for (int k = 0; k < 8; ++k) {
@@ -598,9 +731,11 @@ void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8
         if (sample == 0) {
           // Depth and displacement of what the boss sees: the deformed point.
           if (f.wantDepth) a.depth = glm::dot(l.seen - f.camera->eye(), f.camera->forward());
-          if (f.wantId) a.objectId = float(scene->meshes[rh.geomID[k]].objectId);
+          const unsigned src = ghost[k] ? ghosts->copies[rh.geomID[k]].source : rh.geomID[k];
+          if (f.wantId) a.objectId = float(scene->meshes[src].objectId);
           if (f.wantDisplacement) a.displacement = glm::length(l.seen - l.position);
-          if (f.wantWeights) writeWeights(f, rh.geomID[k], l, film.index(px[k], py[k]));
+          // A ghost's weights are its own projection's: the AOV keeps the frame's.
+          if (f.wantWeights && !ghost[k]) writeWeights(f, src, l, film.index(px[k], py[k]));
         }
       }
       if (!l.blend || coverage[k] >= kOpaque) {
@@ -677,7 +812,9 @@ Film Renderer::render(const Camera& boss, const RenderOptions& options, RenderSt
                 &options.meshIllumination,
                 deformation != nullptr && impl_->moved && options.shadows == ShadowSource::Deformed,
                 std::clamp(options.maxBounces, 0, RenderOptions::kMaxBounces),
-                impl_->cameraAccel().bounds()};
+                impl_->cameraAccel().bounds(),
+                impl_->ghostsVisible ? impl_->ghosts : nullptr};
+  if (f.ghosts) f.cameraBounds.extend(impl_->ghostAccel->bounds());
   if (f.wantDepth) film.depth.assign(pixels, std::numeric_limits<float>::infinity());
   if (f.wantNormal) film.normal.assign(pixels, glm::vec3(0.0f));
   if (f.wantAlbedo) film.albedo.assign(pixels, glm::vec3(0.0f));

@@ -1,5 +1,6 @@
 // The render job: shot + scene in, frames on disk out. Everything that can be checked is
 // checked before the first frame, so a bad job fails in a second, not after an hour.
+#include "render/ghosts.h"
 #include "render/overview.h"
 #include "render/projection_setup.h"
 #include "render/subdivide_pass.h"
@@ -496,6 +497,25 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
         fr.bvhRefit = true;
       }
       renderer->setDeformation(deformView ? &deformation : nullptr);
+      // Ghosts (paper Fig. 3, docs/rendering-model.md "Ghosts"): in the boss view only; the
+      // scene is posed at each ghost's time and back to this frame's.
+      GhostSet ghostSet;
+      const bool ghosting = !shot.ghosts.empty() && options.view.kind == ViewSpec::Kind::Boss;
+      if (ghosting) {
+        GhostInputs gi;
+        gi.shot = &shot;
+        gi.frame = frame;
+        gi.scene = &scene;
+        if (animated) gi.poseAt = poseAt;
+        gi.frameTime = fr.time;
+        gi.frameDeformation = deformView ? &deformation : nullptr;
+        gi.boss = [&](const Shot& s) {
+          return bossOnNode || s.keyed ? resolveBossCamera(s, scene) : boss;
+        };
+        fr.stages.ghosts = buildGhosts(gi, ghostSet);
+      }
+      const double ghostBvhMs = renderer->setGhosts(ghosting ? &ghostSet : nullptr);
+      fr.stages.bvh += ghostBvhMs * 1e-3;
       RenderOptions ro;
       ro.settings = rs;
       ro.threads = options.threads;
@@ -504,6 +524,7 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
       ro.illumination = deformView ? shot.illumination : Illumination::Boss;
       if (deformView) ro.meshIllumination = meshIllumination(shot, scene);  // per object
       ro.shadows = shot.shadows;  // paper Fig. 9's comparison switch
+      ro.maxBounces = std::clamp(rs.maxBounces, 0, RenderOptions::kMaxBounces);
       // The overview's lines are depth-tested against the scene (docs/views.md).
       if (overview && std::find(rs.aovs.begin(), rs.aovs.end(), Aov::Depth) == rs.aovs.end())
         ro.settings.aovs.push_back(Aov::Depth);

@@ -378,3 +378,105 @@ TEST(PaperFigure, Fig6PillarMovesToTheTargetFrameAndTheOverviewShowsBothFrames) 
   EXPECT_GE(bright, 8);
   EXPECT_GE(dim, 4);
 }
+
+// Fig. 3: ghosting. The shot's three ghosts (offsets -2, -4, -6 frames, opacity 0.5, 0.3,
+// 0.15), given in code. The runner is at x = -3 + 6 t; frame f is t = 0.6 + (f - 1) / 24.
+namespace {
+
+ryan::Shot fig3Shot(bool ghosts) {
+  ryan::Shot shot = ryan::loadShot(fs::path(RYAN_SOURCE_DIR) / "scenes/paper/fig3/shot.yaml");
+  shot.ghosts.clear();
+  if (!ghosts) return shot;
+  const double offsets[3] = {-2.0, -4.0, -6.0};
+  const float opacities[3] = {0.5f, 0.3f, 0.15f};
+  for (int i = 0; i < 3; ++i) {
+    ryan::GhostSpec g;
+    g.name = "ghosts[" + std::to_string(i) + "]";
+    g.offset = offsets[i];
+    g.opacity = opacities[i];
+    g.objects = {"Runner"};
+    shot.ghosts.push_back(g);
+  }
+  return shot;
+}
+
+Rendered renderFig3(bool ghosts, const std::string& tag,
+                    ryan::ViewSpec::Kind view = ryan::ViewSpec::Kind::Boss) {
+  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
+  fs::remove_all(out);
+  ryan::RunOptions opt;
+  opt.outputDir = out;
+  opt.frames = ryan::FrameRange{1, 1, 1};
+  opt.aovs = std::vector<ryan::Aov>{ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId};
+  opt.view.kind = view;
+  const ryan::RunReport report = ryan::runShot(fig3Shot(ghosts), opt);
+  Rendered r;
+  if (report.frames.size() != 1) {
+    ADD_FAILURE() << "fig3: " << report.frames.size() << " frames rendered";
+    return r;
+  }
+  for (const auto& f : report.frames[0].files) (f.extension() == ".png" ? r.png : r.exr) = f;
+  return r;
+}
+
+double runnerX(double frame) { return -3.0 + 6.0 * (0.6 + (frame - 1.0) / 24.0); }
+
+}  // namespace
+
+TEST(PaperGoldenFig3, MatchesReference) {
+  const Rendered r = renderFig3(true, "paper_fig3");
+  ASSERT_FALSE(r.png.empty());
+  ASSERT_FALSE(r.exr.empty());
+  ryan::test::expectMatchesGolden("paper_fig3", r.png, r.exr, r.exr.parent_path());
+}
+
+// The ghosts' feet (painted weight 0 below y = 0.2: the lackey moves nothing there) are where
+// the runner was 2, 4 and 6 frames ago, and each ghost is fainter than the one before it.
+TEST(PaperFigure, Fig3GhostsTrailAtTheEarlierPositionsFadingWithTheirOpacity) {
+  const float runner = float(objectId("scenes/paper/fig3/fig3.glb", "Runner"));
+  const Frame ghosts = readFrame(renderFig3(true, "paper-fig3").exr.string());
+  const Frame plain = readFrame(renderFig3(false, "paper-fig3-plain").exr.string());
+  ASSERT_EQ(ghosts.w, 320);
+  ASSERT_EQ(plain.w, 320);
+  const ryan::Shot shot = fig3Shot(false);
+  const ryan::Scene scene = ryan::loadScene(shot.scene);
+  const ryan::Camera boss = ryan::resolveBossCamera(shot, scene);
+  auto column = [&](double x, double y) {
+    glm::vec4 q = boss.worldToScreen() * glm::vec4(float(x), float(y), 0.0f, 1.0f);
+    return glm::vec2(q.x / q.w * 320.0f, (1.0f - q.y / q.w) * 180.0f);
+  };
+  // Per ghost: runner pixels among the feet rows within 0.2 m of where it was, and how much
+  // more orange than the plain render they are (R - B over the floor's grey).
+  const double offsets[4] = {0.0, -2.0, -4.0, -6.0};
+  long count[4] = {0, 0, 0, 0}, plainCount[4] = {0, 0, 0, 0};
+  double orange[4] = {0, 0, 0, 0};
+  for (int k = 0; k < 4; ++k) {
+    const double x = runnerX(1.0 + offsets[k]);
+    const glm::vec2 a = column(x - 0.2, 0.2), b = column(x + 0.2, 0.05);
+    for (int py = int(a.y); py <= int(b.y); ++py)
+      for (int px = int(a.x); px <= int(b.x); ++px) {
+        const std::size_t i = std::size_t(py) * 320 + std::size_t(px);
+        if (plain.id[i] == runner) ++plainCount[k];
+        if (ghosts.id[i] != runner) continue;
+        ++count[k];
+        orange[k] += (ghosts.r[i] - ghosts.b[i]) - (plain.r[i] - plain.b[i]);
+      }
+    if (count[k] > 0) orange[k] /= double(count[k]);
+  }
+  std::printf(
+      "fig3: feet pixels now / -2 / -4 / -6: %ld / %ld / %ld / %ld (plain render: %ld / %ld / "
+      "%ld / %ld); extra orange %.4f / %.4f / %.4f\n",
+      count[0], count[1], count[2], count[3], plainCount[0], plainCount[1], plainCount[2],
+      plainCount[3], orange[1], orange[2], orange[3]);
+  EXPECT_GT(plainCount[0], 20);  // the runner itself, in both
+  for (int k = 1; k < 4; ++k) {
+    EXPECT_GT(count[k], 20) << "ghost at offset " << offsets[k];
+    EXPECT_EQ(plainCount[k], 0) << "no runner there without ghosts, offset " << offsets[k];
+  }
+  EXPECT_GT(orange[1], orange[2]);
+  EXPECT_GT(orange[2], orange[3]);
+  EXPECT_GT(orange[3], 0.0);
+  // Composited over the same floor: the extra colour scales with the opacity (0.5 : 0.3 : 0.15).
+  EXPECT_NEAR(orange[2] / orange[1], 0.3 / 0.5, 0.12);
+  EXPECT_NEAR(orange[3] / orange[1], 0.15 / 0.5, 0.08);
+}

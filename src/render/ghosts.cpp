@@ -1,0 +1,113 @@
+// Ghost copies (paper §3.4, Fig. 3): "duplicating the deformed geometry as non-linear
+// projection parameters are varied and then rendering the multiple instances of geometry in
+// the scene with varying opacity". Here a ghost is the scene posed and projected at another
+// frame; the renderer traces the copies with camera rays only (render.h GhostSet).
+#include "render/ghosts.h"
+
+#include "render/projection_setup.h"
+
+#include <ryan/error.h>
+#include <ryan/projection.h>
+#include <ryan/weights.h>
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+namespace ryan {
+
+namespace {
+
+// The shot a ghost shows. The shot's own values until keyed shots (ghostShot) are in: an
+// unkeyed shot is the same at every frame.
+Shot shotOfGhost(const Shot& shot, const GhostSpec&, int) { return shot; }
+
+// The meshes a ghost copies: its `objects` matched against node names, else every mesh.
+std::vector<unsigned> ghostMeshes(const GhostSpec& ghost, const Scene& scene) {
+  std::vector<unsigned> out;
+  for (std::size_t g = 0; g < scene.meshes.size(); ++g) {
+    const Mesh& m = scene.meshes[g];
+    if (m.triangles.empty() || m.positions.empty()) continue;
+    bool match = ghost.objects.empty();
+    for (const std::string& p : ghost.objects) match = match || globMatch(p, m.name);
+    if (match) out.push_back(unsigned(g));
+  }
+  for (const std::string& p : ghost.objects) {
+    bool any = false;
+    for (const Mesh& m : scene.meshes) any = any || globMatch(p, m.name);
+    if (!any) {
+      const std::string where =
+          ghost.objectsWhere.file.empty() ? ghost.name : ghost.objectsWhere.str();
+      throw InputError(fmt::format("{}: ghost '{}': no mesh node matches '{}' in {}", where,
+                                   ghost.name, p, scene.source.string()));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double ghostFrameTime(const Shot& shot, double frame) {
+  return shot.timeOffset + shot.timeScale * (frame - double(shot.frameStart)) / shot.fps;
+}
+
+double buildGhosts(const GhostInputs& in, GhostSet& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Shot& shot = *in.shot;
+  Scene& scene = *in.scene;
+  out = GhostSet{};
+  out.scene.source = scene.source;
+
+  // What the frame's own camera rays see, per mesh: ghosts equal to it are hidden.
+  auto frameSeen = [&](unsigned g) -> const std::vector<glm::vec3>& {
+    const Deformation* d = in.frameDeformation;
+    if (d && g < d->positions.size() && !d->positions[g].empty()) return d->positions[g];
+    return scene.meshes[g].positions;
+  };
+  std::vector<std::vector<unsigned>> meshes;
+  std::vector<std::vector<glm::vec3>> seen(scene.meshes.size());
+  for (const GhostSpec& ghost : shot.ghosts) {
+    meshes.push_back(ghostMeshes(ghost, scene));
+    for (unsigned g : meshes.back())
+      if (seen[g].empty()) seen[g] = frameSeen(g);
+  }
+
+  bool posed = false;
+  for (std::size_t i = 0; i < shot.ghosts.size(); ++i) {
+    const GhostSpec& ghost = shot.ghosts[i];
+    const double frame = double(in.frame) + ghost.offset;
+    const Shot gshot = shotOfGhost(shot, ghost, in.frame);
+    if (in.poseAt) {
+      in.poseAt(ghostFrameTime(shot, frame));
+      posed = true;
+    }
+    Deformation d;
+    if (!gshot.lackeys.empty()) {
+      const ProjectionSetup setup = resolveProjection(gshot, scene, in.boss(gshot));
+      d = deformScene(ProjectionFrame::build(setup, in.frame, false), scene);
+    }
+    Deformation view;
+    view.lackeys = d.lackeys;
+    view.bossEye = d.bossEye;
+    view.terms = d.terms;
+    out.views.push_back(std::move(view));
+    for (unsigned g : meshes[i]) {
+      const Mesh& m = scene.meshes[g];
+      const bool deformed = g < d.positions.size() && !d.positions[g].empty();
+      const std::vector<glm::vec3>& q = deformed ? d.positions[g] : m.positions;
+      GhostCopy c;
+      c.source = g;
+      c.ghost = int(i);
+      c.opacity = q == seen[g] ? 0.0f : ghost.opacity;
+      if (g < d.weights.size()) c.weights = d.weights[g];
+      if (g < d.virtualEyes.size()) c.virtualEyes = d.virtualEyes[g];
+      out.scene.meshes.push_back(m);
+      out.deformed.push_back(deformed ? d.positions[g] : std::vector<glm::vec3>{});
+      out.copies.push_back(std::move(c));
+    }
+  }
+  if (posed) in.poseAt(in.frameTime);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace ryan

@@ -1,0 +1,37 @@
+// Ghosting (paper §3.4, Fig. 3; docs/rendering-model.md "Ghosts"): per frame, the deformed
+// geometry of each ghost's objects as it is at frame + offset, gathered into the GhostSet the
+// renderer composites with the frame's own geometry.
+#pragma once
+
+#include <ryan/camera.h>
+#include <ryan/render.h>
+#include <ryan/shot.h>
+
+#include <functional>
+
+namespace ryan {
+
+// The animation time of a fractional frame: the shot's frameTime formula,
+// timeOffset + timeScale * (frame - frameStart) / fps, without rounding the frame.
+double ghostFrameTime(const Shot& shot, double frame);
+
+struct GhostInputs {
+  const Shot* shot = nullptr;
+  int frame = 0;
+  Scene* scene = nullptr;  // posed at `frame`; posed at each ghost's time, then back
+  // Poses `scene` at a time in seconds; empty for a static scene (nothing to pose).
+  std::function<void(double)> poseAt;
+  double frameTime = 0.0;                         // the time `scene` is posed at
+  const Deformation* frameDeformation = nullptr;  // this frame's; nullptr: undeformed
+  // The boss camera of a ghost's shot in the scene as posed for it.
+  std::function<Camera(const Shot&)> boss;
+};
+
+// Fills `out` with one copy per (ghost, mesh its `objects` match; empty: every mesh with
+// triangles), in ghost order then mesh order, so the list (and the BVH over it) is the same
+// every frame. A copy whose deformed positions equal this frame's is hidden (opacity 0):
+// static geometry never doubles up. Returns the seconds spent. Throws InputError at a ghost's
+// `objects` for a pattern that matches no mesh, and whatever the ghost's projection throws.
+double buildGhosts(const GhostInputs& in, GhostSet& out);
+
+}  // namespace ryan
