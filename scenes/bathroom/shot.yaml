@@ -10,6 +10,10 @@ render:
   background: [0.05, 0.05, 0.06]
   ambient: [0.06, 0.06, 0.06]
 camera: {node: BossCam}
+# --view overview: from high in the front-left corner, inside the room (framed automatically the
+# camera would land outside and the walls would hide everything), looking past the figure at
+# the cameras by the front-right corner, so every frustum and filmbox shows.
+overview: {eye: [-1.7, 2.5, 1.4], target: [0.9, 1.3, 0.0], fov: 70}
 default_lights: off
 illumination: virtual
 normalize: true

@@ -10,6 +10,10 @@ render:
   background: [0.05, 0.05, 0.06]
   ambient: [0.05, 0.05, 0.05]
 camera: {node: BossCam}
+# --view overview: from high in the front-left corner, inside the room (framed automatically the
+# camera would land outside and the walls would hide everything), looking past the figure at
+# the cameras by the front-right corner, so every frustum and filmbox shows.
+overview: {eye: [-3.8, 2.85, 2.8], target: [1.6, 1.1, 0.6], fov: 65}
 default_lights: off
 illumination: virtual
 normalize: true

@@ -5,12 +5,10 @@
 // the table and the back wall kept in place by constraints, Fig. 6 a pillar moved to F_t and
 // both constraint frames drawn in the overview.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
+#include "support/exr_frame.h"
 #include "support/golden.h"
 
-#include <ryan/scene.h>
 #include <ryan/session.h>
-
-#include <OpenImageIO/imagebuf.h>
 
 #include <gtest/gtest.h>
 
@@ -62,45 +60,9 @@ Rendered render(const std::string& shot, const std::string& tag,
   return r;
 }
 
-int objectId(const std::string& scene, const std::string& node) {
-  const ryan::Scene s = ryan::loadScene(fs::path(RYAN_SOURCE_DIR) / scene);
-  for (const auto& m : s.meshes)
-    if (m.name == node) return m.objectId;
-  ADD_FAILURE() << "no mesh node " << node << " in " << scene;
-  return -1;
-}
-
-// A rendered frame read back from its EXR: linear RGB, depth and object id per pixel.
-struct Frame {
-  int w = 0, h = 0;
-  std::vector<float> r, g, b, z, id, nx;
-  float lum(std::size_t i) const { return 0.2126f * r[i] + 0.7152f * g[i] + 0.0722f * b[i]; }
-};
-
-Frame readFrame(const std::string& file) {
-  Frame f;
-  OIIO::ImageBuf buf(file);
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) return f;
-  const auto& spec = buf.spec();
-  f.w = spec.width;
-  f.h = spec.height;
-  const int cr = spec.channelindex("R"), cg = spec.channelindex("G"), cb = spec.channelindex("B");
-  const int cz = spec.channelindex("Z"), ci = spec.channelindex("id");
-  const int cn = spec.channelindex("N.x");
-  std::vector<float> px(std::size_t(spec.nchannels));
-  for (int y = 0; y < f.h; ++y)
-    for (int x = 0; x < f.w; ++x) {
-      buf.getpixel(x, y, px.data(), int(px.size()));
-      auto at = [&](int c) { return c >= 0 ? px[std::size_t(c)] : 0.0f; };
-      f.r.push_back(at(cr));
-      f.g.push_back(at(cg));
-      f.b.push_back(at(cb));
-      f.z.push_back(at(cz));
-      f.id.push_back(at(ci));
-      f.nx.push_back(at(cn));
-    }
-  return f;
-}
+using ryan::test::objectId;
+using Frame = ryan::test::ExrFrame;
+constexpr auto* readFrame = &ryan::test::readExrFrame;
 
 // Sizes of the 8-connected components of `mask` (w × h) with at least `minSize` pixels,
 // largest first.

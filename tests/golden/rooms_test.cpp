@@ -2,16 +2,20 @@
 // at 320 × 180, and what their lackeys and constraints must do, asserted on the object-id
 // AOV of the boss view against the linear view of the same shot.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
+#include "support/exr_frame.h"
 #include "support/golden.h"
 
-#include <ryan/scene.h>
 #include <ryan/session.h>
 
 #include <gtest/gtest.h>
+#include <glm/glm.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +26,7 @@ namespace {
 struct RoomCase {
   std::string name;  // reference file stem
   std::string shot;  // relative to the repo
+  ryan::ViewSpec::Kind view = ryan::ViewSpec::Kind::Boss;
 };
 
 class RoomGolden : public ::testing::TestWithParam<RoomCase> {};
@@ -40,6 +45,7 @@ TEST_P(RoomGolden, MatchesReference) {
   opt.writeExr = true;
   opt.writePng = true;
   opt.aovs = std::vector<ryan::Aov>{ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId};
+  opt.view.kind = c.view;
   const ryan::RunReport report = ryan::runJob(opt);
   ASSERT_EQ(report.frames.size(), 1u);
   fs::path png, exr;
@@ -48,11 +54,15 @@ TEST_P(RoomGolden, MatchesReference) {
   ryan::test::expectMatchesGolden(c.name, png, exr, out);
 }
 
-INSTANTIATE_TEST_SUITE_P(Rooms, RoomGolden,
-                         ::testing::Values(RoomCase{"rooms_cafeteria",
-                                                    "scenes/cafeteria/shot.yaml"},
-                                           RoomCase{"rooms_bathroom", "scenes/bathroom/shot.yaml"}),
-                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(
+    Rooms, RoomGolden,
+    ::testing::Values(RoomCase{"rooms_cafeteria", "scenes/cafeteria/shot.yaml"},
+                      RoomCase{"rooms_bathroom", "scenes/bathroom/shot.yaml"},
+                      RoomCase{"rooms_cafeteria_overview", "scenes/cafeteria/shot.yaml",
+                               ryan::ViewSpec::Kind::Overview},
+                      RoomCase{"rooms_bathroom_overview", "scenes/bathroom/shot.yaml",
+                               ryan::ViewSpec::Kind::Overview}),
+    [](const auto& info) { return info.param.name; });
 
 // The object id of every pixel of frame 1, one sample per pixel (ids need no more).
 std::vector<float> renderIds(const std::string& shot, ryan::ViewSpec::Kind view,
@@ -71,27 +81,10 @@ std::vector<float> renderIds(const std::string& shot, ryan::ViewSpec::Kind view,
   opt.aovs = std::vector<ryan::Aov>{ryan::Aov::ObjectId};
   opt.view.kind = view;
   const ryan::RunReport report = ryan::runJob(opt);
-  OIIO::ImageBuf buf(report.frames.at(0).files.at(0).string());
-  EXPECT_TRUE(buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << buf.geterror();
-  const int c = buf.spec().channelindex("id");
-  EXPECT_GE(c, 0);
-  std::vector<float> ids;
-  std::vector<float> px(std::size_t(buf.spec().nchannels));
-  for (int y = 0; y < buf.spec().height; ++y)
-    for (int x = 0; x < buf.spec().width; ++x) {
-      buf.getpixel(x, y, px.data(), int(px.size()));
-      ids.push_back(c >= 0 ? px[std::size_t(c)] : 0.0f);
-    }
-  return ids;
+  return ryan::test::readExrFrame(report.frames.at(0).files.at(0).string()).id;
 }
 
-int objectId(const std::string& scene, const std::string& node) {
-  const ryan::Scene s = ryan::loadScene(fs::path(RYAN_SOURCE_DIR) / scene);
-  for (const auto& m : s.meshes)
-    if (m.name == node) return m.objectId;
-  ADD_FAILURE() << "no mesh node " << node << " in " << scene;
-  return -1;
-}
+using ryan::test::objectId;
 
 // Pixel counts of one id in a, in b, and in both.
 struct Overlap {
@@ -179,4 +172,122 @@ TEST(RoomsEffect, BathroomLackeysOpenTheTubAndTurnTheMirrorWhileTheSinkStaysPinn
   EXPECT_GT(sink.iou(), 0.85);
   // No lackey selects the floor: only what now stands in front of it changes.
   EXPECT_GT(floor.iou(), 0.7);
+}
+
+namespace {
+
+// Frame 1 of `shot` in `view` at 320 × 180, 8 samples, read back from its EXR.
+ryan::test::ExrFrame renderFrame(const fs::path& shot, ryan::ViewSpec::Kind view,
+                                 const std::string& tag) {
+  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
+  fs::remove_all(out);
+  ryan::RunOptions opt;
+  opt.input = shot;
+  opt.outputDir = out;
+  opt.frames = ryan::FrameRange{1, 1, 1};
+  opt.width = 320;
+  opt.height = 180;
+  opt.samples = 8;
+  opt.writeExr = true;
+  opt.writePng = false;
+  opt.view.kind = view;
+  const ryan::RunReport report = ryan::runJob(opt);
+  return ryan::test::readExrFrame(report.frames.at(0).files.at(0).string());
+}
+
+// The shot with its `camera:` replaced by its `overview:` line (keys alike), written beside
+// the test output with the scene's path made absolute: its linear view is the overview
+// without the lines.
+fs::path overviewAsBoss(const std::string& shot, const std::string& tag) {
+  const fs::path src = fs::path(RYAN_SOURCE_DIR) / shot;
+  std::ifstream in(src);
+  std::string text, line, overview;
+  while (std::getline(in, line)) {
+    if (line.rfind("overview:", 0) == 0) overview = line.substr(9);
+    text += line + "\n";
+  }
+  EXPECT_FALSE(overview.empty()) << shot << " has no one-line overview:";
+  std::string out;
+  std::istringstream lines(text);
+  while (std::getline(lines, line)) {
+    if (line.rfind("scene: ", 0) == 0)
+      line = "scene: " + (src.parent_path() / line.substr(7)).string();
+    if (line.rfind("camera:", 0) == 0) line = "camera:" + overview;
+    out += line + "\n";
+  }
+  const fs::path file = fs::path(RYAN_BINARY_DIR) / "golden-out" / (tag + ".yaml");
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << out;
+  return file;
+}
+
+// The line colours of docs/views.md (linear RGB): the boss, the lackeys in the shot's order,
+// a chain's dimmed cameras, the constraint frames' axes (F_t full, F_f half).
+struct LineColour {
+  const char* what;
+  float r, g, b;
+};
+constexpr LineColour kLineColours[] = {
+    {"boss", 1.0f, 0.8f, 0.0f},     {"lackey 1", 0.0f, 0.8f, 1.0f},  {"lackey 2", 1.0f, 0.2f, 0.9f},
+    {"lackey 3", 0.2f, 1.0f, 0.3f}, {"chain 3", 0.08f, 0.4f, 0.12f}, {"F_t x", 1.0f, 0.0f, 0.0f},
+    {"F_t y", 0.0f, 1.0f, 0.0f},    {"F_t z", 0.0f, 0.0f, 1.0f},     {"F_f x", 0.5f, 0.0f, 0.0f},
+    {"F_f y", 0.0f, 0.5f, 0.0f},    {"F_f z", 0.0f, 0.0f, 0.5f},
+};
+constexpr std::size_t kColours = sizeof(kLineColours) / sizeof(kLineColours[0]);
+
+// Pixels per line colour: each pixel where the overview differs from `base` is put down to
+// the colour c that best explains it as a line drawn over the base with coverage a,
+// overview = base + a (c − base), if a > 0.5 and the fit is close.
+std::array<long, kColours> linePixels(const ryan::test::ExrFrame& overview,
+                                      const ryan::test::ExrFrame& base) {
+  std::array<long, kColours> count{};
+  for (std::size_t i = 0; i < std::min(overview.r.size(), base.r.size()); ++i) {
+    const glm::vec3 o(overview.r[i], overview.g[i], overview.b[i]);
+    const glm::vec3 s(base.r[i], base.g[i], base.b[i]);
+    if (glm::length(o - s) < 0.05f) continue;
+    std::size_t best = kColours;
+    float bestResidual = 0.05f;
+    for (std::size_t k = 0; k < kColours; ++k) {
+      const glm::vec3 d = glm::vec3(kLineColours[k].r, kLineColours[k].g, kLineColours[k].b) - s;
+      if (glm::dot(d, d) < 1e-6f) continue;
+      const float a = glm::dot(o - s, d) / glm::dot(d, d);
+      const float residual = glm::length(o - s - a * d);
+      if (a > 0.5f && a < 1.05f && residual < bestResidual) {
+        best = k;
+        bestResidual = residual;
+      }
+    }
+    if (best < kColours) ++count[best];
+  }
+  return count;
+}
+
+void expectEveryCameraDrawn(const std::string& shot, const std::string& tag) {
+  const auto overview = renderFrame(fs::path(RYAN_SOURCE_DIR) / shot,
+                                    ryan::ViewSpec::Kind::Overview, tag + "-overview");
+  const auto base =
+      renderFrame(overviewAsBoss(shot, tag), ryan::ViewSpec::Kind::Linear, tag + "-base");
+  ASSERT_EQ(overview.r.size(), base.r.size());
+  ASSERT_FALSE(base.r.empty());
+  const auto count = linePixels(overview, base);
+  std::string line;
+  for (std::size_t k = 0; k < kColours; ++k)
+    line += std::string(k ? ", " : "") + kLineColours[k].what + " " + std::to_string(count[k]);
+  std::printf("%s overview: line pixels by colour: %s\n", tag.c_str(), line.c_str());
+  // The boss, the two single lackeys and the chain's terminal each draw a frustum and a
+  // filmbox (12 + 4 edges); a third of the image's height is 60 px.
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_GT(count[k], 60) << kLineColours[k].what;
+  EXPECT_GT(count[4], 20) << "the chain's in-betweens";
+}
+
+}  // namespace
+
+// From each room's `overview:` camera (inside the room, high in a corner), the boss's, every
+// lackey's and the chain's lines show: the walls no longer hide them.
+TEST(RoomsOverview, EveryCameraOfTheCafeteriaIsDrawn) {
+  expectEveryCameraDrawn("scenes/cafeteria/shot.yaml", "rooms-cafeteria");
+}
+
+TEST(RoomsOverview, EveryCameraOfTheBathroomIsDrawn) {
+  expectEveryCameraDrawn("scenes/bathroom/shot.yaml", "rooms-bathroom");
 }

@@ -1,0 +1,62 @@
+// Reading a rendered frame back for property tests (tests/golden/*): a mesh node's object id
+// in a scene, and an EXR's beauty, depth, normal-x and object-id channels per pixel.
+#pragma once
+
+#include <ryan/scene.h>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ryan::test {
+
+// The object id (the `id` AOV's value) of mesh node `node` in `scene` (relative to the repo).
+inline int objectId(const std::string& scene, const std::string& node) {
+  const ryan::Scene s = ryan::loadScene(std::filesystem::path(RYAN_SOURCE_DIR) / scene);
+  for (const auto& m : s.meshes)
+    if (m.name == node) return m.objectId;
+  ADD_FAILURE() << "no mesh node " << node << " in " << scene;
+  return -1;
+}
+
+// A frame read back from its EXR, row-major from the top: linear RGB, depth (Z), normal x
+// (N.x) and object id; a channel the file lacks reads 0.
+struct ExrFrame {
+  int w = 0, h = 0;
+  std::vector<float> r, g, b, z, id, nx;
+  float lum(std::size_t i) const { return 0.2126f * r[i] + 0.7152f * g[i] + 0.0722f * b[i]; }
+};
+
+inline ExrFrame readExrFrame(const std::string& file) {
+  ExrFrame f;
+  OIIO::ImageBuf buf(file);
+  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+    ADD_FAILURE() << file << ": " << buf.geterror();
+    return f;
+  }
+  const auto& spec = buf.spec();
+  f.w = spec.width;
+  f.h = spec.height;
+  const int cr = spec.channelindex("R"), cg = spec.channelindex("G"), cb = spec.channelindex("B");
+  const int cz = spec.channelindex("Z"), ci = spec.channelindex("id");
+  const int cn = spec.channelindex("N.x");
+  std::vector<float> px(std::size_t(spec.nchannels));
+  for (int y = 0; y < f.h; ++y)
+    for (int x = 0; x < f.w; ++x) {
+      buf.getpixel(x, y, px.data(), int(px.size()));
+      auto at = [&](int c) { return c >= 0 ? px[std::size_t(c)] : 0.0f; };
+      f.r.push_back(at(cr));
+      f.g.push_back(at(cg));
+      f.b.push_back(at(cb));
+      f.z.push_back(at(cz));
+      f.id.push_back(at(ci));
+      f.nx.push_back(at(cn));
+    }
+  return f;
+}
+
+}  // namespace ryan::test
