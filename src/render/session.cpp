@@ -148,6 +148,11 @@ void writeStats(const fs::path& file, const RunReport& report) {
     jf["mrays_per_second"] = f.stats.mraysPerSecond();
     jf["render_seconds"] = f.stats.renderSeconds;
     jf["write_seconds"] = f.writeSeconds;
+    // Seconds per stage (docs/cli.md "--stats").
+    jf["stages"] = {{"shot", f.stages.shot},           {"animate", f.stages.animate},
+                    {"subdivide", f.stages.subdivide}, {"deform", f.stages.deform},
+                    {"ghosts", f.stages.ghosts},       {"bvh", f.stages.bvh},
+                    {"render", f.stages.render},       {"write", f.stages.write}};
     jf["peak_rss_bytes"] = f.peakRssBytes;
     nlohmann::json files = nlohmann::json::array();
     for (const auto& p : f.files) files.push_back(p.string());
@@ -373,11 +378,19 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
   if (subdivide.active()) scene = subdivide.apply(scene);
   // Poses `scene` at t seconds in place: same meshes, vertex order and topology (the renderer
   // refits); with subdivision the base pose is refined again (the Subdividers only
-  // interpolate).
-  auto poseAt = [&](double t) {
-    if (!subdivide.active()) return poseScene(anim, t, scene);
+  // interpolate). `stages`, when given, gets the seconds of posing and of refining.
+  auto poseAt = [&](double t, StageSeconds* stages = nullptr) {
+    const auto ta = Clock::now();
+    if (!subdivide.active()) {
+      poseScene(anim, t, scene);
+      if (stages) stages->animate += secondsSince(ta);
+      return;
+    }
     poseScene(anim, t, posedBase);
+    const auto tr = Clock::now();
+    if (stages) stages->animate += std::chrono::duration<double>(tr - ta).count();
     Scene refined = subdivide.apply(posedBase);
+    if (stages) stages->subdivide += secondsSince(tr);
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
       scene.meshes[i].positions = std::move(refined.meshes[i].positions);
       scene.meshes[i].normals = std::move(refined.meshes[i].normals);
@@ -432,6 +445,19 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
     return l;
   };
   std::vector<Light> lights = frameLights();
+
+  // Keyed shots (docs/shot-format.md "Keyframes"): every frame of the job is evaluated now, so
+  // a value that turns invalid at frame 200 fails before frame 1 renders. `source` keeps the
+  // command-line overrides; each frame's shot is evaluated from it.
+  const Shot source = shot;
+  if (shot.keyed) {
+    for (int f = frames.first; f <= frames.last; f += frames.step) {
+      const Shot at = shotAtFrame(source, f);
+      if (animated) continue;  // cameras on moving nodes: checked as each frame is posed
+      const Camera b = resolveBossCamera(at, scene);
+      (void)ProjectionFrame::build(resolveProjection(at, scene, b), f, false);
+    }
+  }
   report.loadSeconds = secondsSince(t0);
 
   std::unique_ptr<Renderer> renderer;  // built on the first frame that is not skipped
@@ -450,19 +476,25 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
     // Frame f is time offset + scale * (f - frameStart) / fps. Cameras, lackeys and lights on
     // animated nodes follow the pose.
     fr.time = frameTime(shot, frame);
+    const auto ts = Clock::now();
+    if (source.keyed) shot = shotAtFrame(source, frame);
     if (animated) {
       const auto ta = Clock::now();
-      poseAt(fr.time);
-      if (bossOnNode) boss = resolveBossCamera(shot, scene);
+      poseAt(fr.time, &fr.stages);
+      fr.animateSeconds = secondsSince(ta);
+    }
+    if (animated || source.keyed) {
+      // Cameras, lackeys and lights follow the pose and the keys.
+      if (bossOnNode || shot.camera.explicitPose) boss = resolveBossCamera(shot, scene);
       setup = resolveProjection(shot, scene, boss);
       viewCamera = chooseView();
       lights = frameLights();
-      fr.animateSeconds = secondsSince(ta);
     }
 
-    // A static shot has the same setup every frame; built per frame all the same, because
-    // animated cameras and gains come next. Warnings once, on the first frame.
+    // A static shot has the same setup every frame; built per frame all the same (cheap), so
+    // animated cameras and keyed gains need no special case. Warnings once, on the first frame.
     const ProjectionFrame projection = ProjectionFrame::build(setup, frame, index == 0);
+    fr.stages.shot = secondsSince(ts) - fr.stages.animate - fr.stages.subdivide;
     fr.cameras.push_back({"boss", boss.worldToScreen(), std::nullopt});
     for (std::size_t i = 0; i < setup.lackeys.size(); ++i) {
       CameraReport cr{setup.lackeys[i].name, lackeyCamera(setup.lackeys[i], boss).worldToScreen(),
@@ -480,22 +512,32 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
       fr.skipped = true;
     } else {
       Deformation deformation;
+      const auto td = Clock::now();
       if (projecting && (deformView || exporting)) deformation = deformScene(projection, scene);
+      fr.stages.deform = secondsSince(td);
 
+      const auto tb = Clock::now();
+      double bvhPosing = 0.0;
       if (!renderer) {
         // Animated: built on the t = 0 pose, then refitted to each frame's, so that a frame
         // renders the same alone as inside a sequence (the BVH never depends on the range).
-        if (animated) poseAt(0.0);
+        // The posing this needs counts as animation, not BVH time.
+        const double posed = fr.stages.animate + fr.stages.subdivide;
+        if (animated) poseAt(0.0, &fr.stages);
         renderer = std::make_unique<Renderer>(scene, lights, animated);
         report.bvhBuildMs = renderer->bvhBuildMs();
         fr.bvhBuilt = true;
-        if (animated) poseAt(fr.time);
+        if (animated) poseAt(fr.time, &fr.stages);
+        bvhPosing = fr.stages.animate + fr.stages.subdivide - posed;
       }
       if (animated) {
         fr.bvhRefitMs = renderer->updateScene(lights);
         fr.bvhRefit = true;
+      } else if (source.keyed) {
+        renderer->setLights(lights);
       }
       renderer->setDeformation(deformView ? &deformation : nullptr);
+      fr.stages.bvh = secondsSince(tb) - bvhPosing;
       RenderOptions ro;
       ro.settings = rs;
       ro.threads = options.threads;
@@ -530,6 +572,8 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
                                                  deformation.lackeys));
       }
       fr.writeSeconds = secondsSince(tw);
+      fr.stages.render = fr.stats.renderSeconds;
+      fr.stages.write = fr.writeSeconds;
     }
     fr.peakRssBytes = peakRssBytes();
     report.frames.push_back(fr);

@@ -1,5 +1,7 @@
 #include "shot/schema.h"
 
+#include "shot/curve.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -114,12 +116,134 @@ SourceLocation Field::where() const {
 
 SourceLocation Field::keyWhere() const { return at(keyMark_); }
 
-void Field::fail(const std::string& message) const { throw InputError(where(), message); }
+void Field::fail(const std::string& message) const {
+  if (keyed_)
+    throw InputError(where(),
+                     fmt::format("{} (the keyed value at frame {})", message, ctx_->frame));
+  throw InputError(where(), message);
+}
 
 void Field::failAtKey(const std::string& message) const { throw InputError(keyWhere(), message); }
 
+Field Field::animatable() const {
+  Field f = *this;
+  f.animatable_ = true;
+  return f.present_ && f.isCurve() ? f.evaluated() : f;
+}
+
+void Field::setFrame(double frame) const { ctx_->frame = frame; }
+
+bool Field::sawCurve() const { return ctx_->sawCurve; }
+
+bool Field::isCurve() const {
+  if (!present_ || !node_.IsMap()) return false;
+  for (const auto& kv : node_)
+    if (kv.first.IsScalar() && kv.first.Scalar() == "keys") return true;
+  return false;
+}
+
+void Field::refuseKeyed(const char* what) const {
+  if (keyed_)
+    throw InputError(where(), fmt::format("cannot be keyed: {} values are not animatable (only "
+                                          "numbers and vectors are)",
+                                          what));
+}
+
+Field Field::child(YAML::Node node, std::string path, YAML::Mark mark, YAML::Mark keyMark) const {
+  Field f(ctx_, std::move(node), std::move(path), mark, keyMark, true);
+  f.animatable_ = animatable_;
+  f.keyed_ = keyed_;  // the components of a keyed vector
+  return f.animatable_ && f.isCurve() ? f.evaluated() : f;
+}
+
+// {keys: [[frame, value(, in, out)], ...], interp: ...}: every key is checked whatever the
+// frame, so a malformed curve fails on the first frame read, not when a farm reaches it.
+Field Field::evaluated() const {
+  Field plain = *this;
+  plain.animatable_ = false;  // a key's value is a number or a vector, never a curve
+  const Map m = plain.asMap({"keys", "interp"});
+  Interp interp = Interp::Linear;
+  const Field interpField = m["interp"];
+  if (interpField) {
+    static const Interp modes[] = {Interp::Step, Interp::Linear, Interp::Smooth, Interp::Bezier};
+    interp = modes[interpField.asChoice({"step", "linear", "smooth", "bezier"})];
+  }
+  const Field keysField = m["keys"];
+  if (!keysField.isList() || keysField.node().size() == 0)
+    keysField.fail(
+        fmt::format("expected a list of [frame, value] keys, got {}", keysField.describe()));
+  // A value: one number, or a list of numbers (the size of the first key's).
+  std::size_t size = 0;
+  bool vector = false;
+  auto readValue = [&](const Field& v, bool first) {
+    std::vector<double> out;
+    if (v.isList()) {
+      if (first) size = v.node().size(), vector = true;
+      if (!vector || v.node().size() != size || size == 0)
+        v.fail(fmt::format("expected {}, like the first key's value, got {}",
+                           vector ? fmt::format("a list of {} numbers", size) : "a number",
+                           v.describe()));
+      for (const Field& c : v.asList()) out.push_back(c.asNumber());
+    } else {
+      if (!first && vector)
+        v.fail(fmt::format("expected a list of {} numbers, like the first key's value, got {}",
+                           size, v.describe()));
+      if (first) size = 1;
+      out.push_back(v.asNumber());
+    }
+    return out;
+  };
+  std::vector<CurveKey> keys;
+  for (const Field& item : keysField.asList()) {
+    const std::size_t n = item.isList() ? item.node().size() : 0;
+    if (!item.isList() || n < 2 || n > 4)
+      item.fail(
+          fmt::format("expected a key [frame, value] (bezier: [frame, value, slope] or "
+                      "[frame, value, in, out]), got {}",
+                      item.describe()));
+    const std::vector<Field> parts = item.asList();
+    CurveKey key;
+    key.frame = parts[0].asNumber();
+    if (!keys.empty() && key.frame <= keys.back().frame)
+      parts[0].fail(fmt::format("expected a frame > {} (keys go in increasing frame order), got {}",
+                                keys.back().frame, parts[0].describe()));
+    key.value = readValue(parts[1], keys.empty());
+    if (n > 2) {
+      if (interp != Interp::Bezier)
+        parts[2].fail(fmt::format("slopes are for 'interp: bezier' ({} is {})", m["interp"].key(),
+                                  interpField ? interpField.node().Scalar() : "linear"));
+      key.in = readValue(parts[2], false);
+      key.out = n > 3 ? readValue(parts[3], false) : key.in;
+    }
+    keys.push_back(std::move(key));
+  }
+  const std::vector<double> value = evaluateCurve(keys, interp, ctx_->frame);
+  YAML::Node node;
+  if (vector) {
+    node = YAML::Node(YAML::NodeType::Sequence);
+    for (double v : value) {
+      YAML::Node c(fmt::format("{}", v));
+      c.SetTag("?");
+      node.push_back(c);
+    }
+  } else {
+    node = YAML::Node(fmt::format("{}", value[0]));
+    node.SetTag("?");
+  }
+  ctx_->sawCurve = true;
+  Field out(ctx_, node, path_, mark_, keyMark_, true);
+  out.animatable_ = true;
+  out.keyed_ = true;
+  return out;
+}
+
 void Field::failExpected(const std::string& what) const {
   if (!present_) fail("missing required key");
+  if (!animatable_ && isCurve())
+    fail(
+        fmt::format("expected {}, got keyframes: only values under camera, boss, overview, "
+                    "lights, lackeys, constraints and ghosts can be keyed",
+                    what));
   fail(fmt::format("expected {}, got {}", what, describe()));
 }
 
@@ -136,6 +260,7 @@ std::string Field::describe() const {
 }
 
 int Field::asInt(IntRange range) const {
+  refuseKeyed("integer");
   long long v = 0;
   if (!isPlain(node_) || !present_) failExpected(describeInts(range));
   switch (parseInt(node_.Scalar(), v)) {
@@ -172,12 +297,14 @@ double Field::asNumber(NumberRange range) const {
 }
 
 std::string Field::asString() const {
+  refuseKeyed("string");
   if (!present_ || !node_.IsScalar()) failExpected("a string");
   if (node_.Scalar().empty()) fail("expected a non-empty string, got \"\"");
   return node_.Scalar();
 }
 
 bool Field::asBool() const {
+  refuseKeyed("true/false");
   if (isPlain(node_)) {
     const std::string l = lower(node_.Scalar());
     if (l == "true") return true;
@@ -187,6 +314,7 @@ bool Field::asBool() const {
 }
 
 std::size_t Field::asChoice(const std::vector<std::string_view>& choices) const {
+  refuseKeyed("named");
   if (!present_ || !node_.IsScalar()) failExpected("one of " + quoteList(choices));
   const std::string& s = node_.Scalar();
   for (std::size_t i = 0; i < choices.size(); ++i)
@@ -234,8 +362,9 @@ std::vector<Field> Field::asList() const {
   for (const auto& item : node_) {
     YAML::Node n = item;
     // A null item ("- " alone) has its mark on the next token; keep the list's then.
-    const YAML::Mark m = n.IsNull() ? mark_ : n.Mark();
-    items.push_back(Field(ctx_, n, fmt::format("{}[{}]", path_, i++), m, m, true));
+    // The components of a keyed vector were made, not read: the curve's position.
+    const YAML::Mark m = n.IsNull() || keyed_ ? mark_ : n.Mark();
+    items.push_back(child(n, fmt::format("{}[{}]", path_, i++), m, m));
   }
   return items;
 }
@@ -253,7 +382,8 @@ Map Field::asMap(const std::vector<std::string_view>& allowed) const {
                             Field(ctx_, k, path_, k.Mark(), k.Mark(), true).describe()));
     }
     const std::string& name = k.Scalar();
-    Field child(ctx_, v, path_.empty() ? name : path_ + "." + name, v.Mark(), k.Mark(), true);
+    const std::string path = path_.empty() ? name : path_ + "." + name;
+    const Field child(ctx_, v, path, v.Mark(), k.Mark(), true);  // as written, for the checks
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       if (std::string guess = closest(name, allowed); !guess.empty())
         child.failAtKey(fmt::format("unknown key; did you mean '{}'?", guess));
@@ -263,7 +393,7 @@ Map Field::asMap(const std::vector<std::string_view>& allowed) const {
       if (other == name)
         child.failAtKey(
             fmt::format("duplicate key (first given at line {})", first.keyWhere().line));
-    map.entries_.emplace_back(name, std::move(child));
+    map.entries_.emplace_back(name, this->child(v, path, v.Mark(), k.Mark()));
   }
   return map;
 }

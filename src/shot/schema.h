@@ -51,6 +51,17 @@ class Field {
   // The document's top node. `file` is the shot file as the user named it.
   static Field root(const YAML::Node& node, const std::string& file);
 
+  // Keyframes (docs/shot-format.md "Keyframes"): this value and everything under it may be a
+  // curve {keys: [[frame, value], ...], interp: ...}, read as its value at the document's
+  // frame. Elsewhere a curve fails with the list of sections that take one.
+  Field animatable() const;
+  // The frame curves are evaluated at (all Fields of one document share it).
+  void setFrame(double frame) const;
+  // Some animatable value of the document was a curve.
+  bool sawCurve() const;
+  // This value came from a curve (its messages say at which frame).
+  bool keyed() const { return keyed_; }
+
   explicit operator bool() const { return present_; }
   bool present() const { return present_; }
   const std::string& key() const { return path_; }  // dotted path, "" for the document
@@ -91,6 +102,8 @@ class Field {
   friend class Map;
   struct Context {
     std::string file;
+    mutable double frame = 1.0;
+    mutable bool sawCurve = false;
   };
   Field(std::shared_ptr<const Context> ctx, YAML::Node node, std::string path, YAML::Mark mark,
         YAML::Mark keyMark, bool present)
@@ -102,6 +115,10 @@ class Field {
         present_(present) {}
   SourceLocation at(const YAML::Mark& mark) const;
   [[noreturn]] void failExpected(const std::string& what) const;
+  void refuseKeyed(const char* what) const;  // fails for a keyed string, bool, choice, integer
+  bool isCurve() const;                      // a map with a `keys` entry
+  Field child(YAML::Node node, std::string path, YAML::Mark mark, YAML::Mark keyMark) const;
+  Field evaluated() const;  // a curve's value at the document's frame
 
   std::shared_ptr<const Context> ctx_;
   YAML::Node node_;
@@ -109,6 +126,8 @@ class Field {
   YAML::Mark mark_;     // of the value
   YAML::Mark keyMark_;  // of the key (the value's for list items and the document)
   bool present_ = false;
+  bool animatable_ = false;
+  bool keyed_ = false;
 };
 
 // A checked map section: lookups by key return Fields with the right path and position.

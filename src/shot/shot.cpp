@@ -7,9 +7,12 @@
 #include "shot/schema.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +21,13 @@
 #include <system_error>
 
 namespace ryan {
+
+// The parsed YAML of a shot file, kept so keyed values can be evaluated at any frame.
+class ShotDocument {
+ public:
+  explicit ShotDocument(YAML::Node root) : root(std::move(root)) {}
+  YAML::Node root;
+};
 
 namespace {
 
@@ -90,8 +100,9 @@ std::vector<std::size_t> readChoiceSet(const Field& f,
 }
 
 void readRender(const Field& f, const Shot& s, RenderSettings& r) {
-  const Map m = f.asMap(
-      {"resolution", "samples", "tile_size", "output", "formats", "aovs", "background", "ambient"});
+  const Map m = f.asMap({"resolution", "samples", "tile_size", "output", "formats", "aovs",
+                         "background", "ambient", "max_bounces"});
+  if (const Field v = m["max_bounces"]) r.maxBounces = v.asInt(IntRange{0, 2});
   if (const Field res = m["resolution"]) {
     const std::vector<int> wh = res.asInts(2, IntRange{1, 16384});
     r.width = wh[0];
@@ -244,7 +255,71 @@ void readIllumination(const Field& f, Shot& s) {
   }
 }
 
-Shot parse(const std::filesystem::path& file, const std::string& text) {
+// `ghosts:` (docs/shot-format.md "Ghosts").
+std::vector<GhostSpec> readGhosts(const Field& f, const Shot& s) {
+  std::vector<GhostSpec> out;
+  if (!f) return out;
+  std::size_t index = 0;
+  for (const Field& item : f.asList()) {
+    if (!item.isMap())
+      item.fail(
+          fmt::format("expected a map of offset, opacity, objects (or lackey, parameter, "
+                      "value), got {}",
+                      item.describe()));
+    const Map m =
+        item.asMap({"name", "offset", "lackey", "parameter", "value", "opacity", "objects"});
+    GhostSpec g;
+    g.where = item.where();
+    g.name = fmt::format("ghosts[{}]", index++);
+    if (const Field v = m["name"]) g.name = v.asString();
+    const Field offset = m["offset"];
+    const Field lackey = m["lackey"];
+    const Field parameter = m["parameter"];
+    const Field value = m["value"];
+    if (offset) g.offset = offset.asNumber();
+    if (lackey || parameter || value) {
+      const Field name = m.require("lackey", " (the lackey whose 'parameter' the ghost sets)");
+      m.require("parameter", " (a key inside the lackey, e.g. 'weights.gain' or 'eye')");
+      m.require("value", " (the parameter's value for the ghost)");
+      g.lackey = name.asString();
+      g.lackeyWhere = name.where();
+      if (std::none_of(s.lackeys.begin(), s.lackeys.end(),
+                       [&](const LackeySpec& l) { return l.lackey.name == g.lackey; })) {
+        std::string names;
+        for (const auto& l : s.lackeys)
+          names += (names.empty() ? "" : ", ") + ("'" + l.lackey.name + "'");
+        name.fail(fmt::format("no lackey named '{}' (lackeys: {})", g.lackey,
+                              names.empty() ? "none" : names));
+      }
+      g.parameter = parameter.asString();
+      if (g.parameter == "name")
+        parameter.fail(
+            "a ghost cannot rename its lackey; give a numeric key such as 'weights.gain'");
+      if (value.isList()) {
+        g.value = value.asNumbers(value.node().size());
+        if (g.value.empty())
+          value.fail("expected a number or a list of numbers, got an empty list");
+      } else {
+        g.value = {value.asNumber()};
+      }
+    } else if (!offset) {
+      item.fail("a ghost needs an 'offset' (frames) or a 'lackey', 'parameter' and 'value'");
+    }
+    if (const Field v = m["opacity"])
+      g.opacity = v.asFloat(NumberRange::between(0, 1, true, false));
+    if (const Field v = m["objects"]) {
+      g.objectsWhere = v.where();
+      if (v.isScalar())
+        g.objects.push_back(v.asString());
+      else
+        for (const Field& n : v.asList()) g.objects.push_back(n.asString());
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::vector<YAML::Node> loadYaml(const std::filesystem::path& file, const std::string& text) {
   const std::string name = file.string();
   std::vector<YAML::Node> docs;
   try {
@@ -258,12 +333,18 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
     throw InputError(location(name, docs[1].Mark()),
                      "a second YAML document: a shot file holds one");
   }
-  const Field root = Field::root(docs[0], name);
+  return docs;
+}
+
+// The shot with its keyed values at `frame` (unset: the first frame).
+Shot parse(const std::filesystem::path& file, const YAML::Node& node, std::optional<double> frame) {
+  const std::string name = file.string();
+  const Field root = Field::root(node, name);
   if (!root.isMap())
     root.fail(fmt::format("expected a map of shot keys at the top, got {}", root.describe()));
   const Map top = root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights",
                               "default_lights", "illumination", "shadows", "normalize", "lackeys",
-                              "constraints", "subdivision", "overview"});
+                              "constraints", "subdivision", "overview", "ghosts"});
 
   Shot s;
   s.file = file;
@@ -287,6 +368,8 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
   }
 
   readFrames(top["frames"], s);
+  s.evaluatedFrame = frame.value_or(double(s.frameStart));
+  root.setFrame(s.evaluatedFrame);
   readRender(top["render"], s, s.render);
 
   // `boss:` is the paper's name for the same camera (DESIGN.md §2).
@@ -295,15 +378,16 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
   if (camera && boss)
     boss.failAtKey(
         fmt::format("is an alias of 'camera' (line {}): give one of them", camera.keyWhere().line));
-  const Field& cam = boss ? boss : camera;
+  const Field cam = (boss ? boss : camera).animatable();
   s.camera = shot::readCameraSpec(cam.asMap(shot::cameraKeys()));
   if (!cam) s.camera.where = SourceLocation{name, 0, 0, "camera"};
   // The camera of --view overview: the same keys as the boss's.
   if (const Field ov = top["overview"])
-    s.overview = shot::readCameraSpec(ov.asMap(shot::cameraKeys()));
+    s.overview = shot::readCameraSpec(ov.animatable().asMap(shot::cameraKeys()));
 
   std::size_t index = 0;
-  for (const Field& item : top["lights"].present() ? top["lights"].asList() : std::vector<Field>{})
+  const Field lights = top["lights"].animatable();
+  for (const Field& item : lights.present() ? lights.asList() : std::vector<Field>{})
     s.lights.push_back(readLight(item, index++));
 
   if (const Field v = top["default_lights"]) {
@@ -318,22 +402,120 @@ Shot parse(const std::filesystem::path& file, const std::string& text) {
     s.shadows = v.asChoice({"undeformed", "deformed"}) == 0 ? ShadowSource::Undeformed
                                                             : ShadowSource::Deformed;
   if (const Field v = top["normalize"]) s.normalize = v.asBool();
-  s.lackeys = shot::readLackeys(top["lackeys"]);
-  s.constraints = shot::readConstraints(top["constraints"]);
+  s.lackeys = shot::readLackeys(top["lackeys"].animatable());
+  s.constraints = shot::readConstraints(top["constraints"].animatable());
   s.subdivision = shot::readSubdivision(top["subdivision"]);
+  s.ghosts = readGhosts(top["ghosts"].animatable(), s);
+  s.keyed = root.sawCurve();
+  s.document = std::make_shared<const ShotDocument>(node);
   return s;
+}
+
+// The values keyframes may change, from `at`; the rest stays `shot`'s.
+Shot withKeyedValues(const Shot& shot, Shot at) {
+  Shot out = shot;
+  out.camera = std::move(at.camera);
+  out.overview = std::move(at.overview);
+  out.lights = std::move(at.lights);
+  out.lackeys = std::move(at.lackeys);
+  out.constraints = std::move(at.constraints);
+  out.ghosts = std::move(at.ghosts);
+  out.evaluatedFrame = at.evaluatedFrame;
+  return out;
+}
+
+// A yaml-cpp exception must never escape without the file name.
+template <class F>
+auto guarded(const std::filesystem::path& file, F&& f) {
+  try {
+    return f();
+  } catch (const YAML::Exception& e) {
+    throw InputError(location(file.string(), e.mark), "YAML error: " + e.msg);
+  }
 }
 
 }  // namespace
 
 Shot loadShot(const std::filesystem::path& file) {
   const std::string text = readFile(file);
+  Shot s = guarded(file, [&] { return parse(file, loadYaml(file, text)[0], std::nullopt); });
+  // A ghost's parameter is checked now, at the first frame, not when a frame shows it.
+  for (const GhostSpec& g : s.ghosts)
+    if (!g.parameter.empty()) (void)ghostShot(s, g, s.frameStart);
+  return s;
+}
+
+Shot shotAtFrame(const Shot& shot, double frame) {
+  if (!shot.keyed || !shot.document) return shot;
+  return withKeyedValues(
+      shot, guarded(shot.file, [&] { return parse(shot.file, shot.document->root, frame); }));
+}
+
+Shot ghostShot(const Shot& shot, const GhostSpec& ghost, int frame) {
+  const double at = double(frame) + ghost.offset;
+  if (ghost.parameter.empty()) return shotAtFrame(shot, at);
+  if (!shot.document)
+    throw InputError(ghost.where,
+                     fmt::format("ghost '{}': a parameter ghost needs a shot file", ghost.name));
+  // The document with the lackey's key set to the ghost's value (replacing a curve there).
+  YAML::Node root = YAML::Clone(shot.document->root);
+  YAML::Node lackey;
+  for (YAML::Node l : root["lackeys"])
+    if (l.IsMap() && l["name"] && l["name"].IsScalar() && l["name"].Scalar() == ghost.lackey)
+      lackey = l;
+  if (!lackey)
+    throw InputError(ghost.lackeyWhere, fmt::format("no lackey named '{}'", ghost.lackey));
+  YAML::Node value;
+  auto number = [](double v) {
+    YAML::Node n(fmt::format("{}", v));
+    n.SetTag("?");
+    return n;
+  };
+  if (ghost.value.size() == 1) {
+    value = number(ghost.value[0]);
+  } else {
+    value = YAML::Node(YAML::NodeType::Sequence);
+    for (double v : ghost.value) value.push_back(number(v));
+  }
+  YAML::Node node = lackey;
+  std::string_view path = ghost.parameter;
+  const std::string where = fmt::format("'{}' of lackey '{}'", ghost.parameter, ghost.lackey);
+  while (true) {
+    const std::size_t dot = path.find('.');
+    const std::string part(path.substr(0, dot));
+    if (part.empty())
+      throw InputError(ghost.where,
+                       fmt::format("ghost '{}': {} is not a key path", ghost.name, where));
+    if (!node.IsMap() && !node.IsNull())
+      throw InputError(
+          ghost.where,
+          fmt::format("ghost '{}': {} goes through a value that is not a map", ghost.name, where));
+    if (dot == std::string_view::npos) {
+      node[part] = value;
+      break;
+    }
+    // An absent (or null) section on the way is created, so 'weights.gain' works on a lackey
+    // that gives no weights. reset(), never '=': assigning a yaml-cpp node writes through it.
+    YAML::Node next = node[part];
+    if (!next.IsDefined() || next.IsNull()) node[part] = YAML::Node(YAML::NodeType::Map);
+    next.reset(node[part]);
+    node.reset(next);
+    path.remove_prefix(dot + 1);
+  }
   try {
-    return parse(file, text);
-  } catch (const YAML::Exception& e) {
-    // Should not happen (the schema layer checks types before yaml-cpp could throw), but a
-    // yaml-cpp message must never escape without the file name.
-    throw InputError(location(file.string(), e.mark), "YAML error: " + e.msg);
+    Shot g = withKeyedValues(shot, guarded(shot.file, [&] { return parse(shot.file, root, at); }));
+    return g;
+  } catch (const InputError& e) {
+    // Inner messages point into the edited copy; say which ghost made it.
+    std::string inner = e.what();
+    const std::string prefix = shot.file.string();
+    if (inner.rfind(prefix, 0) == 0) inner = inner.substr(prefix.size());
+    while (
+        !inner.empty() &&
+        (inner[0] == ':' || std::isdigit(static_cast<unsigned char>(inner[0])) || inner[0] == ' '))
+      inner.erase(0, 1);
+    throw InputError(ghost.where, fmt::format("ghost '{}', setting {} to [{}]: {}", ghost.name,
+                                              where, fmt::join(ghost.value, ", "), inner));
   }
 }
 
