@@ -18,10 +18,6 @@ namespace ryan {
 
 namespace {
 
-// The shot a ghost shows. The shot's own values until keyed shots (ghostShot) are in: an
-// unkeyed shot is the same at every frame.
-Shot shotOfGhost(const Shot& shot, const GhostSpec&, int) { return shot; }
-
 // The meshes a ghost copies: its `objects` matched against node names, else every mesh.
 std::vector<unsigned> ghostMeshes(const GhostSpec& ghost, const Scene& scene) {
   std::vector<unsigned> out;
@@ -76,7 +72,8 @@ double buildGhosts(const GhostInputs& in, GhostSet& out) {
   for (std::size_t i = 0; i < shot.ghosts.size(); ++i) {
     const GhostSpec& ghost = shot.ghosts[i];
     const double frame = double(in.frame) + ghost.offset;
-    const Shot gshot = shotOfGhost(shot, ghost, in.frame);
+    // Keyed values at frame + offset, or the ghost's lackey parameter set (shot.h).
+    const Shot gshot = ghostShot(in.source ? *in.source : shot, ghost, in.frame);
     if (in.poseAt) {
       in.poseAt(ghostFrameTime(shot, frame));
       posed = true;

@@ -16,7 +16,10 @@ namespace ryan {
 double ghostFrameTime(const Shot& shot, double frame);
 
 struct GhostInputs {
-  const Shot* shot = nullptr;
+  const Shot* shot = nullptr;  // evaluated at `frame`: its ghosts are drawn
+  // The shot as loaded (keys not evaluated), which ghostShot evaluates at each ghost's frame;
+  // nullptr: `shot`.
+  const Shot* source = nullptr;
   int frame = 0;
   Scene* scene = nullptr;  // posed at `frame`; posed at each ghost's time, then back
   // Poses `scene` at a time in seconds; empty for a static scene (nothing to pose).

@@ -3,14 +3,13 @@
 // Fig. 4 the number of highlights, Fig. 8 rim pixels brighter with the geometry unchanged,
 // Fig. 9 where the shadow falls, Fig. 10 the figure reflected twice in the sphere, Fig. 5
 // the table and the back wall kept in place by constraints, Fig. 6 a pillar moved to F_t and
-// both constraint frames drawn in the overview.
+// both constraint frames drawn in the overview, Fig. 3 the ghosts trailing where the runner
+// was, fading with their opacity.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
+#include "support/exr_frame.h"
 #include "support/golden.h"
 
-#include <ryan/scene.h>
 #include <ryan/session.h>
-
-#include <OpenImageIO/imagebuf.h>
 
 #include <gtest/gtest.h>
 
@@ -62,45 +61,9 @@ Rendered render(const std::string& shot, const std::string& tag,
   return r;
 }
 
-int objectId(const std::string& scene, const std::string& node) {
-  const ryan::Scene s = ryan::loadScene(fs::path(RYAN_SOURCE_DIR) / scene);
-  for (const auto& m : s.meshes)
-    if (m.name == node) return m.objectId;
-  ADD_FAILURE() << "no mesh node " << node << " in " << scene;
-  return -1;
-}
-
-// A rendered frame read back from its EXR: linear RGB, depth and object id per pixel.
-struct Frame {
-  int w = 0, h = 0;
-  std::vector<float> r, g, b, z, id, nx;
-  float lum(std::size_t i) const { return 0.2126f * r[i] + 0.7152f * g[i] + 0.0722f * b[i]; }
-};
-
-Frame readFrame(const std::string& file) {
-  Frame f;
-  OIIO::ImageBuf buf(file);
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) return f;
-  const auto& spec = buf.spec();
-  f.w = spec.width;
-  f.h = spec.height;
-  const int cr = spec.channelindex("R"), cg = spec.channelindex("G"), cb = spec.channelindex("B");
-  const int cz = spec.channelindex("Z"), ci = spec.channelindex("id");
-  const int cn = spec.channelindex("N.x");
-  std::vector<float> px(std::size_t(spec.nchannels));
-  for (int y = 0; y < f.h; ++y)
-    for (int x = 0; x < f.w; ++x) {
-      buf.getpixel(x, y, px.data(), int(px.size()));
-      auto at = [&](int c) { return c >= 0 ? px[std::size_t(c)] : 0.0f; };
-      f.r.push_back(at(cr));
-      f.g.push_back(at(cg));
-      f.b.push_back(at(cb));
-      f.z.push_back(at(cz));
-      f.id.push_back(at(ci));
-      f.nx.push_back(at(cn));
-    }
-  return f;
-}
+using ryan::test::objectId;
+using Frame = ryan::test::ExrFrame;
+constexpr auto* readFrame = &ryan::test::readExrFrame;
 
 // Sizes of the 8-connected components of `mask` (w × h) with at least `minSize` pixels,
 // largest first.
@@ -199,7 +162,8 @@ TEST_P(PaperGolden, MatchesReference) {
 
 INSTANTIATE_TEST_SUITE_P(
     Paper, PaperGolden,
-    ::testing::Values(PaperCase{"paper_fig4b", "scenes/paper/fig4/4b.yaml"},
+    ::testing::Values(PaperCase{"paper_fig3", "scenes/paper/fig3/shot.yaml"},
+                      PaperCase{"paper_fig4b", "scenes/paper/fig4/4b.yaml"},
                       PaperCase{"paper_fig4c", "scenes/paper/fig4/4c.yaml"},
                       PaperCase{"paper_fig4d", "scenes/paper/fig4/4d.yaml"},
                       PaperCase{"paper_fig10", "scenes/paper/fig10/shot.yaml"},
@@ -380,36 +344,24 @@ TEST(PaperFigure, Fig6PillarMovesToTheTargetFrameAndTheOverviewShowsBothFrames) 
 }
 
 // Fig. 3: ghosting. The shot's three ghosts (offsets -2, -4, -6 frames, opacity 0.5, 0.3,
-// 0.15), given in code. The runner is at x = -3 + 6 t; frame f is t = 0.6 + (f - 1) / 24.
+// 0.15) against the same shot without them (cleared in code). The runner is at x = -3 + 6 t;
+// frame f is t = 0.6 + (f - 1) / 24.
 namespace {
 
-ryan::Shot fig3Shot(bool ghosts) {
-  ryan::Shot shot = ryan::loadShot(fs::path(RYAN_SOURCE_DIR) / "scenes/paper/fig3/shot.yaml");
-  shot.ghosts.clear();
-  if (!ghosts) return shot;
-  const double offsets[3] = {-2.0, -4.0, -6.0};
-  const float opacities[3] = {0.5f, 0.3f, 0.15f};
-  for (int i = 0; i < 3; ++i) {
-    ryan::GhostSpec g;
-    g.name = "ghosts[" + std::to_string(i) + "]";
-    g.offset = offsets[i];
-    g.opacity = opacities[i];
-    g.objects = {"Runner"};
-    shot.ghosts.push_back(g);
-  }
-  return shot;
+ryan::Shot fig3Shot() {
+  return ryan::loadShot(fs::path(RYAN_SOURCE_DIR) / "scenes/paper/fig3/shot.yaml");
 }
 
-Rendered renderFig3(bool ghosts, const std::string& tag,
-                    ryan::ViewSpec::Kind view = ryan::ViewSpec::Kind::Boss) {
+Rendered renderFig3WithoutGhosts(const std::string& tag) {
   const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
   fs::remove_all(out);
   ryan::RunOptions opt;
   opt.outputDir = out;
   opt.frames = ryan::FrameRange{1, 1, 1};
   opt.aovs = std::vector<ryan::Aov>{ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId};
-  opt.view.kind = view;
-  const ryan::RunReport report = ryan::runShot(fig3Shot(ghosts), opt);
+  ryan::Shot shot = fig3Shot();
+  shot.ghosts.clear();
+  const ryan::RunReport report = ryan::runShot(shot, opt);
   Rendered r;
   if (report.frames.size() != 1) {
     ADD_FAILURE() << "fig3: " << report.frames.size() << " frames rendered";
@@ -423,22 +375,16 @@ double runnerX(double frame) { return -3.0 + 6.0 * (0.6 + (frame - 1.0) / 24.0);
 
 }  // namespace
 
-TEST(PaperGoldenFig3, MatchesReference) {
-  const Rendered r = renderFig3(true, "paper_fig3");
-  ASSERT_FALSE(r.png.empty());
-  ASSERT_FALSE(r.exr.empty());
-  ryan::test::expectMatchesGolden("paper_fig3", r.png, r.exr, r.exr.parent_path());
-}
-
 // The ghosts' feet (painted weight 0 below y = 0.2: the lackey moves nothing there) are where
 // the runner was 2, 4 and 6 frames ago, and each ghost is fainter than the one before it.
 TEST(PaperFigure, Fig3GhostsTrailAtTheEarlierPositionsFadingWithTheirOpacity) {
   const float runner = float(objectId("scenes/paper/fig3/fig3.glb", "Runner"));
-  const Frame ghosts = readFrame(renderFig3(true, "paper-fig3").exr.string());
-  const Frame plain = readFrame(renderFig3(false, "paper-fig3-plain").exr.string());
+  const Frame ghosts = readFrame(render("scenes/paper/fig3/shot.yaml", "paper-fig3").exr.string());
+  const Frame plain = readFrame(renderFig3WithoutGhosts("paper-fig3-plain").exr.string());
   ASSERT_EQ(ghosts.w, 320);
   ASSERT_EQ(plain.w, 320);
-  const ryan::Shot shot = fig3Shot(false);
+  const ryan::Shot shot = fig3Shot();
+  ASSERT_EQ(shot.ghosts.size(), 3u);
   const ryan::Scene scene = ryan::loadScene(shot.scene);
   const ryan::Camera boss = ryan::resolveBossCamera(shot, scene);
   auto column = [&](double x, double y) {

@@ -22,3 +22,8 @@ lackeys:
     target: [0, 0.8, 0]
     fov: 40
     weights: {select: Runner, painted: _WEIGHT, gain: 0.8}
+# The trail: the runner as it was 2, 4 and 6 frames earlier, fading.
+ghosts:
+  - {name: trail2, offset: -2, opacity: 0.5, objects: [Runner]}
+  - {name: trail4, offset: -4, opacity: 0.3, objects: [Runner]}
+  - {name: trail6, offset: -6, opacity: 0.15, objects: [Runner]}
