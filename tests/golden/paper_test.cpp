@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -425,4 +426,47 @@ TEST(PaperFigure, Fig3GhostsTrailAtTheEarlierPositionsFadingWithTheirOpacity) {
   // Composited over the same floor: the extra colour scales with the opacity (0.5 : 0.3 : 0.15).
   EXPECT_NEAR(orange[2] / orange[1], 0.3 / 0.5, 0.12);
   EXPECT_NEAR(orange[3] / orange[1], 0.15 / 0.5, 0.08);
+}
+
+// A parameter ghost (paper §3.4: "as non-linear projection parameters are varied"): Fig. 3's
+// runner with a ghost at the same frame whose lackey gain is 0, at opacity 1, is the unbent
+// runner drawn over the bent one: every pixel where the linear view (gain 0 everywhere) or
+// the plain boss view sees the runner sees it here too, and the union is larger than either.
+TEST(PaperFigure, Fig3ParameterGhostDrawsTheUnbentRunnerOverTheBentOne) {
+  const fs::path dir = fs::path(RYAN_BINARY_DIR) / "golden-out" / "paper-fig3-param-shot";
+  fs::create_directories(dir);
+  const fs::path shotFile = dir / "param.yaml";
+  {
+    std::ifstream in(fs::path(RYAN_SOURCE_DIR) / "scenes/paper/fig3/shot.yaml");
+    std::ofstream out(shotFile);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("ghosts:", 0) == 0) break;  // the trail is replaced
+      if (line.rfind("scene:", 0) == 0)
+        line = "scene: " + (fs::path(RYAN_SOURCE_DIR) / "scenes/paper/fig3/fig3.glb").string();
+      out << line << "\n";
+    }
+    out << "ghosts:\n  - {lackey: high, parameter: weights.gain, value: 0, opacity: 1, "
+           "objects: [Runner]}\n";
+  }
+  const float runner = float(objectId("scenes/paper/fig3/fig3.glb", "Runner"));
+  const Frame ghost = readFrame(render(shotFile.string(), "paper-fig3-param").exr.string());
+  const Frame boss = readFrame(renderFig3WithoutGhosts("paper-fig3-param-boss").exr.string());
+  const Frame linear = readFrame(
+      render("scenes/paper/fig3/shot.yaml", "paper-fig3-param-linear", ryan::ViewSpec::Kind::Linear)
+          .exr.string());
+  ASSERT_EQ(ghost.id.size(), boss.id.size());
+  ASSERT_EQ(ghost.id.size(), linear.id.size());
+  long nGhost = 0, nBoss = 0, nLinear = 0, missing = 0;
+  for (std::size_t i = 0; i < ghost.id.size(); ++i) {
+    nGhost += ghost.id[i] == runner;
+    nBoss += boss.id[i] == runner;
+    nLinear += linear.id[i] == runner;
+    missing += (boss.id[i] == runner || linear.id[i] == runner) && ghost.id[i] != runner;
+  }
+  std::printf("fig3 parameter ghost: runner px %ld (boss %ld, linear %ld), %ld missing\n", nGhost,
+              nBoss, nLinear, missing);
+  EXPECT_EQ(missing, 0);
+  EXPECT_GT(nGhost, nBoss + 20);
+  EXPECT_GT(nGhost, nLinear + 20);
 }
