@@ -698,6 +698,9 @@ void Renderer::Impl::tracePacket(const Frame& f, const int px[8], const int py[8
       for (int k = 0; k < 8; ++k) {
         if (!active.lane[k] || !gh.hit(k) || !(ghosts->copies[gh.geomID[k]].opacity > 0.0f))
           continue;
+        // Strictly nearer: where a copy coincides with the frame's own surface (a part that
+        // did not move), the surface wins and the copy is not drawn over what lies behind it.
+        if (rh.hit(k) && !(gh.ray.tfar[k] < rh.ray.tfar[k] * (1.0f - 1e-6f))) continue;
         ghost[k] = true;
         rh.geomID[k] = gh.geomID[k], rh.primID[k] = gh.primID[k];
         rh.u[k] = gh.u[k], rh.v[k] = gh.v[k];

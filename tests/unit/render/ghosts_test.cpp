@@ -111,6 +111,24 @@ TEST(Ghosts, AHiddenCopyChangesNothingAndTheNextFrameRefitsIt) {
   EXPECT_NEAR(v.color[pixelAt(cam, {1.0f, 0.0f, 0.5f}, 32, 32)].x, kRed, 1e-6f);
 }
 
+// A copy that coincides with the frame's own card (a part that did not move) is not drawn:
+// the card stays opaque instead of the copy showing the floor through it.
+TEST(Ghosts, ACopyOnTheFramesOwnSurfaceLosesToIt) {
+  const Scene scene = cardScene();
+  const Camera cam = topCamera(5.0f, 1.0f);
+  RenderOptions o;
+  o.settings = settings(32, 32, 1);
+  RenderStats stats;
+  Renderer r(scene, {});
+  const Film plain = r.render(cam, o, stats);
+  const GhostSet same = shiftedCopy(scene, 1, glm::vec3(0.0f), 0.5f);
+  r.setGhosts(&same);
+  const Film f = r.render(cam, o, stats);
+  const std::size_t atCard = pixelAt(cam, {-1.0f, 0.0f, 0.5f}, 32, 32);
+  EXPECT_NEAR(plain.color[atCard].x, kRed, 1e-6f);
+  for (std::size_t i = 0; i < plain.color.size(); ++i) ASSERT_EQ(f.color[i], plain.color[i]) << i;
+}
+
 // A diffuse floor lit by a slanted sun; a card 1 above the floor whose shadow falls 1 to its
 // right. A ghost of the card casts no shadow; the same card as real geometry does.
 TEST(Ghosts, ACopyCastsNoShadow) {
