@@ -6,6 +6,7 @@
 // they can be read beside the figure's README. Metres, +Y up.
 #include "gltf_builder.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -27,9 +28,9 @@ void addFigure(GltfBuilder& b, const std::string& prefix, glm::vec3 at, int body
   appendMesh(body, makeCapsule(0.16f, 0.35f, 12, 24), trs({0.0f, 0.85f, 0.0f}));
   for (float s : {-1.0f, 1.0f}) {
     appendMesh(body, makeCapsule(0.06f, 0.45f, 8, 16), trs({s * 0.09f, 0.3f, 0.0f}));
-    appendMesh(body, makeCapsule(0.05f, 0.4f, 8, 16),
-               trs({s * 0.24f, 0.85f, 0.0f},
-                   glm::angleAxis(glm::radians(s * 15.0f), glm::vec3(0, 0, 1))));
+    appendMesh(
+        body, makeCapsule(0.05f, 0.4f, 8, 16),
+        trs({s * 0.24f, 0.85f, 0.0f}, glm::angleAxis(glm::radians(s * 15.0f), glm::vec3(0, 0, 1))));
   }
   b.addNode(prefix + "Body", b.addMesh(prefix + "Body", body, bodyMat), at);
   b.addNode(prefix + "Head", b.addMesh(prefix + "Head", makeUvSphere(0.13f, 16, 32), headMat),
@@ -91,21 +92,59 @@ void fig8(const fs::path& root) {
   report(out, b);
 }
 
-// Fig. 5: a room (floor, back wall, ceiling) and a table, with empty frame nodes for the
-// constraints of the table, the back wall and the ceiling.
+// A right triangle in its node's XY plane facing +Z: the right angle at the origin, legs
+// `a` along +X and `b` along +Y, `n` × `n` steps along each leg (so a lackey can bend it).
+MeshData rightTriangle(float a, float b, int n) {
+  MeshData m;
+  auto at = [n](int i, int j) {  // vertex (i, j), i + j <= n, row by row
+    return std::uint32_t(j * (n + 1) - j * (j - 1) / 2 + i);
+  };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i + j <= n; ++i) {
+      m.positions.push_back({a * float(i) / float(n), b * float(j) / float(n), 0.0f});
+      m.normals.push_back({0.0f, 0.0f, 1.0f});
+      m.uvs.push_back({float(i) / float(n), float(j) / float(n)});
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i + j < n; ++i) {
+      m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
+      if (i + j + 1 < n)
+        m.indices.insert(m.indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return m;
+}
+
+// A flat a × b rectangle as two right triangles `<name>A` (right angle at `corner`, legs
+// along `x` and `y`) and `<name>B` (right angle at the opposite corner), each with an empty
+// frame node `<name>A/BAnchor` on its right angle whose scaled axes reach its other two
+// corners. A constraint is affine in screen space (projection-model.md#constraints), exact on
+// the frame's origin and axis tips: it puts the triangle they span exactly where the boss sees
+// it, so two constraints hold the whole rectangle (a single one at its centre bends it).
+void addPinnedRectangle(GltfBuilder& b, const std::string& name, glm::vec3 corner, glm::vec3 x,
+                        glm::vec3 y, float a, float bLen, int material) {
+  const int mesh = b.addMesh(name, rightTriangle(a, bLen, 24), material);
+  const glm::quat ra = glm::quat_cast(glm::mat3(x, y, glm::cross(x, y)));
+  const glm::quat rb = glm::quat_cast(glm::mat3(-x, -y, glm::cross(x, y)));
+  const glm::vec3 far = corner + a * x + bLen * y;
+  b.addNode(name + "A", mesh, corner, ra);
+  b.addNode(name + "AAnchor", -1, corner, ra, {a, bLen, 1.0f});
+  b.addNode(name + "B", mesh, far, rb);
+  b.addNode(name + "BAnchor", -1, far, rb, {a, bLen, 1.0f});
+}
+
+// Fig. 5: a room (floor, back wall, ceiling, each two pinned triangles) and a table with a
+// frame node on its top, for the constraints. The floor and ceiling end where the boss's view
+// of them ends (z 0.4 and 0): the anchors must be in front of the lackey's eye.
 void fig5(const fs::path& root) {
   GltfBuilder b;
   const int floorMat = b.addMaterial("Floor", {0.55f, 0.5f, 0.45f, 1}, 0.0f, 0.8f);
   const int wallMat = b.addMaterial("Wall", {0.6f, 0.7f, 0.6f, 1}, 0.0f, 0.9f);
   const int ceilMat = b.addMaterial("Ceiling", {0.85f, 0.85f, 0.9f, 1}, 0.0f, 0.9f);
   const int woodMat = b.addMaterial("Wood", {0.45f, 0.25f, 0.1f, 1}, 0.0f, 0.5f);
-  b.addNode("Floor", b.addMesh("Floor", makePlane({6.0f, 6.0f}, 24), floorMat));
-  b.addNode("BackWall", b.addMesh("BackWall", makePlane({6.0f, 3.0f}, 24), wallMat),
-            {0.0f, 1.5f, -3.0f}, glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0)));
-  b.addNode("Ceiling", b.addMesh("Ceiling", makePlane({6.0f, 6.0f}, 24), ceilMat),
-            {0.0f, 3.0f, 0.0f}, glm::angleAxis(glm::radians(180.0f), glm::vec3(1, 0, 0)));
-  b.addNode("WallAnchor", -1, {0.0f, 1.5f, -3.0f});
-  b.addNode("CeilingAnchor", -1, {0.0f, 3.0f, -1.0f});
+  const glm::vec3 ex(1, 0, 0), ey(0, 1, 0), ez(0, 0, 1);
+  addPinnedRectangle(b, "Floor", {-3.0f, 0.0f, -3.0f}, ez, ex, 3.4f, 6.0f, floorMat);  // faces +Y
+  addPinnedRectangle(b, "BackWall", {-3.0f, 0.0f, -3.0f}, ex, ey, 6.0f, 3.0f, wallMat);
+  addPinnedRectangle(b, "Ceiling", {-3.0f, 3.0f, -3.0f}, ex, ez, 6.0f, 3.0f, ceilMat);  // faces -Y
   MeshData table;
   const float w = 1.4f, d = 0.8f, top = 0.06f, height = 0.75f;
   appendMesh(table, makeBox({w, top, d}), trs({0.0f, height - 0.5f * top, 0.0f}));
@@ -114,7 +153,10 @@ void fig5(const fs::path& root) {
       appendMesh(table, makeCylinder(0.035f, height - top, 12),
                  trs({sx * (0.5f * w - 0.1f), 0.5f * (height - top), sz * (0.5f * d - 0.1f)}));
   b.addNode("Table", b.addMesh("Table", table, woodMat), {0.0f, 0.0f, -0.5f});
-  b.addNode("TableAnchor", -1, {0.0f, 0.4f, -0.5f});
+  // On the top's centre, axes reaching its right and front edges and the floor (turned half
+  // about X, so +Y points down to the feet and +Z back): the affine fit spans the table.
+  b.addNode("TableAnchor", -1, {0.0f, height, -0.5f},
+            glm::angleAxis(glm::radians(180.0f), glm::vec3(1, 0, 0)), {0.5f * w, height, 0.5f * d});
   const fs::path out = root / "fig5/fig5.glb";
   b.write(out);
   report(out, b);

@@ -2,8 +2,8 @@
 // and, per figure, the visual property the figure is about, measured on the rendered images:
 // Fig. 4 the number of highlights, Fig. 8 rim pixels brighter with the geometry unchanged,
 // Fig. 9 where the shadow falls, Fig. 10 the figure reflected twice in the sphere, Fig. 5
-// the table and the back wall kept in place by constraints, Fig. 6 a pillar moved to F_t and
-// both constraint frames drawn in the overview.
+// the table, floor, walls and ceiling kept in place by constraints, Fig. 6 a pillar moved to F_t
+// and both constraint frames drawn in the overview.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
 #include "support/exr_frame.h"
 #include "support/golden.h"
@@ -17,6 +17,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -268,10 +270,12 @@ TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
   EXPECT_GT(edgeRim, 1.08 * edgeBoss);
 }
 
-// Fig. 5: under a strong lackey, the constraints keep the table and the back wall about where
-// the boss sees them (object-id overlap with the linear view); without them the table flies
-// off and grows, and the wall caves in.
-TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallInPlace) {
+// Fig. 5: under a strong lackey, the constraints keep the table about where the boss sees it
+// and the floor, back wall and ceiling exactly (object-id overlap with the linear view): each
+// of those is two triangles spanned by their anchor frames, and a constraint, affine in screen
+// space, puts the triangle its frame spans exactly on the boss's view of it; only what the
+// table covers differs. Without them the table flies off and the wall and ceiling cave in.
+TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallsInPlace) {
   const std::string glb = "scenes/paper/fig5/fig5.glb";
   const Frame pinned =
       readFrame(render("scenes/paper/fig5/constrained.yaml", "paper-fig5c").exr.string());
@@ -280,25 +284,47 @@ TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallInPlace) {
   const Frame linear = readFrame(
       render("scenes/paper/fig5/constrained.yaml", "paper-fig5l", ryan::ViewSpec::Kind::Linear)
           .exr.string());
-  auto mask = [](const Frame& f, float id) {
+  // The pixels of node `name`, or of its two triangles `nameA` and `nameB`.
+  auto mask = [&](const Frame& f, const std::string& name, bool halves) {
+    const float a = float(objectId(glb, halves ? name + "A" : name));
+    const float b = halves ? float(objectId(glb, name + "B")) : a;
     std::vector<char> m(f.id.size(), 0);
-    for (std::size_t i = 0; i < m.size(); ++i) m[i] = f.id[i] == id;
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] = f.id[i] == a || f.id[i] == b;
     return m;
   };
-  const float table = float(objectId(glb, "Table")), wall = float(objectId(glb, "BackWall"));
-  const SetCompare tp = compareSets(mask(pinned, table), mask(linear, table));
-  const SetCompare tl = compareSets(mask(loose, table), mask(linear, table));
-  const SetCompare wp = compareSets(mask(pinned, wall), mask(linear, wall));
-  const SetCompare wl = compareSets(mask(loose, wall), mask(linear, wall));
+  const auto tableLinear = mask(linear, "Table", false), tablePinned = mask(pinned, "Table", false),
+             tableLoose = mask(loose, "Table", false);
+  // IoU of a surface with the linear view, over the pixels where neither image shows the table
+  // (the table in front of it moves in both renders).
+  auto surface = [&](const std::string& name) {
+    auto lin = mask(linear, name, true), with = mask(pinned, name, true),
+         without = mask(loose, name, true), lin2 = lin;
+    for (std::size_t i = 0; i < lin.size(); ++i) {
+      if (tableLinear[i] || tablePinned[i]) lin[i] = with[i] = 0;
+      if (tableLinear[i] || tableLoose[i]) lin2[i] = without[i] = 0;
+    }
+    return std::pair{compareSets(with, lin), compareSets(without, lin2)};
+  };
+  const SetCompare tp = compareSets(tablePinned, tableLinear),
+                   tl = compareSets(tableLoose, tableLinear);
+  const auto [wp, wl] = surface("BackWall");
+  const auto [cp, cl] = surface("Ceiling");
+  const auto [fp, fl] = surface("Floor");
   std::printf(
-      "fig5: table %ld px linear; IoU with the linear view %.3f constrained (%ld px), "
-      "%.3f unconstrained (%ld px); back wall IoU %.3f vs %.3f\n",
-      tp.b, tp.iou(), tp.a, tl.iou(), tl.a, wp.iou(), wl.iou());
+      "fig5: IoU with the linear view, constrained vs unconstrained: table %.3f vs %.3f (%ld px "
+      "linear); where the table is in neither image: back wall %.3f vs %.3f, ceiling %.3f vs "
+      "%.3f, floor %.3f vs %.3f\n",
+      tp.iou(), tl.iou(), tp.b, wp.iou(), wl.iou(), cp.iou(), cl.iou(), fp.iou(), fl.iou());
   EXPECT_GT(tp.b, 800);
-  EXPECT_GT(tp.iou(), tl.iou() + 0.12);
-  EXPECT_GT(tp.iou(), 2.0 * tl.iou());
-  EXPECT_GT(double(tl.a), 1.5 * double(tp.b));  // unconstrained, the table comes near and grows
-  EXPECT_GT(wp.iou(), wl.iou() + 0.1);
+  EXPECT_GT(tp.iou(), 0.4);  // about in place, drawn as the lackey sees it
+  EXPECT_LT(tl.iou(), 0.2);  // flies off
+  for (const auto& [what, with, without] :
+       {std::tuple{"back wall", wp, wl}, std::tuple{"ceiling", cp, cl},
+        std::tuple{"floor", fp, fl}}) {
+    EXPECT_GT(with.b, 3000) << what;
+    EXPECT_GT(with.iou(), 0.98) << what;  // exact but for edge pixels
+    EXPECT_LT(without.iou(), 0.7) << what;
+  }
 }
 
 // Fig. 6: the position constraint moves the pillar, which has the lackey's appearance, over to

@@ -1,4 +1,4 @@
-# Fig. 5 with constraints: table, back wall and ceiling stay where the boss sees them (scenes/paper/fig5/README.md).
+# Fig. 5 with constraints: the table, floor, back wall and ceiling stay where the boss sees them (scenes/paper/fig5/README.md).
 shot: fig5_constrained
 scene: fig5.glb
 render:
@@ -11,15 +11,22 @@ lights:
   - {name: lamp, type: point, position: [0, 2.6, 0.5], intensity: 12}
   - {name: fill, type: directional, direction: [0.3, -1, -0.6], intensity: 1}
 illumination: boss
-# A strong lackey: low on the left, close to the table, looking up across the room; weight 1
+# A strong lackey: low on the left in front of the table, looking up across the room; weight 1
 # on everything.
 lackeys:
   - name: low
-    eye: [-1.6, 0.5, 0.6]
+    eye: [-1.6, 0.5, 1.6]
     target: [0.3, 1.2, -1.5]
     fov: 60
-# Each constraint makes its frame, seen through the lackey, appear where the boss sees it.
+# Each constraint makes its frame, seen through the lackey, appear where the boss sees it. A
+# constraint is affine in screen space and exact on its frame's origin and axis tips, so the
+# floor, the back wall and the ceiling are each two triangles whose anchors span them: each
+# triangle lands exactly on the boss's view of it. The table's anchor spans its top and legs.
 constraints:
   - {name: table, objects: [Table], from: {node: TableAnchor}, to: {node: TableAnchor}}
-  - {name: wall, objects: [BackWall], from: {node: WallAnchor}, to: {node: WallAnchor}}
-  - {name: ceiling, objects: [Ceiling], from: {node: CeilingAnchor}, to: {node: CeilingAnchor}}
+  - {name: floor_a, objects: [FloorA], from: {node: FloorAAnchor}, to: {node: FloorAAnchor}}
+  - {name: floor_b, objects: [FloorB], from: {node: FloorBAnchor}, to: {node: FloorBAnchor}}
+  - {name: backWall_a, objects: [BackWallA], from: {node: BackWallAAnchor}, to: {node: BackWallAAnchor}}
+  - {name: backWall_b, objects: [BackWallB], from: {node: BackWallBAnchor}, to: {node: BackWallBAnchor}}
+  - {name: ceiling_a, objects: [CeilingA], from: {node: CeilingAAnchor}, to: {node: CeilingAAnchor}}
+  - {name: ceiling_b, objects: [CeilingB], from: {node: CeilingBAnchor}, to: {node: CeilingBAnchor}}

@@ -11,10 +11,10 @@ lights:
   - {name: lamp, type: point, position: [0, 2.6, 0.5], intensity: 12}
   - {name: fill, type: directional, direction: [0.3, -1, -0.6], intensity: 1}
 illumination: boss
-# A strong lackey: low on the left, close to the table, looking up across the room; weight 1
+# A strong lackey: low on the left in front of the table, looking up across the room; weight 1
 # on everything.
 lackeys:
   - name: low
-    eye: [-1.6, 0.5, 0.6]
+    eye: [-1.6, 0.5, 1.6]
     target: [0.3, 1.2, -1.5]
     fov: 60
