@@ -28,9 +28,9 @@ void addFigure(GltfBuilder& b, const std::string& prefix, glm::vec3 at, int body
   appendMesh(body, makeCapsule(0.16f, 0.35f, 12, 24), trs({0.0f, 0.85f, 0.0f}));
   for (float s : {-1.0f, 1.0f}) {
     appendMesh(body, makeCapsule(0.06f, 0.45f, 8, 16), trs({s * 0.09f, 0.3f, 0.0f}));
-    appendMesh(
-        body, makeCapsule(0.05f, 0.4f, 8, 16),
-        trs({s * 0.24f, 0.85f, 0.0f}, glm::angleAxis(glm::radians(s * 15.0f), glm::vec3(0, 0, 1))));
+    appendMesh(body, makeCapsule(0.05f, 0.4f, 8, 16),
+               trs({s * 0.24f, 0.85f, 0.0f},
+                   glm::angleAxis(glm::radians(s * 15.0f), glm::vec3(0, 0, 1))));
   }
   b.addNode(prefix + "Body", b.addMesh(prefix + "Body", body, bodyMat), at);
   b.addNode(prefix + "Head", b.addMesh(prefix + "Head", makeUvSphere(0.13f, 16, 32), headMat),
