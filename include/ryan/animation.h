@@ -5,6 +5,7 @@
 // topology, so the renderer refits its BVH instead of rebuilding it).
 #pragma once
 
+#include <ryan/error.h>
 #include <ryan/scene.h>
 
 #include <glm/glm.hpp>
@@ -104,6 +105,12 @@ struct AnimatedScene {
 // loadScene plus what posing needs. A file without animations gives exactly loadScene's
 // scene. A skinned mesh is skinned even without animations. Throws InputError naming the file.
 AnimatedScene loadAnimatedScene(const std::filesystem::path& file);
+
+// Keeps only the animations `names` lists (glTF animation names, or indices "0", "1", ...
+// for unnamed ones), in the file's order, and poses anim.scene at t = 0 with them. Throws
+// InputError at `where` for a name the file does not have, listing the ones it has.
+void selectAnimations(AnimatedScene& anim, const std::vector<std::string>& names,
+                      const SourceLocation& where);
 
 // Poses the scene at `timeSeconds`: `out` must be anim.scene or a previous pose of it (same
 // meshes and vertex counts); updated in place are node local/world matrices, the positions,

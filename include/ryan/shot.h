@@ -142,6 +142,10 @@ struct Shot {
   // Animation time of frame f, in seconds: timeOffset + timeScale * (f - frameStart) / fps.
   double timeOffset = 0.0;
   double timeScale = 1.0;
+  // `animation:` the glTF animations to play (names, or indices for unnamed ones); empty:
+  // every animation of the file, together.
+  std::vector<std::string> animations;
+  SourceLocation animationsWhere;
   RenderSettings render;
   CameraSpec camera;  // the boss
   // `overview:`: the third-person camera of --view overview (docs/views.md); unset: framed

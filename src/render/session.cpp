@@ -363,6 +363,7 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
 
   // An animated file is posed per frame (docs/animation.md); a static one is loadScene's.
   AnimatedScene anim = loadAnimatedScene(shot.scene);
+  if (!shot.animations.empty()) selectAnimations(anim, shot.animations, shot.animationsWhere);
   const bool animated = anim.animated();
   report.animated = animated;
   Scene scene = animated ? anim.scene : std::move(anim.scene);

@@ -2,8 +2,11 @@
 // interpolation formulas are glTF 2.0 Appendix C; skinning is §3.7.3.
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "ryan/animation.h"
 #include "scene/animation_detail.h"
@@ -255,6 +258,37 @@ void pose(const AnimatedScene& anim, double time, Scene& out, bool all) {
 void poseScene(const AnimatedScene& anim, double timeSeconds, Scene& out) {
   if (!anim.animated()) return;
   pose(anim, timeSeconds, out, false);
+}
+
+void selectAnimations(AnimatedScene& anim, const std::vector<std::string>& names,
+                      const SourceLocation& where) {
+  std::vector<char> keep(anim.animations.size(), 0);
+  for (const std::string& name : names) {
+    std::size_t found = anim.animations.size();
+    for (std::size_t i = 0; i < anim.animations.size() && found == anim.animations.size(); ++i)
+      if (anim.animations[i].name == name) found = i;
+    if (found == anim.animations.size() && !name.empty() &&
+        std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+        name.size() < 9 && std::stoul(name) < anim.animations.size())
+      found = std::stoul(name);
+    if (found == anim.animations.size()) {
+      std::string list;
+      for (std::size_t i = 0; i < anim.animations.size(); ++i)
+        list += fmt::format(
+            "{}'{}'", i ? ", " : "",
+            anim.animations[i].name.empty() ? std::to_string(i) : anim.animations[i].name);
+      throw InputError(
+          where, fmt::format("no animation named '{}' in {} (animations: {})", name,
+                             anim.scene.source.filename().string(), list.empty() ? "none" : list));
+    }
+    keep[found] = 1;
+  }
+  std::vector<Animation> kept;
+  for (std::size_t i = 0; i < anim.animations.size(); ++i)
+    if (keep[i]) kept.push_back(std::move(anim.animations[i]));
+  anim.animations = std::move(kept);
+  anim.duration = 0.0;
+  if (!anim.sources.empty()) scene_detail::finishAnimatedScene(anim);
 }
 
 namespace scene_detail {

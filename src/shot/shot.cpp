@@ -344,7 +344,7 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node, std::optio
     root.fail(fmt::format("expected a map of shot keys at the top, got {}", root.describe()));
   const Map top = root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights",
                               "default_lights", "illumination", "shadows", "normalize", "lackeys",
-                              "constraints", "subdivision", "overview", "ghosts"});
+                              "constraints", "subdivision", "overview", "ghosts", "animation"});
 
   Shot s;
   s.file = file;
@@ -368,6 +368,15 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node, std::optio
   }
 
   readFrames(top["frames"], s);
+  if (const Field v = top["animation"]) {
+    s.animationsWhere = v.where();
+    if (v.isScalar()) {
+      s.animations.push_back(v.asString());
+    } else {
+      for (const Field& n : v.asList()) s.animations.push_back(n.asString());
+      if (s.animations.empty()) v.fail("expected an animation name or a non-empty list of them");
+    }
+  }
   s.evaluatedFrame = frame.value_or(double(s.frameStart));
   root.setFrame(s.evaluatedFrame);
   readRender(top["render"], s, s.render);

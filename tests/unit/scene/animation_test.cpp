@@ -426,5 +426,56 @@ TEST(Animation, CameraOnAnimatedNodeFollowsIt) {
   EXPECT_EQ(posed.meshes[0].positions, anim.scene.meshes[0].positions);
 }
 
+// Two named animations, one per node: selecting one by name (or an unnamed one by index)
+// plays only it, from the t = 0 pose; an unknown name lists the file's animations.
+TEST(Animation, SelectAnimationsPlaysOnlyTheNamedOnes) {
+  GltfBuilder g;
+  g.triangleMesh();
+  const int a = g.node({{"mesh", 0}, {"name", "A"}});
+  const int b = g.node({{"mesh", 0}, {"name", "B"}});
+  const int in = g.floats({0, 1}, "SCALAR");
+  const int out = g.floats({0, 0, 0, 4, 0, 0}, "VEC3");
+  for (auto [node, name] : {std::pair{a, "slide"}, std::pair{b, ""}}) {
+    json anim = {
+        {"samplers", json::array({{{"input", in}, {"output", out}}})},
+        {"channels",
+         json::array({{{"sampler", 0}, {"target", {{"node", node}, {"path", "translation"}}}}})}};
+    if (*name) anim["name"] = name;
+    g.add("animations", anim);
+  }
+  const fs::path file = g.writeGltf(test::testDir(), "two.gltf");
+  const SourceLocation where{"shot.yaml", 3, 12, "animation"};
+  auto xAt = [](const AnimatedScene& anim, double t, int mesh) {
+    Scene posed = anim.scene;
+    poseScene(anim, t, posed);
+    return posed.meshes[std::size_t(mesh)].positions[0].x -
+           anim.scene.meshes[std::size_t(mesh)].positions[0].x;
+  };
+  const AnimatedScene both = loadAnimatedScene(file);
+  EXPECT_NEAR(xAt(both, 0.5, 0), 2.0f, 1e-6f);
+  EXPECT_NEAR(xAt(both, 0.5, 1), 2.0f, 1e-6f);
+
+  AnimatedScene slide = loadAnimatedScene(file);
+  selectAnimations(slide, {"slide"}, where);
+  ASSERT_EQ(slide.animations.size(), 1u);
+  EXPECT_NEAR(xAt(slide, 0.5, 0), 2.0f, 1e-6f);
+  EXPECT_EQ(xAt(slide, 0.5, 1), 0.0f);  // B's animation is not played
+
+  AnimatedScene second = loadAnimatedScene(file);
+  selectAnimations(second, {"1"}, where);  // the unnamed one, by index
+  EXPECT_EQ(xAt(second, 0.5, 0), 0.0f);
+  EXPECT_NEAR(xAt(second, 0.5, 1), 2.0f, 1e-6f);
+
+  AnimatedScene bad = loadAnimatedScene(file);
+  try {
+    selectAnimations(bad, {"walk"}, where);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "shot.yaml:3:12: key 'animation': no animation named 'walk' in two.gltf "
+              "(animations: 'slide', '1')");
+  }
+}
+
 }  // namespace
 }  // namespace ryan
