@@ -107,29 +107,36 @@ void BM_Weights(benchmark::State& state) {
   }
   std::vector<std::vector<float>> weights;
   for (const Mesh& m : s.refined[0].meshes) weights.emplace_back(m.positions.size() * nLackeys);
-  for (auto _ : state) {
-    for (std::size_t g = 0; g < s.refined[0].meshes.size(); ++g) {
-      const Mesh& m = s.refined[0].meshes[g];
-      float* w = weights[g].data();
-      const auto n = std::ptrdiff_t(m.positions.size());
-      const bool normals = !m.normals.empty();
-      std::vector<char> sel(nLackeys);
+  // The scheduling of deformScene: meshes above 8192 vertices one at a time over every
+  // thread, the small ones shared out in one region, each on one thread.
+  auto weigh = [&](std::size_t g) {
+    const Mesh& m = s.refined[0].meshes[g];
+    float* w = weights[g].data();
+    const auto n = std::ptrdiff_t(m.positions.size());
+    const bool normals = !m.normals.empty();
+    std::vector<char> sel(nLackeys);
+    for (std::size_t i = 0; i < nLackeys; ++i) sel[i] = selected(frame.setup().lackeys[i], m.name);
+    const bool normalize = frame.setup().normalize;
+#pragma omp parallel for schedule(static) if (n > 8192)
+    for (std::ptrdiff_t v = 0; v < n; ++v) {
+      const auto vi = std::size_t(v);
+      const glm::vec3 nv = normals ? m.normals[vi] : glm::vec3(0.0f);
+      float* wv = w + vi * nLackeys;
       for (std::size_t i = 0; i < nLackeys; ++i)
-        sel[i] = selected(frame.setup().lackeys[i], m.name);
-      const bool normalize = frame.setup().normalize;
-      // One parallel region per mesh, as deformMesh has.
-#pragma omp parallel for schedule(static)
-      for (std::ptrdiff_t v = 0; v < n; ++v) {
-        const auto vi = std::size_t(v);
-        const glm::vec3 nv = normals ? m.normals[vi] : glm::vec3(0.0f);
-        float* wv = w + vi * nLackeys;
-        for (std::size_t i = 0; i < nLackeys; ++i)
-          wv[i] = sel[i] ? lackeyWeight(frame.setup().lackeys[i], eyes[i], axes[i], m.positions[vi],
-                                        nv, 1.0f)
-                         : 0.0f;
-        if (normalize) normalizeWeights(std::span(wv, nLackeys));
-      }
+        wv[i] = sel[i] ? lackeyWeight(frame.setup().lackeys[i], eyes[i], axes[i], m.positions[vi],
+                                      nv, 1.0f)
+                       : 0.0f;
+      if (normalize) normalizeWeights(std::span(wv, nLackeys));
     }
+  };
+  std::vector<std::size_t> small, large;
+  for (std::size_t g = 0; g < s.refined[0].meshes.size(); ++g)
+    (s.refined[0].meshes[g].positions.size() > 8192 ? large : small).push_back(g);
+  const auto nSmall = std::ptrdiff_t(small.size());
+  for (auto _ : state) {
+    for (std::size_t g : large) weigh(g);
+#pragma omp parallel for schedule(dynamic)
+    for (std::ptrdiff_t i = 0; i < nSmall; ++i) weigh(small[std::size_t(i)]);
     benchmark::DoNotOptimize(weights.data());
     benchmark::ClobberMemory();
   }

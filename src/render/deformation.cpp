@@ -11,11 +11,15 @@
 #include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <exception>
 #include <span>
 
 namespace ryan {
 
 namespace {
+
+// Meshes up to this many vertices deform on one thread (as deformMesh does).
+constexpr std::size_t kParallelVertices = 8192;
 
 [[maybe_unused]] bool finite(const glm::vec3& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
@@ -50,10 +54,10 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
   d.virtualEyes.resize(nMeshes);
   if (nLackeys == 0) return d;
 
-  for (std::size_t g = 0; g < nMeshes; ++g) {
+  // One mesh: weights and P' (deformMesh), then the virtual eye per vertex.
+  auto deformOne = [&](std::size_t g) {
     const Mesh& mesh = scene.meshes[g];
     const std::size_t n = mesh.positions.size();
-    if (n == 0 || !touched(frame, mesh)) continue;
     std::vector<glm::vec3>& p = d.positions[g];
     std::vector<float>& w = d.weights[g];
     p.resize(n);
@@ -70,7 +74,7 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
     if (!any) {  // every weight 0 (e.g. outside every centre of interest): P' = P
       std::vector<glm::vec3>().swap(p);
       std::vector<float>().swap(w);
-      continue;
+      return;
     }
     // Only shade-only lackeys weigh here (deformMesh leaves P' = P): weights and eyes for the
     // illumination, no positions, so the renderer neither copies nor refits this mesh.
@@ -78,7 +82,7 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
     std::vector<glm::vec3>& eyes = d.virtualEyes[g];
     eyes.resize(n);
     const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelVertices)
     for (std::ptrdiff_t vi = 0; vi < count; ++vi) {
       const auto v = static_cast<std::size_t>(vi);
       eyes[v] = virtualEye(frame, std::span<const float>(&w[v * nLackeys], nLackeys));
@@ -86,7 +90,30 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
 #ifndef NDEBUG
     for (std::size_t v = 0; v < n; ++v) assert((p.empty() || finite(p[v])) && finite(eyes[v]));
 #endif
+  };
+
+  // Large meshes one at a time, each over every thread; small ones (which deform serially)
+  // shared out between the threads in one parallel region, not one region per mesh.
+  std::vector<std::size_t> small, large;
+  for (std::size_t g = 0; g < nMeshes; ++g) {
+    const std::size_t n = scene.meshes[g].positions.size();
+    if (n == 0 || !touched(frame, scene.meshes[g])) continue;
+    (n > kParallelVertices ? large : small).push_back(g);
   }
+  for (std::size_t g : large) deformOne(g);
+  const auto nSmall = static_cast<std::ptrdiff_t>(small.size());
+  // Exceptions must not leave an OpenMP region: the first one is rethrown after it.
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic) if (nSmall > 1)
+  for (std::ptrdiff_t i = 0; i < nSmall; ++i) {
+    try {
+      deformOne(small[static_cast<std::size_t>(i)]);
+    } catch (...) {
+#pragma omp critical(ryan_deform_failure)
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
   return d;
 }
 
