@@ -62,10 +62,15 @@ class Progress {
       std::fprintf(stderr, "frame %d (%d/%d): skipped, exists: %s\n", f.frame, index_ + 1, count_,
                    files.c_str());
     } else {
-      const char* bvh = f.bvhBuilt ? "BVH built" : f.bvhRefit ? "BVH refit" : "BVH kept";
+      std::string bvh = f.bvhBuilt ? "BVH built" : f.bvhRefit ? "BVH refit" : "BVH kept";
+      // The deformed scene's BVH (camera rays of the projection): built on its first frame,
+      // refitted on the others.
+      if (f.stats.deformedBvhMs > 0.0)
+        bvh += fmt::format(", deformed BVH {} {:.0f} ms",
+                           f.stats.deformedRefits == 0 ? "built" : "refit", f.stats.deformedBvhMs);
       std::fprintf(stderr, "frame %d (%d/%d): %.2f s, %.1f Mrays/s, %s -> %s\n", f.frame,
-                   index_ + 1, count_, f.stats.renderSeconds, f.stats.mraysPerSecond(), bvh,
-                   files.c_str());
+                   index_ + 1, count_, f.stats.renderSeconds, f.stats.mraysPerSecond(),
+                   bvh.c_str(), files.c_str());
     }
   }
 
