@@ -5,11 +5,11 @@
 #include <ryan/projection.h>
 #include <ryan/render.h>
 
+#include "support/mesh_shapes.h"
 #include "trace/trace.h"
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -17,27 +17,9 @@ namespace {
 
 using namespace ryan;
 
-constexpr float kPi = 3.14159265358979f;
-
 Mesh sphere(const glm::vec3& c, float r, int stacks, int slices, const std::string& name) {
-  Mesh m;
+  Mesh m = ryan::test::uvSphere(c, r, stacks, slices);
   m.name = name;
-  for (int i = 0; i <= stacks; ++i) {
-    const float th = kPi * float(i) / float(stacks);
-    for (int j = 0; j <= slices; ++j) {
-      const float ph = 2.0f * kPi * float(j) / float(slices);
-      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-      m.positions.push_back(c + r * n);
-      m.normals.push_back(n);
-    }
-  }
-  const unsigned row = unsigned(slices + 1);
-  for (unsigned i = 0; i < unsigned(stacks); ++i)
-    for (unsigned j = 0; j < unsigned(slices); ++j) {
-      const unsigned a = i * row + j, b = a + row;
-      m.triangles.push_back({a, a + 1, b});
-      m.triangles.push_back({a + 1, b + 1, b});
-    }
   return m;
 }
 

@@ -5,105 +5,14 @@
 // character-sized figure whose limbs are a node hierarchy (joint nodes that later issues can
 // rotate, each holding an offset capsule), a gold sphere and a red plastic box, and the
 // camera "BossCam" at eye height. Metres, +Y up; the room's corner is at (-2.5, 0, -2.5).
+#include "furniture.h"
 #include "gltf_builder.h"
 
-#include <glm/gtc/constants.hpp>
-
-#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
 
-namespace {
-
 using namespace ryan::tools;
-
-glm::quat aboutX(float degrees) {
-  return glm::angleAxis(glm::radians(degrees), glm::vec3(1, 0, 0));
-}
-glm::quat aboutY(float degrees) {
-  return glm::angleAxis(glm::radians(degrees), glm::vec3(0, 1, 0));
-}
-glm::quat aboutZ(float degrees) {
-  return glm::angleAxis(glm::radians(degrees), glm::vec3(0, 0, 1));
-}
-
-// Four cylinder legs under a w × d footprint, inset from its edges, `height` tall.
-void addLegs(MeshData& into, float w, float d, float height, float radius, float inset) {
-  const MeshData leg = makeCylinder(radius, height, 12);
-  for (float sx : {-1.0f, 1.0f})
-    for (float sz : {-1.0f, 1.0f})
-      appendMesh(into, leg, trs({sx * (0.5f * w - inset), 0.5f * height, sz * (0.5f * d - inset)}));
-}
-
-MeshData tableMesh() {
-  MeshData m;
-  const float w = 1.4f, d = 0.8f, top = 0.05f, height = 0.75f;
-  appendMesh(m, makeBox({w, top, d}), trs({0.0f, height - 0.5f * top, 0.0f}));
-  addLegs(m, w, d, height - top, 0.03f, 0.08f);
-  return m;
-}
-
-// Seat at 0.45 m; the backrest is on +Z, so an unrotated chair faces -Z.
-MeshData chairMesh() {
-  MeshData m;
-  const float s = 0.45f, seat = 0.45f, thick = 0.04f;
-  appendMesh(m, makeBox({s, thick, s}), trs({0.0f, seat - 0.5f * thick, 0.0f}));
-  appendMesh(m, makeBox({s, 0.45f, thick}), trs({0.0f, seat + 0.225f, 0.5f * s - 0.5f * thick}));
-  addLegs(m, s, s, seat - thick, 0.02f, 0.04f);
-  return m;
-}
-
-struct FigureMaterials {
-  int skin, shirt, trousers, shoes;
-};
-
-// A limb: a joint node (the pivot; rotate it to pose) whose child holds a capsule hanging
-// from the pivot along `dir` (+1 up, -1 down). Returns the joint node.
-int addLimb(GltfBuilder& b, const std::string& name, int parent, glm::vec3 pivot, glm::quat pose,
-            float length, float radius, float dir, int material) {
-  const int joint = b.addNode(name, -1, pivot, pose, glm::vec3(1.0f), parent);
-  const int mesh =
-      b.addMesh(name, makeCapsule(radius, std::max(0.0f, length - 2 * radius), 8, 16), material);
-  b.addNode(name + "Geo", mesh, {0.0f, dir * 0.5f * length, 0.0f}, glm::quat(1, 0, 0, 0),
-            glm::vec3(1.0f), joint);
-  return joint;
-}
-
-// About 1.78 m tall, standing at the origin of `parent`, facing +Z.
-void addFigure(GltfBuilder& b, int parent, const FigureMaterials& m) {
-  const float hipHeight = 0.97f, thigh = 0.45f, shin = 0.45f, spine = 0.45f;
-  const int pelvis = b.addNode("Pelvis", -1, {0.0f, hipHeight, 0.0f}, glm::quat(1, 0, 0, 0),
-                               glm::vec3(1.0f), parent);
-  b.addNode("PelvisGeo", b.addMesh("Pelvis", makeCapsule(0.11f, 0.14f, 8, 16), m.trousers), {},
-            aboutZ(90.0f), glm::vec3(1.0f), pelvis);
-
-  const int chest =
-      addLimb(b, "Spine", pelvis, {0.0f, 0.05f, 0.0f}, aboutX(3.0f), spine, 0.15f, 1.0f, m.shirt);
-  const int neck =
-      addLimb(b, "Neck", chest, {0.0f, spine, 0.0f}, aboutX(8.0f), 0.1f, 0.05f, 1.0f, m.skin);
-  b.addNode("Head", b.addMesh("Head", makeUvSphere(0.11f, 12, 24), m.skin), {0.0f, 0.19f, 0.0f},
-            glm::quat(1, 0, 0, 0), glm::vec3(0.9f, 1.0f, 0.95f), neck);
-
-  for (float side : {-1.0f, 1.0f}) {
-    const std::string s = side < 0 ? "R" : "L";  // the figure's own right is -X when facing +Z
-    const int upperArm = addLimb(b, "UpperArm" + s, chest, {side * 0.21f, 0.4f, 0.0f},
-                                 aboutZ(side * 8.0f), 0.3f, 0.045f, -1.0f, m.shirt);
-    const int forearm = addLimb(b, "Forearm" + s, upperArm, {0.0f, -0.3f, 0.0f}, aboutX(-35.0f),
-                                0.27f, 0.04f, -1.0f, m.skin);
-    b.addNode("Hand" + s, b.addMesh("Hand" + s, makeUvSphere(0.045f, 8, 12), m.skin),
-              {0.0f, -0.3f, 0.0f}, glm::quat(1, 0, 0, 0), glm::vec3(1.0f), forearm);
-
-    const int thighJoint = addLimb(b, "Thigh" + s, pelvis, {side * 0.1f, 0.0f, 0.0f},
-                                   aboutX(side * 4.0f), thigh, 0.07f, -1.0f, m.trousers);
-    const int shinJoint = addLimb(b, "Shin" + s, thighJoint, {0.0f, -thigh, 0.0f},
-                                  aboutX(side * -4.0f), shin, 0.055f, -1.0f, m.trousers);
-    b.addNode("Foot" + s, b.addMesh("Foot" + s, makeBox({0.1f, 0.06f, 0.25f}), m.shoes),
-              {0.0f, -shin - 0.04f, 0.06f}, glm::quat(1, 0, 0, 0), glm::vec3(1.0f), shinJoint);
-  }
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 2) {
@@ -138,7 +47,7 @@ int main(int argc, char** argv) {
               {-2.55f, 1.5f, 0.0f});
 
     // Table and its two chairs, one each side.
-    b.addNode("Table", b.addMesh("Table", tableMesh(), woodMat), {0.0f, 0.0f, -1.0f});
+    b.addNode("Table", b.addMesh("Table", tableMesh(1.4f, 0.8f), woodMat), {0.0f, 0.0f, -1.0f});
     const int chair = b.addMesh("Chair", chairMesh(), chairMat);
     b.addNode("ChairFront", chair, {0.1f, 0.0f, -0.3f}, aboutY(-10.0f));
     b.addNode("ChairBack", chair, {-0.2f, 0.0f, -1.75f}, aboutY(180.0f));
@@ -169,7 +78,7 @@ int main(int argc, char** argv) {
 
     // The figure stands beside the table, turned towards the camera.
     const int figure = b.addNode("Figure", -1, {1.1f, 0.0f, -0.9f}, aboutY(20.0f));
-    addFigure(b, figure, figureMats);
+    addFigure(b, figure, trs({1.1f, 0.0f, -0.9f}, aboutY(20.0f)), "", figureMats);
 
     // Eye height (1.6 m), looking into the corner past the table: 16:9, 50° vertical.
     b.addCamera("BossCam", {2.3f, 1.6f, 2.4f}, {-0.3f, 0.8f, -1.0f}, {0, 1, 0}, glm::radians(50.0f),

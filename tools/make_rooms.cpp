@@ -10,6 +10,7 @@
 // planes: the projection moves vertices, so a two-triangle wall could bend only at its
 // corners. Metres, +Y up; every camera has near 0.05 and far 50, so lackeys from these nodes
 // keep the boss's depth slab. The program prints the world positions the shots use.
+#include "furniture.h"
 #include "gltf_builder.h"
 
 #include <glm/gtx/quaternion.hpp>
@@ -25,16 +26,6 @@ namespace {
 using namespace ryan::tools;
 
 constexpr float kNear = 0.05f, kFar = 50.0f, kAspect = 16.0f / 9.0f;
-
-glm::quat aboutX(float degrees) {
-  return glm::angleAxis(glm::radians(degrees), glm::vec3(1, 0, 0));
-}
-glm::quat aboutY(float degrees) {
-  return glm::angleAxis(glm::radians(degrees), glm::vec3(0, 1, 0));
-}
-glm::quat aboutZ(float degrees) {
-  return glm::angleAxis(glm::radians(degrees), glm::vec3(0, 0, 1));
-}
 
 // An object node plus its constraint frame node `<name>Target` at `frameAt` (world space).
 int addPinned(GltfBuilder& b, const std::string& name, int mesh, glm::vec3 at, glm::quat rot,
@@ -66,100 +57,11 @@ void addRoom(GltfBuilder& b, float w, float d, float h, const RoomMaterials& m, 
             {0.5f * w, 0.5f * h, 0.0f}, aboutZ(90.0f), {0.5f * w, 0.5f * h, 0.0f});
 }
 
-// Four cylinder legs under a w × d footprint, inset from its edges, `height` tall.
-void addLegs(MeshData& into, float w, float d, float height, float radius, float inset) {
-  const MeshData leg = makeCylinder(radius, height, 12);
-  for (float sx : {-1.0f, 1.0f})
-    for (float sz : {-1.0f, 1.0f})
-      appendMesh(into, leg, trs({sx * (0.5f * w - inset), 0.5f * height, sz * (0.5f * d - inset)}));
-}
-
-MeshData tableMesh(float w, float d) {
-  MeshData m;
-  const float top = 0.05f, height = 0.75f;
-  appendMesh(m, makeBox({w, top, d}), trs({0.0f, height - 0.5f * top, 0.0f}));
-  addLegs(m, w, d, height - top, 0.03f, 0.08f);
-  return m;
-}
-
-// Seat at 0.45 m; the backrest is on +Z, so an unrotated chair faces -Z.
-MeshData chairMesh() {
-  MeshData m;
-  const float s = 0.45f, seat = 0.45f, thick = 0.04f;
-  appendMesh(m, makeBox({s, thick, s}), trs({0.0f, seat - 0.5f * thick, 0.0f}));
-  appendMesh(m, makeBox({s, 0.45f, thick}), trs({0.0f, seat + 0.225f, 0.5f * s - 0.5f * thick}));
-  addLegs(m, s, s, seat - thick, 0.02f, 0.04f);
-  return m;
-}
-
-struct FigureMaterials {
-  int skin, shirt, trousers, shoes, eyes;
-};
-
-// Where the shots aim: world positions of the figure's head and chest.
-struct FigureFrame {
-  glm::vec3 head, chest, pelvis;
-};
-
-// A limb: a joint node (the pivot; rotate it to pose) whose child holds a capsule hanging
-// from the pivot along `dir` (+1 up, -1 down). Returns the joint node.
-int addLimb(GltfBuilder& b, const std::string& name, int parent, glm::vec3 pivot, glm::quat pose,
-            float length, float radius, float dir, int material) {
-  const int joint = b.addNode(name, -1, pivot, pose, glm::vec3(1.0f), parent);
-  const int mesh =
-      b.addMesh(name, makeCapsule(radius, std::max(0.0f, length - 2 * radius), 8, 16), material);
-  b.addNode(name + "Geo", mesh, {0.0f, dir * 0.5f * length, 0.0f}, glm::quat(1, 0, 0, 0),
-            glm::vec3(1.0f), joint);
-  return joint;
-}
-
-// About 1.78 m tall, standing at `at` turned by `yaw` degrees from facing +Z. The matrices
-// are composed here too, so the shots can be given the head's world position.
+// The figure (furniture.h) under a root node `Figure` at `at`, turned by `yaw` degrees from
+// facing +Z; every node is named Fig*, so the shots select and subdivide it by glob.
 FigureFrame addFigure(GltfBuilder& b, glm::vec3 at, float yaw, const FigureMaterials& m) {
-  const float hipHeight = 0.97f, thigh = 0.45f, shin = 0.45f, spine = 0.45f;
-  const glm::mat4 root = trs(at, aboutY(yaw));
   const int figure = b.addNode("Figure", -1, at, aboutY(yaw));
-  const int pelvis = b.addNode("FigPelvis", -1, {0.0f, hipHeight, 0.0f}, glm::quat(1, 0, 0, 0),
-                               glm::vec3(1.0f), figure);
-  b.addNode("FigPelvisGeo", b.addMesh("FigPelvis", makeCapsule(0.11f, 0.14f, 8, 16), m.trousers),
-            {}, aboutZ(90.0f), glm::vec3(1.0f), pelvis);
-  const glm::mat4 pelvisM = root * trs({0.0f, hipHeight, 0.0f});
-
-  const glm::vec3 spineAt(0.0f, 0.05f, 0.0f), neckAt(0.0f, spine, 0.0f), headAt(0.0f, 0.19f, 0.0f);
-  const int chest =
-      addLimb(b, "FigSpine", pelvis, spineAt, aboutX(3.0f), spine, 0.15f, 1.0f, m.shirt);
-  const int neck = addLimb(b, "FigNeck", chest, neckAt, aboutX(8.0f), 0.1f, 0.05f, 1.0f, m.skin);
-  const glm::mat4 chestM = pelvisM * trs(spineAt, aboutX(3.0f));
-  const glm::mat4 neckM = chestM * trs(neckAt, aboutX(8.0f));
-  const int head = b.addNode("FigHead", b.addMesh("FigHead", makeUvSphere(0.11f, 12, 24), m.skin),
-                             headAt, glm::quat(1, 0, 0, 0), glm::vec3(0.9f, 1.0f, 0.95f), neck);
-  // A face for the close-up lackey: two eyes and a nose on the head's +Z side.
-  const int eye = b.addMesh("FigEye", makeUvSphere(0.016f, 6, 12), m.eyes);
-  b.addNode("FigEyeL", eye, {0.04f, 0.02f, 0.095f}, glm::quat(1, 0, 0, 0), glm::vec3(1.0f), head);
-  b.addNode("FigEyeR", eye, {-0.04f, 0.02f, 0.095f}, glm::quat(1, 0, 0, 0), glm::vec3(1.0f), head);
-  b.addNode("FigNose", b.addMesh("FigNose", makeUvSphere(0.022f, 6, 12), m.skin),
-            {0.0f, -0.015f, 0.11f}, glm::quat(1, 0, 0, 0), glm::vec3(1.0f), head);
-
-  for (float side : {-1.0f, 1.0f}) {
-    const std::string s = side < 0 ? "R" : "L";  // the figure's own right is -X when facing +Z
-    const int upperArm = addLimb(b, "FigUpperArm" + s, chest, {side * 0.21f, 0.4f, 0.0f},
-                                 aboutZ(side * 8.0f), 0.3f, 0.045f, -1.0f, m.shirt);
-    const int forearm = addLimb(b, "FigForearm" + s, upperArm, {0.0f, -0.3f, 0.0f}, aboutX(-35.0f),
-                                0.27f, 0.04f, -1.0f, m.skin);
-    b.addNode("FigHand" + s, b.addMesh("FigHand" + s, makeUvSphere(0.045f, 8, 12), m.skin),
-              {0.0f, -0.3f, 0.0f}, glm::quat(1, 0, 0, 0), glm::vec3(1.0f), forearm);
-    const int thighJoint = addLimb(b, "FigThigh" + s, pelvis, {side * 0.1f, 0.0f, 0.0f},
-                                   aboutX(side * 4.0f), thigh, 0.07f, -1.0f, m.trousers);
-    const int shinJoint = addLimb(b, "FigShin" + s, thighJoint, {0.0f, -thigh, 0.0f},
-                                  aboutX(side * -4.0f), shin, 0.055f, -1.0f, m.trousers);
-    b.addNode("FigFoot" + s, b.addMesh("FigFoot" + s, makeBox({0.1f, 0.06f, 0.25f}), m.shoes),
-              {0.0f, -shin - 0.04f, 0.06f}, glm::quat(1, 0, 0, 0), glm::vec3(1.0f), shinJoint);
-  }
-  FigureFrame f;
-  f.head = glm::vec3(neckM * glm::vec4(headAt, 1.0f));
-  f.chest = glm::vec3(chestM * glm::vec4(0.0f, 0.3f, 0.0f, 1.0f));
-  f.pelvis = glm::vec3(pelvisM * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-  return f;
+  return addFigure(b, figure, trs(at, aboutY(yaw)), "Fig", m);
 }
 
 FigureMaterials figureMaterials(GltfBuilder& b) {

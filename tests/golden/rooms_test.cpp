@@ -17,11 +17,47 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
 
 namespace {
+
+// Renders frame 1 of `shot` (the shots' cameras are static: frame 1 stands for all) at
+// 320 × 180 into golden-out/TAG; returns the files written: an EXR with `aovs`, and a PNG if
+// `png`.
+std::vector<fs::path> renderFrameOne(const fs::path& shot, ryan::ViewSpec::Kind view,
+                                     const std::string& tag, int samples,
+                                     std::vector<ryan::Aov> aovs, bool png) {
+  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
+  fs::remove_all(out);
+  ryan::RunOptions opt;
+  opt.input = shot;
+  opt.outputDir = out;
+  opt.frames = ryan::FrameRange{1, 1, 1};
+  opt.width = 320;
+  opt.height = 180;
+  opt.samples = samples;
+  opt.writeExr = true;
+  opt.writePng = png;
+  opt.aovs = std::move(aovs);
+  opt.view.kind = view;
+  const ryan::RunReport report = ryan::runJob(opt);
+  if (report.frames.size() != 1) {
+    ADD_FAILURE() << shot << ": " << report.frames.size() << " frames rendered";
+    return {};
+  }
+  return report.frames[0].files;
+}
+
+// The EXR among `files`, read back.
+ryan::test::ExrFrame readExr(const std::vector<fs::path>& files) {
+  for (const auto& f : files)
+    if (f.extension() == ".exr") return ryan::test::readExrFrame(f.string());
+  ADD_FAILURE() << "no EXR written";
+  return {};
+}
 
 struct RoomCase {
   std::string name;  // reference file stem
@@ -33,23 +69,13 @@ class RoomGolden : public ::testing::TestWithParam<RoomCase> {};
 
 TEST_P(RoomGolden, MatchesReference) {
   const RoomCase& c = GetParam();
-  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / c.name;
-  fs::remove_all(out);
-  ryan::RunOptions opt;
-  opt.input = fs::path(RYAN_SOURCE_DIR) / c.shot;
-  opt.outputDir = out;
-  opt.frames = ryan::FrameRange{1, 1, 1};  // the shots' cameras are static: frame 1 stands for all
-  opt.width = 320;
-  opt.height = 180;
-  opt.samples = 8;
-  opt.writeExr = true;
-  opt.writePng = true;
-  opt.aovs = std::vector<ryan::Aov>{ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId};
-  opt.view.kind = c.view;
-  const ryan::RunReport report = ryan::runJob(opt);
-  ASSERT_EQ(report.frames.size(), 1u);
+  const auto files =
+      renderFrameOne(fs::path(RYAN_SOURCE_DIR) / c.shot, c.view, c.name, 8,
+                     {ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId}, true);
+  ASSERT_EQ(files.size(), 2u);
   fs::path png, exr;
-  for (const auto& f : report.frames[0].files) (f.extension() == ".png" ? png : exr) = f;
+  for (const auto& f : files) (f.extension() == ".png" ? png : exr) = f;
+  const fs::path out = exr.parent_path();
 
   ryan::test::expectMatchesGolden(c.name, png, exr, out);
 }
@@ -67,21 +93,9 @@ INSTANTIATE_TEST_SUITE_P(
 // The object id of every pixel of frame 1, one sample per pixel (ids need no more).
 std::vector<float> renderIds(const std::string& shot, ryan::ViewSpec::Kind view,
                              const std::string& tag) {
-  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
-  fs::remove_all(out);
-  ryan::RunOptions opt;
-  opt.input = fs::path(RYAN_SOURCE_DIR) / shot;
-  opt.outputDir = out;
-  opt.frames = ryan::FrameRange{1, 1, 1};
-  opt.width = 320;
-  opt.height = 180;
-  opt.samples = 1;
-  opt.writeExr = true;
-  opt.writePng = false;
-  opt.aovs = std::vector<ryan::Aov>{ryan::Aov::ObjectId};
-  opt.view.kind = view;
-  const ryan::RunReport report = ryan::runJob(opt);
-  return ryan::test::readExrFrame(report.frames.at(0).files.at(0).string()).id;
+  return readExr(renderFrameOne(fs::path(RYAN_SOURCE_DIR) / shot, view, tag, 1,
+                                {ryan::Aov::ObjectId}, false))
+      .id;
 }
 
 using ryan::test::objectId;
@@ -176,25 +190,6 @@ TEST(RoomsEffect, BathroomLackeysOpenTheTubAndTurnTheMirrorWhileTheSinkStaysPinn
 
 namespace {
 
-// Frame 1 of `shot` in `view` at 320 × 180, 8 samples, read back from its EXR.
-ryan::test::ExrFrame renderFrame(const fs::path& shot, ryan::ViewSpec::Kind view,
-                                 const std::string& tag) {
-  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
-  fs::remove_all(out);
-  ryan::RunOptions opt;
-  opt.input = shot;
-  opt.outputDir = out;
-  opt.frames = ryan::FrameRange{1, 1, 1};
-  opt.width = 320;
-  opt.height = 180;
-  opt.samples = 8;
-  opt.writeExr = true;
-  opt.writePng = false;
-  opt.view.kind = view;
-  const ryan::RunReport report = ryan::runJob(opt);
-  return ryan::test::readExrFrame(report.frames.at(0).files.at(0).string());
-}
-
 // The shot with its `camera:` replaced by its `overview:` line (keys alike), written beside
 // the test output with the scene's path made absolute: its linear view is the overview
 // without the lines.
@@ -263,10 +258,11 @@ std::array<long, kColours> linePixels(const ryan::test::ExrFrame& overview,
 }
 
 void expectEveryCameraDrawn(const std::string& shot, const std::string& tag) {
-  const auto overview = renderFrame(fs::path(RYAN_SOURCE_DIR) / shot,
-                                    ryan::ViewSpec::Kind::Overview, tag + "-overview");
-  const auto base =
-      renderFrame(overviewAsBoss(shot, tag), ryan::ViewSpec::Kind::Linear, tag + "-base");
+  const auto overview =
+      readExr(renderFrameOne(fs::path(RYAN_SOURCE_DIR) / shot, ryan::ViewSpec::Kind::Overview,
+                             tag + "-overview", 8, {}, false));
+  const auto base = readExr(renderFrameOne(overviewAsBoss(shot, tag), ryan::ViewSpec::Kind::Linear,
+                                           tag + "-base", 8, {}, false));
   ASSERT_EQ(overview.r.size(), base.r.size());
   ASSERT_FALSE(base.r.empty());
   const auto count = linePixels(overview, base);

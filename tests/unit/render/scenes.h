@@ -1,13 +1,13 @@
 // Scenes built in code for the renderer tests: quads, boxes and materials with known values.
 #pragma once
 
+#include "support/mesh_shapes.h"
+
 #include <ryan/camera.h>
 #include <ryan/render.h>
 #include <ryan/scene.h>
 
 #include <glm/glm.hpp>
-
-#include <cmath>
 
 #include <string>
 #include <vector>
@@ -36,29 +36,12 @@ inline Mesh quadZ(float x0, float y0, float x1, float y1, float z, int material,
               {0, 0.5f * (y1 - y0), 0}, material, objectId);
 }
 
-// A UV sphere of radius r at c: stacks x slices quads, outward normals, CCW from outside.
+// A UV sphere of radius r at c (support/mesh_shapes.h), named "sphere", object id 3.
 inline Mesh sphere(const glm::vec3& c, float r, int material, int stacks, int slices) {
-  constexpr float kPi = 3.14159265358979f;
-  Mesh m;
+  Mesh m = ryan::test::uvSphere(c, r, stacks, slices);
   m.name = "sphere";
   m.material = material;
   m.objectId = 3;
-  for (int i = 0; i <= stacks; ++i) {
-    const float th = kPi * float(i) / float(stacks);
-    for (int j = 0; j <= slices; ++j) {
-      const float ph = 2.0f * kPi * float(j) / float(slices);
-      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-      m.positions.push_back(c + r * n);
-      m.normals.push_back(n);
-    }
-  }
-  const unsigned row = unsigned(slices + 1);
-  for (unsigned i = 0; i < unsigned(stacks); ++i)
-    for (unsigned j = 0; j < unsigned(slices); ++j) {
-      const unsigned a = i * row + j, b = a + row;
-      m.triangles.push_back({a, a + 1, b});
-      m.triangles.push_back({a + 1, b + 1, b});
-    }
   return m;
 }
 
