@@ -9,7 +9,14 @@ render:
   samples: 8
   background: [0.05, 0.05, 0.06]
   ambient: [0.06, 0.06, 0.06]
-camera: {node: BossCam}
+# The boss (BossCam's pose at frame 1) drifts towards the sink over the 24 frames (keyed:
+# docs/shot-format.md "Keyframes").
+camera:
+  eye: {keys: [[1, [1.5, 1.65, 1.35]], [24, [1.3, 1.6, 1.1]]], interp: smooth}
+  target: [-0.4, 1.05, -1.2]
+  fov: 62
+  near: 0.05
+  far: 50
 # --view overview: from high in the front-left corner, inside the room (framed automatically the
 # camera would land outside and the walls would hide everything), looking past the figure at
 # the cameras by the front-right corner, so every frustum and filmbox shows.
@@ -31,6 +38,8 @@ lackeys:
     node: MirrorCam
     weights:
       select: [Mirror*, Sink*]
+      # The mirror turns towards the boss over the first half, then settles half way back.
+      gain: {keys: [[1, 1], [12, 1], [24, 0.5]], interp: smooth}
       direction: {inner: 12, outer: 30, falloff: smooth}
     constraints:
       - {name: sink, objects: [Sink*], from: {node: SinkTarget}, to: {node: SinkTarget}}

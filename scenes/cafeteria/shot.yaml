@@ -9,7 +9,14 @@ render:
   samples: 8
   background: [0.05, 0.05, 0.06]
   ambient: [0.05, 0.05, 0.05]
-camera: {node: BossCam}
+# The boss (BossCam's pose at frame 1) pushes in slowly over the 24 frames: keyed, like every
+# number under camera and lackeys (docs/shot-format.md "Keyframes").
+camera:
+  eye: {keys: [[1, [2.9, 1.7, 2.7]], [24, [2.55, 1.62, 2.25]]], interp: smooth}
+  target: [-0.6, 1.0, -1.5]
+  fov: 55
+  near: 0.05
+  far: 50
 # --view overview: from high in the front-left corner, inside the room (framed automatically the
 # camera would land outside and the walls would hide everything), looking past the figure at
 # the cameras by the front-right corner, so every frustum and filmbox shows.
@@ -24,6 +31,8 @@ lackeys:
     node: FaceCam
     weights:
       select: [FigHead*, FigEye*, FigNose, FigNeck*]
+      # The head swells, shrinks back most of the way by frame 12 and swells again.
+      gain: {keys: [[1, 1], [12, 0.3], [24, 1]], interp: smooth}
       centre_of_interest: {point: [0.530, 1.656, -0.448], inner: 0.15, outer: 0.4, falloff: smooth}
   # The counter, seen more square on from the middle of the room, inside a direction cone
   # around CounterCam's axis: it bends towards the viewer.

@@ -190,7 +190,7 @@ TEST(RoomsEffect, BathroomLackeysOpenTheTubAndTurnTheMirrorWhileTheSinkStaysPinn
 
 namespace {
 
-// The shot with its `camera:` replaced by its `overview:` line (keys alike), written beside
+// The shot with its `camera:` block replaced by its `overview:` line (keys alike), written beside
 // the test output with the scene's path made absolute: its linear view is the overview
 // without the lines.
 fs::path overviewAsBoss(const std::string& shot, const std::string& tag) {
@@ -204,10 +204,16 @@ fs::path overviewAsBoss(const std::string& shot, const std::string& tag) {
   EXPECT_FALSE(overview.empty()) << shot << " has no one-line overview:";
   std::string out;
   std::istringstream lines(text);
+  bool inCamera = false;  // skipping the (keyed, multi-line) camera block's indented lines
   while (std::getline(lines, line)) {
+    if (inCamera && !line.empty() && (line[0] == ' ' || line[0] == '#')) continue;
+    inCamera = false;
     if (line.rfind("scene: ", 0) == 0)
       line = "scene: " + (src.parent_path() / line.substr(7)).string();
-    if (line.rfind("camera:", 0) == 0) line = "camera:" + overview;
+    if (line.rfind("camera:", 0) == 0) {
+      line = "camera:" + overview;
+      inCamera = true;
+    }
     out += line + "\n";
   }
   const fs::path file = fs::path(RYAN_BINARY_DIR) / "golden-out" / (tag + ".yaml");
