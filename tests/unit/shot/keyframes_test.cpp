@@ -142,6 +142,15 @@ lackeys:
   EXPECT_EQ(shotAtFrame(overridden, 7).render.samples, 3);
 }
 
+TEST_F(Keyframes, OneComponentOfAVectorCanBeKeyedAlone) {
+  const Shot s = load(std::string(kHeader) +
+                      "camera: {eye: [0, {keys: [[1, 1], [3, 3]], interp: step}, 5], target: [0, "
+                      "0, 0]}\n");
+  EXPECT_TRUE(s.keyed);
+  EXPECT_EQ(shotAtFrame(s, 2).camera.eye, glm::vec3(0, 1, 5));
+  EXPECT_EQ(shotAtFrame(s, 3).camera.eye, glm::vec3(0, 3, 5));
+}
+
 TEST_F(Keyframes, AShotWithoutKeysIsNotKeyed) {
   const Shot s = load(std::string(kHeader) + "camera: {eye: [0, 0, 5], target: [0, 0, 0]}\n");
   EXPECT_FALSE(s.keyed);
