@@ -41,27 +41,10 @@ void addFigure(GltfBuilder& b, const std::string& prefix, glm::vec3 at, int body
 // Appends `n` elements of `components` floats to buffer 0 as an accessor (animation data:
 // no buffer-view target); min/max when asked (glTF requires them on sampler inputs).
 int addFloats(GltfBuilder& b, const std::vector<float>& v, int components, bool bounds) {
-  tinygltf::Model& m = b.model();
-  auto& buffer = m.buffers[0].data;
-  buffer.resize((buffer.size() + 3) & ~std::size_t(3));
-  tinygltf::BufferView view;
-  view.buffer = 0;
-  view.byteOffset = buffer.size();
-  view.byteLength = v.size() * sizeof(float);
-  const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-  buffer.insert(buffer.end(), p, p + view.byteLength);
-  m.bufferViews.push_back(view);
-  tinygltf::Accessor a;
-  a.bufferView = int(m.bufferViews.size()) - 1;
-  a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-  a.type = components == 1 ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC3;
-  a.count = v.size() / std::size_t(components);
-  if (bounds) {
-    a.minValues = {double(v.front())};
-    a.maxValues = {double(v.back())};
-  }
-  m.accessors.push_back(a);
-  return int(m.accessors.size()) - 1;
+  return b.addAccessor(v.data(), v.size() / std::size_t(components), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                       components == 1 ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC3, 0,
+                       bounds ? std::vector<double>{double(v.front())} : std::vector<double>{},
+                       bounds ? std::vector<double>{double(v.back())} : std::vector<double>{});
 }
 
 // Fig. 3: a figure running across a floor (a linear translation from x = -3 to x = 3 over the

@@ -38,35 +38,15 @@ int usage(const char* why) {
   return 2;
 }
 
-// Raw accessors for what GltfBuilder has no call for (animation data, skins, morph targets),
-// appended to the builder's single buffer the way it appends its own.
+// Accessors for what GltfBuilder has no call for (animation data, skins, morph targets),
+// through its raw addAccessor.
 class Raw {
  public:
-  explicit Raw(tinygltf::Model& m) : m_(m) {}
+  explicit Raw(GltfBuilder& b) : b_(b) {}
 
   int accessor(const void* data, std::size_t count, int componentType, int type, int target = 0,
                std::vector<double> min = {}, std::vector<double> max = {}) {
-    auto& buffer = m_.buffers[0].data;
-    buffer.resize((buffer.size() + 3) & ~std::size_t(3));
-    const std::size_t bytes = count * tinygltf::GetComponentSizeInBytes(componentType) *
-                              tinygltf::GetNumComponentsInType(type);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = buffer.size();
-    view.byteLength = bytes;
-    view.target = target;
-    const auto* p = static_cast<const unsigned char*>(data);
-    buffer.insert(buffer.end(), p, p + bytes);
-    m_.bufferViews.push_back(view);
-    tinygltf::Accessor a;
-    a.bufferView = int(m_.bufferViews.size()) - 1;
-    a.componentType = componentType;
-    a.type = type;
-    a.count = count;
-    a.minValues = std::move(min);
-    a.maxValues = std::move(max);
-    m_.accessors.push_back(std::move(a));
-    return int(m_.accessors.size()) - 1;
+    return b_.addAccessor(data, count, componentType, type, target, min, max);
   }
 
   int floats(const std::vector<float>& v, int type) {
@@ -83,7 +63,7 @@ class Raw {
   }
 
  private:
-  tinygltf::Model& m_;
+  GltfBuilder& b_;
 };
 
 // One animation holding every channel; each channel has its own LINEAR sampler over the
@@ -206,7 +186,7 @@ int main(int argc, char** argv) {
   try {
     std::filesystem::create_directories(outDir);
     GltfBuilder b;
-    Raw raw(b.model());
+    Raw raw(b);
     const double seconds = std::max(1.0, double(frames - 1) / kFps);
     AnimationWriter anim(raw, seconds);
     const float tau = glm::two_pi<float>();

@@ -109,14 +109,17 @@ class GltfBuilder {
   tinygltf::Model& model() { return model_; }
   const tinygltf::Model& model() const { return model_; }
 
+  // Raw data as a new accessor on a new buffer view of buffer 0 (4-byte aligned), for what has
+  // no call here (animation samplers, skins, morph targets). `target` 0: no buffer-view target.
+  int addAccessor(const void* data, std::size_t count, int componentType, int type, int target,
+                  const std::vector<double>& min = {}, const std::vector<double>& max = {});
+
   // .glb: one binary file; .gltf: JSON plus <stem>.bin beside it. Throws std::runtime_error.
   void write(const std::filesystem::path& file) const;
 
  private:
   // Appends raw bytes as a new buffer view (4-byte aligned) and returns its index.
   int addBufferView(const void* data, std::size_t bytes, int target);
-  int addAccessor(const void* data, std::size_t count, int componentType, int type, int target,
-                  const std::vector<double>& min = {}, const std::vector<double>& max = {});
 
   tinygltf::Model model_;
 };
