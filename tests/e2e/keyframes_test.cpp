@@ -103,4 +103,30 @@ TEST(Keyframes, AnInvalidKeyedFrameFailsBeforeAnyFrameIsWritten) {
   EXPECT_TRUE(fs::is_empty(dir / "out")) << "a frame was written";
 }
 
+TEST(Keyframes, GhostsThatAreAllHiddenRenderTheFrameAlone) {
+  // Two ghosts of the same mesh at offset 0 equal the frame's own geometry, so both are hidden;
+  // the hidden copies collapse onto one point and must not reach Embree's two-level builder
+  // (it aborted on "diag[dim] > 0"). The frame is then exactly the frame without ghosts.
+  const fs::path dir = scratch();
+  const std::string head =
+      "scene: " + (fs::path(RYAN_SOURCE_DIR) / "scenes/paper/fig3/fig3.glb").string() +
+      "\nframes: {start: 1, end: 2, fps: 24, time_offset: 0.6}\n"
+      "render: {resolution: [32, 18], samples: 1}\n"
+      "camera: {eye: [0, 1.3, 5], target: [0, 0.8, 0], fov: 40}\n";
+  std::ofstream(dir / "plain.yaml") << head;
+  std::ofstream(dir / "hidden.yaml") << head
+                                     << "ghosts:\n  - {offset: 0, objects: [Runner]}\n"
+                                        "  - {offset: 0, opacity: 1, objects: [Runner]}\n";
+  std::string out;
+  ASSERT_EQ(runCli(q(dir / "plain.yaml") + " -o " + q(dir / "out") + " --format png", &out), 0)
+      << out;
+  ASSERT_EQ(runCli(q(dir / "hidden.yaml") + " -o " + q(dir / "out") + " --format png", &out), 0)
+      << out;
+  for (const char* f : {".0001.png", ".0002.png"}) {
+    const std::string plain = bytes(dir / "out" / (std::string("plain") + f));
+    ASSERT_FALSE(plain.empty()) << f;
+    EXPECT_EQ(plain, bytes(dir / "out" / (std::string("hidden") + f))) << f;
+  }
+}
+
 }  // namespace
