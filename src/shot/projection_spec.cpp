@@ -215,7 +215,7 @@ LackeySpec readLackey(const Field& item, SourceLocation& nameWhere) {
   static const std::vector<std::string_view> lackeyKeys =
       keys(cameraKeys(), {"name", "aspect", "filmbox", "depth_range", "deform", "blend", "parent",
                           "inbetweens", "weights", "constraints"});
-  if (!item.isMap())
+  if (!item.isMap() && !item.keyed())  // a curve as the item: asMap says it cannot be keyed
     item.fail(fmt::format("expected a map (a lackey camera), got {}", item.describe()));
   const Map m = item.asMap(lackeyKeys);
   LackeySpec spec;

@@ -239,6 +239,11 @@ Field Field::evaluated() const {
 
 void Field::failExpected(const std::string& what) const {
   if (!present_) fail("missing required key");
+  // A curve where a map, a list or a string is expected: say so, not what it evaluated to.
+  if (keyed_)
+    throw InputError(where(), fmt::format("expected {}, got keyframes (their value at frame {} "
+                                          "is {}): only numbers and vectors can be keyed",
+                                          what, ctx_->frame, describe()));
   if (!animatable_ && isCurve())
     fail(
         fmt::format("expected {}, got keyframes: only values under camera, boss, overview, "

@@ -261,7 +261,7 @@ std::vector<GhostSpec> readGhosts(const Field& f, const Shot& s) {
   if (!f) return out;
   std::size_t index = 0;
   for (const Field& item : f.asList()) {
-    if (!item.isMap())
+    if (!item.isMap() && !item.keyed())  // a curve as the item: asMap says it cannot be keyed
       item.fail(
           fmt::format("expected a map of offset, opacity, objects (or lackey, parameter, "
                       "value), got {}",

@@ -1,0 +1,42 @@
+// Keyframe errors found by adversarial QA (docs/shot-format.md "Keyframes", "Ghosts"): a curve
+// where a map or a list is expected says it is a curve (not only what it evaluated to); a
+// constant value made invalid by a keyed neighbour names the frame; a ghost showing a
+// fractional frame where a keyed value is invalid says which ghost.
+#include "shot_fixture.h"
+
+#include <gtest/gtest.h>
+
+namespace ryan::test {
+namespace {
+
+class KeyframesErrors : public ShotFileTest {};
+
+const char* kHeader = "scene: model.glb\nframes: {start: 1, end: 10}\n";
+
+TEST_F(KeyframesErrors, ACurveWhereAMapOrAListIsExpectedSaysItIsACurve) {
+  struct Case {
+    const char* yaml;
+    const char* key;
+    const char* expected;
+  } cases[] = {
+      {"lights:\n  - {keys: [[1, 0], [5, 1]]}\n", "lights[0]", "expected a map"},
+      {"lackeys:\n  - {keys: [[1, 0], [5, 1]]}\n", "lackeys[0]", "expected a map"},
+      {"lackeys: {keys: [[1, 0], [5, 1]]}\n", "lackeys", "expected a list"},
+      {"constraints:\n  - {keys: [[1, 0]]}\n", "constraints[0]", "expected a map"},
+      {"ghosts:\n  - {keys: [[1, 0]]}\n", "ghosts[0]", "expected a map"},
+      {"lackeys:\n  - name: side\n    eye: [5, 0, 0]\n    target: [0, 0, 0]\n"
+       "    weights: {keys: [[1, 0], [5, 1]]}\n",
+       "lackeys[0].weights", "expected a map"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = errorOf(std::string(kHeader) + c.yaml);
+    EXPECT_EQ(e.rfind(shotPath() + ":", 0), 0u) << e;
+    EXPECT_NE(e.find(std::string("key '") + c.key + "'"), std::string::npos) << c.yaml << e;
+    EXPECT_NE(e.find(std::string(c.expected) + ", got keyframes"), std::string::npos)
+        << c.yaml << e;
+    EXPECT_NE(e.find("only numbers and vectors can be keyed"), std::string::npos) << e;
+  }
+}
+
+}  // namespace
+}  // namespace ryan::test
