@@ -120,6 +120,8 @@ void Field::fail(const std::string& message) const {
   if (keyed_)
     throw InputError(where(),
                      fmt::format("{} (the keyed value at frame {})", message, ctx_->frame));
+  if (ctx_->perFrame && ctx_->sawCurve)
+    throw InputError(where(), fmt::format("{} (at frame {})", message, ctx_->frame));
   throw InputError(where(), message);
 }
 
@@ -131,7 +133,10 @@ Field Field::animatable() const {
   return f.present_ && f.isCurve() ? f.evaluated() : f;
 }
 
-void Field::setFrame(double frame) const { ctx_->frame = frame; }
+void Field::setFrame(double frame, bool perFrame) const {
+  ctx_->frame = frame;
+  ctx_->perFrame = perFrame;
+}
 
 bool Field::sawCurve() const { return ctx_->sawCurve; }
 

@@ -55,8 +55,10 @@ class Field {
   // curve {keys: [[frame, value], ...], interp: ...}, read as its value at the document's
   // frame. Elsewhere a curve fails with the list of sections that take one.
   Field animatable() const;
-  // The frame curves are evaluated at (all Fields of one document share it).
-  void setFrame(double frame) const;
+  // The frame curves are evaluated at (all Fields of one document share it). `perFrame`: the
+  // document is read for that frame of a job, so every message names the frame (a constant
+  // target fails where a keyed eye reaches it).
+  void setFrame(double frame, bool perFrame = false) const;
   // Some animatable value of the document was a curve.
   bool sawCurve() const;
   // This value came from a curve (its messages say at which frame).
@@ -104,6 +106,7 @@ class Field {
     std::string file;
     mutable double frame = 1.0;
     mutable bool sawCurve = false;
+    mutable bool perFrame = false;
   };
   Field(std::shared_ptr<const Context> ctx, YAML::Node node, std::string path, YAML::Mark mark,
         YAML::Mark keyMark, bool present)

@@ -378,7 +378,7 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node, std::optio
     }
   }
   s.evaluatedFrame = frame.value_or(double(s.frameStart));
-  root.setFrame(s.evaluatedFrame);
+  root.setFrame(s.evaluatedFrame, frame.has_value());
   readRender(top["render"], s, s.render);
 
   // `boss:` is the paper's name for the same camera (DESIGN.md §2).

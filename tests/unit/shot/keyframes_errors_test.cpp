@@ -38,5 +38,26 @@ TEST_F(KeyframesErrors, ACurveWhereAMapOrAListIsExpectedSaysItIsACurve) {
   }
 }
 
+TEST_F(KeyframesErrors, AConstantMadeInvalidByAKeyedNeighbourNamesTheFrame) {
+  // The target is constant; the keyed eye reaches it at frame 5.
+  const Shot s = load(std::string(kHeader) + R"(
+camera:
+  eye: {keys: [[1, [0, 0, 4]], [5, [0, 0, 0]], [9, [0, 0, -4]]]}
+  target: [0, 0, 0]
+)");
+  try {
+    (void)shotAtFrame(s, 5);
+    FAIL() << "no InputError at frame 5";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(shotPath() + ":6:"), std::string::npos) << m;
+    EXPECT_NE(m.find("key 'camera.target'"), std::string::npos) << m;
+    EXPECT_NE(m.find("degenerate camera"), std::string::npos) << m;
+    EXPECT_NE(m.find("(at frame 5)"), std::string::npos) << m;
+  }
+  // Loading (frame 1 is valid) says nothing about frames.
+  EXPECT_NO_THROW((void)shotAtFrame(s, 4));
+}
+
 }  // namespace
 }  // namespace ryan::test
