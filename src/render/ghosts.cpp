@@ -11,6 +11,7 @@
 #include <ryan/weights.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 
@@ -42,6 +43,22 @@ std::vector<unsigned> ghostMeshes(const GhostSpec& ghost, const Scene& scene) {
 }
 
 }  // namespace
+
+ProjectionSetup ghostProjection(const GhostSpec& ghost, const Shot& gshot, const Scene& scene,
+                                int frame, const Camera& boss) {
+  try {
+    ProjectionSetup setup = resolveProjection(gshot, scene, boss);
+    (void)ProjectionFrame::build(setup, frame, false);
+    return setup;
+  } catch (const InputError& e) {
+    // A parameter ghost's own values come from no line of the file: name the ghost's.
+    std::string what = fmt::format("ghost '{}' ({})", ghost.name, ghost.where.str());
+    if (!ghost.parameter.empty())
+      what += fmt::format(", setting '{}' of lackey '{}' to [{}]", ghost.parameter, ghost.lackey,
+                          fmt::join(ghost.value, ", "));
+    throw InputError(fmt::format("{} (for {}, at frame {})", e.what(), what, frame));
+  }
+}
 
 double ghostFrameTime(const Shot& shot, double frame) {
   return shot.timeOffset + shot.timeScale * (frame - double(shot.frameStart)) / shot.fps;
@@ -80,7 +97,7 @@ double buildGhosts(const GhostInputs& in, GhostSet& out) {
     }
     Deformation d;
     if (!gshot.lackeys.empty()) {
-      const ProjectionSetup setup = resolveProjection(gshot, scene, in.boss(gshot));
+      const ProjectionSetup setup = ghostProjection(ghost, gshot, scene, in.frame, in.boss(gshot));
       d = deformScene(ProjectionFrame::build(setup, in.frame, false), scene);
     }
     Deformation view;

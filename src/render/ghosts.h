@@ -7,6 +7,8 @@
 #include <ryan/render.h>
 #include <ryan/shot.h>
 
+#include "render/projection_setup.h"
+
 #include <functional>
 
 namespace ryan {
@@ -36,5 +38,11 @@ struct GhostInputs {
 // static geometry never doubles up. Returns the seconds spent. Throws InputError at a ghost's
 // `objects` for a pattern that matches no mesh, and whatever the ghost's projection throws.
 double buildGhosts(const GhostInputs& in, GhostSet& out);
+
+// The projection of `ghost`'s shot `gshot` at `frame`, resolved against `scene` with `boss`
+// (what buildGhosts deforms the copies with). An InputError from it (a name a parameter ghost
+// set that matches nothing, a degenerate lackey) says which ghost caused it.
+ProjectionSetup ghostProjection(const GhostSpec& ghost, const Shot& gshot, const Scene& scene,
+                                int frame, const Camera& boss);
 
 }  // namespace ryan

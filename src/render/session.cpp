@@ -455,9 +455,19 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
   if (shot.keyed) {
     for (int f = frames.first; f <= frames.last; f += frames.step) {
       const Shot at = shotAtFrame(source, f);
+      // A ghost shows another (maybe fractional) frame, or a changed lackey value: checked too,
+      // or a keyed eye crossing its target between two frames stops the job half done.
+      std::vector<Shot> ghosts;
+      if (options.view.kind == ViewSpec::Kind::Boss)
+        for (const GhostSpec& g : at.ghosts) ghosts.push_back(ghostShot(source, g, f));
       if (animated) continue;  // cameras on moving nodes: checked as each frame is posed
       const Camera b = resolveBossCamera(at, scene);
       (void)ProjectionFrame::build(resolveProjection(at, scene, b), f, false);
+      for (std::size_t i = 0; i < ghosts.size(); ++i)
+        (void)ghostProjection(at.ghosts[i], ghosts[i], scene, f,
+                              bossOnNode || ghosts[i].camera.explicitPose
+                                  ? resolveBossCamera(ghosts[i], scene)
+                                  : boss);
     }
   }
   report.loadSeconds = secondsSince(t0);

@@ -462,7 +462,15 @@ Shot shotAtFrame(const Shot& shot, double frame) {
 
 Shot ghostShot(const Shot& shot, const GhostSpec& ghost, int frame) {
   const double at = double(frame) + ghost.offset;
-  if (ghost.parameter.empty()) return shotAtFrame(shot, at);
+  if (ghost.parameter.empty()) {
+    try {
+      return shotAtFrame(shot, at);
+    } catch (const InputError& e) {
+      // The keyed value's own line, and which ghost evaluated it between the job's frames.
+      throw InputError(fmt::format("{} (for ghost '{}' ({}), which shows frame {} at frame {})",
+                                   e.what(), ghost.name, ghost.where.str(), at, frame));
+    }
+  }
   if (!shot.document)
     throw InputError(ghost.where,
                      fmt::format("ghost '{}': a parameter ghost needs a shot file", ghost.name));

@@ -129,4 +129,45 @@ TEST(Keyframes, GhostsThatAreAllHiddenRenderTheFrameAlone) {
   }
 }
 
+TEST(Keyframes, AGhostAtAnInvalidFractionalFrameFailsBeforeAnyFrameIsWritten) {
+  // Every whole frame is valid; the ghost at +0.5 shows frame 3.5, where the keyed eye is on
+  // its target. The job must stop before frame 1 is written, naming the ghost.
+  const fs::path dir = scratch();
+  const fs::path shot = dir / "ghost.yaml";
+  std::ofstream(shot) << "scene: "
+                      << (fs::path(RYAN_SOURCE_DIR) / "scenes/projection/projection.glb").string()
+                      << "\nframes: {start: 1, end: 6}\n"
+                         "render: {resolution: [32, 18], samples: 1}\n"
+                         "camera:\n"
+                         "  eye: {keys: [[1, [0, 1, 3]], [3, [0, 1, 1]], [4, [0, 1, -1]]]}\n"
+                         "  target: [0, 1, 0]\n"
+                         "ghosts:\n"
+                         "  - {name: ahead, offset: 0.5}\n";
+  std::string out;
+  EXPECT_EQ(runCli(q(shot) + " -o " + q(dir / "out"), &out), 2) << out;
+  EXPECT_NE(out.find(shot.string() + ":6:"), std::string::npos) << out;
+  EXPECT_NE(out.find("degenerate camera"), std::string::npos) << out;
+  EXPECT_NE(out.find("ghost 'ahead'"), std::string::npos) << out;
+  EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out")) << "a frame was written";
+}
+
+TEST(Keyframes, AParameterGhostsBadNameSaysWhichGhost) {
+  // The ghost sets a name key (`select`) to a number: the lackey's selection then matches no
+  // mesh. The message names the ghost's line, not only the lackey key it edited.
+  const fs::path dir = scratch();
+  const fs::path shot = dir / "param.yaml";
+  std::ofstream(shot) << "scene: "
+                      << (fs::path(RYAN_SOURCE_DIR) / "scenes/projection/projection.glb").string()
+                      << "\nrender: {resolution: [32, 18], samples: 1}\n"
+                         "lackeys:\n"
+                         "  - {name: close, node: CloseCam}\n"
+                         "ghosts:\n"
+                         "  - {lackey: close, parameter: weights.select, value: 7}\n";
+  std::string out;
+  EXPECT_EQ(runCli(q(shot) + " -o " + q(dir / "out"), &out), 2) << out;
+  EXPECT_NE(out.find("key 'lackeys[0].weights.select'"), std::string::npos) << out;
+  EXPECT_NE(out.find("ghost 'ghosts[0]' (" + shot.string() + ":6:"), std::string::npos) << out;
+  EXPECT_NE(out.find("setting 'weights.select' of lackey 'close'"), std::string::npos) << out;
+}
+
 }  // namespace

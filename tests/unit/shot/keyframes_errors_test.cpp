@@ -59,5 +59,30 @@ camera:
   EXPECT_NO_THROW((void)shotAtFrame(s, 4));
 }
 
+TEST_F(KeyframesErrors, AGhostShowingAnInvalidFractionalFrameIsNamed) {
+  // The eye reaches the target at frame 4.5: valid at every whole frame, not at the ghost's.
+  const Shot s = load(std::string(kHeader) + R"(
+camera:
+  eye: {keys: [[1, [0, 0, 4]], [4, [0, 0, 1]], [5, [0, 0, -1]]]}
+  target: [0, 0, 0]
+ghosts:
+  - {name: ahead, offset: 0.5}
+)");
+  for (int f = 1; f <= 10; ++f) EXPECT_NO_THROW((void)shotAtFrame(s, f)) << f;
+  ASSERT_EQ(s.ghosts.size(), 1u);
+  EXPECT_NO_THROW((void)ghostShot(s, s.ghosts[0], 3));
+  try {
+    (void)ghostShot(s, s.ghosts[0], 4);
+    FAIL() << "no InputError for the ghost at frame 4";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind(shotPath() + ":6:", 0), 0u) << m;  // the target's line
+    EXPECT_NE(m.find("degenerate camera"), std::string::npos) << m;
+    EXPECT_NE(m.find("ghost 'ahead'"), std::string::npos) << m;
+    EXPECT_NE(m.find(shotPath() + ":8:"), std::string::npos) << m;  // the ghost's line
+    EXPECT_NE(m.find("frame 4.5"), std::string::npos) << m;
+  }
+}
+
 }  // namespace
 }  // namespace ryan::test
