@@ -214,6 +214,69 @@ TEST(Ghosts, ACopyIsNotSeenInAMirror) {
   EXPECT_GT(reflected, 12);
 }
 
+// Many ghosts of a moving card over a static floor: the floor's copies are all hidden. The
+// renderer collapses a hidden copy onto its first vertex; copies of one mesh sharing that point
+// made Embree's two-level builder abort ("diag[dim] > 0") on a group of them. Each hidden copy
+// gets its own point, the BVH builds, and the hidden floor copies change no pixel.
+TEST(Ghosts, ManyHiddenCopiesOfOneMeshBuildABvh) {
+  Scene scene = cardScene();
+  const std::vector<glm::vec3> base = scene.meshes[1].positions;
+  auto poseAt = [&](double t) {
+    for (std::size_t v = 0; v < base.size(); ++v)
+      scene.meshes[1].positions[v] = base[v] + glm::vec3(float(t), 0.0f, 0.0f);
+  };
+  Shot shot;
+  shot.fps = 1.0;
+  for (int i = 1; i <= 16; ++i) {
+    GhostSpec g;
+    g.name = "g" + std::to_string(i);
+    g.offset = -0.05 * i;  // the card 0.05 i to the left
+    g.opacity = 0.2f;
+    shot.ghosts.push_back(g);
+  }
+  const int frame = 1;
+  poseAt(0.0);
+  const Camera boss = topCamera(5.0f, 1.0f);
+  GhostInputs in;
+  in.shot = &shot;
+  in.frame = frame;
+  in.scene = &scene;
+  in.poseAt = poseAt;
+  in.frameTime = 0.0;
+  in.boss = [&](const Shot&) { return boss; };
+  GhostSet g;
+  buildGhosts(in, g);
+  ASSERT_EQ(g.copies.size(), 32u);
+  std::vector<glm::vec3> points;
+  for (std::size_t i = 0; i < g.copies.size(); ++i) {
+    EXPECT_EQ(g.copies[i].opacity, g.copies[i].source == 0 ? 0.0f : 0.2f) << i;
+    if (g.copies[i].source == 0) points.push_back(g.scene.meshes[i].positions.front());
+  }
+  for (std::size_t a = 0; a < points.size(); ++a)
+    for (std::size_t b = a + 1; b < points.size(); ++b) EXPECT_NE(points[a], points[b]) << a << b;
+
+  RenderOptions o;
+  o.settings = settings(32, 32, 1);
+  RenderStats stats;
+  Renderer r(scene, {});
+  r.setGhosts(&g);
+  const Film all = r.render(boss, o, stats);
+  // The same ghosts without the floor's hidden copies: the same image.
+  GhostSet cards;
+  cards.scene.source = g.scene.source;
+  cards.views = g.views;
+  for (std::size_t i = 0; i < g.copies.size(); ++i)
+    if (g.copies[i].source == 1) {
+      cards.scene.meshes.push_back(g.scene.meshes[i]);
+      cards.deformed.push_back(g.deformed[i]);
+      cards.copies.push_back(g.copies[i]);
+    }
+  Renderer r2(scene, {});
+  r2.setGhosts(&cards);
+  const Film only = r2.render(boss, o, stats);
+  for (std::size_t i = 0; i < all.color.size(); ++i) ASSERT_EQ(all.color[i], only.color[i]) << i;
+}
+
 TEST(Ghosts, FractionalFrameTimeFollowsTheShotsMapping) {
   Shot shot;
   shot.frameStart = 3;
