@@ -507,14 +507,21 @@ Shot ghostShot(const Shot& shot, const GhostSpec& ghost, int frame) {
       throw InputError(
           ghost.where,
           fmt::format("ghost '{}': {} goes through a value that is not a map", ghost.name, where));
+    // A YAML alias (`weights: *w`) shares its node with the anchor, even in a Clone, and '='
+    // writes through it: the key is removed and given a fresh copy, so the ghost changes only
+    // its own lackey, not every lackey sharing the anchor.
     if (dot == std::string_view::npos) {
+      node.remove(part);
       node[part] = value;
       break;
     }
     // An absent (or null) section on the way is created, so 'weights.gain' works on a lackey
     // that gives no weights. reset(), never '=': assigning a yaml-cpp node writes through it.
     YAML::Node next = node[part];
-    if (!next.IsDefined() || next.IsNull()) node[part] = YAML::Node(YAML::NodeType::Map);
+    const YAML::Node fresh =
+        !next.IsDefined() || next.IsNull() ? YAML::Node(YAML::NodeType::Map) : YAML::Clone(next);
+    node.remove(part);
+    node[part] = fresh;
     next.reset(node[part]);
     node.reset(next);
     path.remove_prefix(dot + 1);

@@ -278,6 +278,35 @@ ghosts:
   EXPECT_NEAR(g.lackeys[0].lackey.gain, 3.0f / 9.0f, 1e-6);  // and the offset: frame 4
 }
 
+TEST_F(Keyframes, AParameterGhostChangesOnlyItsLackeyThroughYamlAliases) {
+  // `b` shares `a`'s weights (and its gain scalar) through anchors: a ghost setting a's gain
+  // must leave b's as written (yaml-cpp aliases share one node, even in a Clone).
+  const Shot s = load(std::string(kHeader) + R"(
+lackeys:
+  - name: a
+    eye: [5, 0, 0]
+    target: [0, 0, 0]
+    weights: &w {gain: &g 0.25}
+  - name: b
+    eye: [0, 5, 1]
+    target: [0, 0, 0]
+    weights: *w
+  - name: c
+    eye: [0, 0, 5]
+    target: [0, 0, 0]
+    weights: {gain: *g}
+ghosts:
+  - {lackey: a, parameter: weights.gain, value: 0.75}
+)");
+  const Shot g = ghostShot(s, s.ghosts[0], 1);
+  ASSERT_EQ(g.lackeys.size(), 3u);
+  EXPECT_FLOAT_EQ(g.lackeys[0].lackey.gain, 0.75f);
+  EXPECT_FLOAT_EQ(g.lackeys[1].lackey.gain, 0.25f);
+  EXPECT_FLOAT_EQ(g.lackeys[2].lackey.gain, 0.25f);
+  // The shot itself is unchanged.
+  EXPECT_FLOAT_EQ(shotAtFrame(s, 1).lackeys[0].lackey.gain, 0.25f);
+}
+
 TEST_F(Keyframes, GhostErrorsNameTheGhost) {
   struct Case {
     const char* ghost;
