@@ -203,6 +203,7 @@ Shot shotForScene(const std::filesystem::path& gltf);
 std::string outputName(const Shot& shot, int frame);
 
 // The glTF animation time of `frame` (seconds): timeOffset + timeScale * (frame - start) / fps.
-double frameTime(const Shot& shot, int frame);
+// Fractional frames (a ghost's f + offset) are not rounded.
+double frameTime(const Shot& shot, double frame);
 
 }  // namespace ryan

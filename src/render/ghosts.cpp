@@ -61,10 +61,6 @@ ProjectionSetup ghostProjection(const GhostSpec& ghost, const Shot& gshot, const
   }
 }
 
-double ghostFrameTime(const Shot& shot, double frame) {
-  return shot.timeOffset + shot.timeScale * (frame - double(shot.frameStart)) / shot.fps;
-}
-
 double buildGhosts(const GhostInputs& in, GhostSet& out) {
   const auto t0 = std::chrono::steady_clock::now();
   const Shot& shot = *in.shot;
@@ -93,7 +89,7 @@ double buildGhosts(const GhostInputs& in, GhostSet& out) {
     // Keyed values at frame + offset, or the ghost's lackey parameter set (shot.h).
     const Shot gshot = ghostShot(in.source ? *in.source : shot, ghost, in.frame);
     if (in.poseAt) {
-      in.poseAt(ghostFrameTime(shot, frame));
+      in.poseAt(frameTime(shot, frame));
       posed = true;
     }
     Deformation d;

@@ -13,10 +13,6 @@
 
 namespace ryan {
 
-// The animation time of a fractional frame: the shot's frameTime formula,
-// timeOffset + timeScale * (frame - frameStart) / fps, without rounding the frame.
-double ghostFrameTime(const Shot& shot, double frame);
-
 struct GhostInputs {
   const Shot* shot = nullptr;  // evaluated at `frame`: its ghosts are drawn
   // The shot as loaded (keys not evaluated), which ghostShot evaluates at each ghost's frame;

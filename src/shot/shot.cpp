@@ -561,8 +561,8 @@ std::string outputName(const Shot& shot, int frame) {
                      fmt::arg("frame", frame));
 }
 
-double frameTime(const Shot& shot, int frame) {
-  return shot.timeOffset + shot.timeScale * double(frame - shot.frameStart) / shot.fps;
+double frameTime(const Shot& shot, double frame) {
+  return shot.timeOffset + shot.timeScale * (frame - double(shot.frameStart)) / shot.fps;
 }
 
 }  // namespace ryan

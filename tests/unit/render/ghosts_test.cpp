@@ -283,9 +283,9 @@ TEST(Ghosts, FractionalFrameTimeFollowsTheShotsMapping) {
   shot.fps = 24.0;
   shot.timeOffset = 0.5;
   shot.timeScale = 2.0;
-  EXPECT_DOUBLE_EQ(ghostFrameTime(shot, 3.0), 0.5);
-  EXPECT_DOUBLE_EQ(ghostFrameTime(shot, 7.5), 0.5 + 2.0 * 4.5 / 24.0);
-  EXPECT_DOUBLE_EQ(ghostFrameTime(shot, 9.0), frameTime(shot, 9));
+  EXPECT_DOUBLE_EQ(frameTime(shot, 3.0), 0.5);
+  EXPECT_DOUBLE_EQ(frameTime(shot, 7.5), 0.5 + 2.0 * 4.5 / 24.0);
+  EXPECT_DOUBLE_EQ(frameTime(shot, 9), 0.5 + 2.0 * 6.0 / 24.0);  // a whole frame alike
 }
 
 // A card translated by (t, 0, 0) at t seconds: each ghost copies the card as posed at its own
