@@ -223,20 +223,8 @@ Field Field::evaluated() const {
     keys.push_back(std::move(key));
   }
   const std::vector<double> value = evaluateCurve(keys, interp, ctx_->frame);
-  YAML::Node node;
-  if (vector) {
-    node = YAML::Node(YAML::NodeType::Sequence);
-    for (double v : value) {
-      YAML::Node c(fmt::format("{}", v));
-      c.SetTag("?");
-      node.push_back(c);
-    }
-  } else {
-    node = YAML::Node(fmt::format("{}", value[0]));
-    node.SetTag("?");
-  }
   ctx_->sawCurve = true;
-  Field out(ctx_, node, path_, mark_, keyMark_, true);
+  Field out(ctx_, numberNode(value, vector), path_, mark_, keyMark_, true);
   out.animatable_ = true;
   out.keyed_ = true;
   return out;
@@ -428,6 +416,19 @@ std::vector<std::string_view> keys(std::vector<std::string_view> a,
                                    const std::vector<std::string_view>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
+}
+
+YAML::Node numberNode(const std::vector<double>& values, bool list) {
+  // Shortest round-trip text, tagged "?" like a plain scalar of the file (isPlain).
+  auto number = [](double v) {
+    YAML::Node n(fmt::format("{}", v));
+    n.SetTag("?");
+    return n;
+  };
+  if (!list) return number(values.at(0));
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (double v : values) seq.push_back(number(v));
+  return seq;
 }
 
 std::size_t editDistance(std::string_view a, std::string_view b) {

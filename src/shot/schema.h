@@ -153,6 +153,10 @@ class Map {
 std::vector<std::string_view> keys(std::vector<std::string_view> a,
                                    const std::vector<std::string_view>& b);
 
+// A value written in code as if read from the file: a plain number (`list` false: values[0]),
+// or a list of them; the typed reads take it like any other (keyframes, a ghost's value).
+YAML::Node numberNode(const std::vector<double>& values, bool list);
+
 // Optimal-string-alignment edit distance (a transposition counts as one edit).
 std::size_t editDistance(std::string_view a, std::string_view b);
 

@@ -482,18 +482,7 @@ Shot ghostShot(const Shot& shot, const GhostSpec& ghost, int frame) {
       lackey = l;
   if (!lackey)
     throw InputError(ghost.lackeyWhere, fmt::format("no lackey named '{}'", ghost.lackey));
-  YAML::Node value;
-  auto number = [](double v) {
-    YAML::Node n(fmt::format("{}", v));
-    n.SetTag("?");
-    return n;
-  };
-  if (ghost.value.size() == 1) {
-    value = number(ghost.value[0]);
-  } else {
-    value = YAML::Node(YAML::NodeType::Sequence);
-    for (double v : ghost.value) value.push_back(number(v));
-  }
+  const YAML::Node value = shot::numberNode(ghost.value, ghost.value.size() != 1);
   YAML::Node node = lackey;
   std::string_view path = ghost.parameter;
   const std::string where = fmt::format("'{}' of lackey '{}'", ghost.parameter, ghost.lackey);
