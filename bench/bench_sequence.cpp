@@ -107,7 +107,7 @@ void BM_Weights(benchmark::State& state) {
   }
   std::vector<std::vector<float>> weights;
   for (const Mesh& m : s.refined[0].meshes) weights.emplace_back(m.positions.size() * nLackeys);
-  // The scheduling of deformScene: meshes above 8192 vertices one at a time over every
+  // The scheduling of deformScene: meshes above kSerialDeformVertices one at a time over every
   // thread, the small ones shared out in one region, each on one thread.
   auto weigh = [&](std::size_t g) {
     const Mesh& m = s.refined[0].meshes[g];
@@ -117,7 +117,7 @@ void BM_Weights(benchmark::State& state) {
     std::vector<char> sel(nLackeys);
     for (std::size_t i = 0; i < nLackeys; ++i) sel[i] = selected(frame.setup().lackeys[i], m.name);
     const bool normalize = frame.setup().normalize;
-#pragma omp parallel for schedule(static) if (n > 8192)
+#pragma omp parallel for schedule(static) if (std::size_t(n) > kSerialDeformVertices)
     for (std::ptrdiff_t v = 0; v < n; ++v) {
       const auto vi = std::size_t(v);
       const glm::vec3 nv = normals ? m.normals[vi] : glm::vec3(0.0f);
@@ -131,7 +131,7 @@ void BM_Weights(benchmark::State& state) {
   };
   std::vector<std::size_t> small, large;
   for (std::size_t g = 0; g < s.refined[0].meshes.size(); ++g)
-    (s.refined[0].meshes[g].positions.size() > 8192 ? large : small).push_back(g);
+    (s.refined[0].meshes[g].positions.size() > kSerialDeformVertices ? large : small).push_back(g);
   const auto nSmall = std::ptrdiff_t(small.size());
   for (auto _ : state) {
     for (std::size_t g : large) weigh(g);

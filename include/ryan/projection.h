@@ -110,10 +110,15 @@ struct DeformStats {
   std::size_t logRejected = 0;     // vertices whose log-blended point had w <= 0
 };
 
-// Deforms every vertex (OpenMP over vertices). `deformed` has positions.size() entries;
-// `weights` is empty or positions.size() * lackeyCount(): the effective weight of each lackey
-// per vertex (after the validity rule and normalisation; 0 for path-only lackeys). Output is
-// always finite: where every term is skipped, P' = P.
+// Meshes of up to this many vertices deform on the calling thread (an OpenMP region's start
+// and barrier cost more than they save; callers such as deformScene share such meshes out
+// between threads instead). Measured on bench_sequence's 99 meshes, docs/rendering.md.
+inline constexpr std::size_t kSerialDeformVertices = 8192;
+
+// Deforms every vertex (OpenMP over vertices above kSerialDeformVertices). `deformed` has
+// positions.size() entries; `weights` is empty or positions.size() * lackeyCount(): the
+// effective weight of each lackey per vertex (after the validity rule and normalisation; 0 for
+// path-only lackeys). Output is always finite: where every term is skipped, P' = P.
 DeformStats deformMesh(const ProjectionFrame& frame, const MeshView& mesh,
                        std::span<glm::vec3> deformed, std::span<float> weights = {});
 

@@ -31,10 +31,6 @@ namespace {
 // sums of a few such terms) can never overflow.
 constexpr double kMaxCoordinate = 1e30;
 
-// Meshes up to this many vertices deform on the calling thread (measured: bench_sequence's 99
-// meshes spent most of deformScene's time at barriers on a loaded 2-core machine).
-constexpr std::size_t kParallelVertices = 8192;
-
 struct BossInfo {
   glm::dmat4 sInv;  // S_b^-1 (Apost)
   bool perspective = true;
@@ -160,7 +156,7 @@ DeformStats deformMesh(const ProjectionFrame& frame, const MeshView& mesh,
   const auto n = static_cast<std::ptrdiff_t>(count);
   // A small mesh is cheaper on one thread than a parallel region's start and barrier (and a
   // caller may already run meshes in parallel: deformScene).
-#pragma omp parallel reduction(+ : skipped, logRejected) if (count > kParallelVertices)
+#pragma omp parallel reduction(+ : skipped, logRejected) if (count > kSerialDeformVertices)
   {
     // Per-thread scratch, allocated once: weights and path points of every term.
     std::vector<float> w(nTerms);

@@ -18,9 +18,6 @@ namespace ryan {
 
 namespace {
 
-// Meshes up to this many vertices deform on one thread (as deformMesh does).
-constexpr std::size_t kParallelVertices = 8192;
-
 [[maybe_unused]] bool finite(const glm::vec3& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
@@ -82,7 +79,7 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
     std::vector<glm::vec3>& eyes = d.virtualEyes[g];
     eyes.resize(n);
     const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (n > kParallelVertices)
+#pragma omp parallel for schedule(static) if (n > kSerialDeformVertices)
     for (std::ptrdiff_t vi = 0; vi < count; ++vi) {
       const auto v = static_cast<std::size_t>(vi);
       eyes[v] = virtualEye(frame, std::span<const float>(&w[v * nLackeys], nLackeys));
@@ -98,7 +95,7 @@ Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
   for (std::size_t g = 0; g < nMeshes; ++g) {
     const std::size_t n = scene.meshes[g].positions.size();
     if (n == 0 || !touched(frame, scene.meshes[g])) continue;
-    (n > kParallelVertices ? large : small).push_back(g);
+    (n > kSerialDeformVertices ? large : small).push_back(g);
   }
   for (std::size_t g : large) deformOne(g);
   const auto nSmall = static_cast<std::ptrdiff_t>(small.size());
