@@ -411,6 +411,11 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
   // t = 0 pose put it (it must not zoom as the scene moves).
   const bool bossOnNode =
       !shot.camera.node.empty() || (!shot.camera.explicitPose && !scene.cameras.empty());
+  // The boss of a (keyed, ghost's) shot in the scene's current pose: re-resolved when it is on
+  // a node or an explicit pose, else the framed camera of the t = 0 pose.
+  auto bossFor = [&](const Shot& s) {
+    return bossOnNode || s.camera.explicitPose ? resolveBossCamera(s, scene) : boss;
+  };
   const bool projecting = !setup.lackeys.empty();
 
   // The camera of this view: --view lackey renders the lackey alone over the whole image, so
@@ -464,10 +469,7 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
       const Camera b = resolveBossCamera(at, scene);
       (void)ProjectionFrame::build(resolveProjection(at, scene, b), f, false);
       for (std::size_t i = 0; i < ghosts.size(); ++i)
-        (void)ghostProjection(at.ghosts[i], ghosts[i], scene, f,
-                              bossOnNode || ghosts[i].camera.explicitPose
-                                  ? resolveBossCamera(ghosts[i], scene)
-                                  : boss);
+        (void)ghostProjection(at.ghosts[i], ghosts[i], scene, f, bossFor(ghosts[i]));
     }
   }
   report.loadSeconds = secondsSince(t0);
@@ -497,7 +499,7 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
     }
     if (animated || source.keyed) {
       // Cameras, lackeys and lights follow the pose and the keys.
-      if (bossOnNode || shot.camera.explicitPose) boss = resolveBossCamera(shot, scene);
+      boss = bossFor(shot);
       setup = resolveProjection(shot, scene, boss);
       viewCamera = chooseView();
       lights = frameLights();
@@ -564,9 +566,7 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
         if (animated) gi.poseAt = [&](double t) { poseAt(t); };
         gi.frameTime = fr.time;
         gi.frameDeformation = deformView ? &deformation : nullptr;
-        gi.boss = [&](const Shot& s) {
-          return bossOnNode || s.camera.explicitPose ? resolveBossCamera(s, scene) : boss;
-        };
+        gi.boss = bossFor;
         fr.stages.ghosts = buildGhosts(gi, ghostSet);
       }
       // A frame whose copies are all hidden (a static scene, an offset of 0) has no ghost BVH:
