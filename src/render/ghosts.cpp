@@ -113,14 +113,6 @@ double buildGhosts(const GhostInputs& in, GhostSet& out) {
       if (g < d.weights.size()) c.weights = d.weights[g];
       if (g < d.virtualEyes.size()) c.virtualEyes = d.virtualEyes[g];
       out.scene.meshes.push_back(m);
-      if (!(c.opacity > 0.0f)) {
-        // The renderer collapses a hidden copy onto its first vertex. Copies of one mesh share
-        // that point, and Embree's two-level builder asserts ("diag[dim] > 0") on a group of
-        // objects whose bounds are all one point: give each hidden copy its own point.
-        glm::vec3& p = out.scene.meshes.back().positions.front();
-        const float step = 1e-4f * std::max(1.0f, glm::length(p));
-        p.x += step * float(out.copies.size() + 1);
-      }
       out.deformed.push_back(deformed ? d.positions[g] : std::vector<glm::vec3>{});
       out.copies.push_back(std::move(c));
     }

@@ -342,11 +342,16 @@ double Renderer::setGhosts(const GhostSet* ghosts) {
     im.ghostsVisible = im.ghostsVisible || (c.opacity > 0.0f && !m.triangles.empty());
   }
   // A hidden copy (opacity 0) keeps its topology, collapsed onto one point so it is never
-  // hit: the copies of every frame then refit one BVH.
+  // hit: the copies of every frame then refit one BVH. Each copy gets a point of its own:
+  // Embree's two-level builder asserts ("diag[dim] > 0") on a group of objects whose bounds
+  // are all the same point (hidden copies of one mesh in several ghosts).
   auto upload = [&](std::size_t i) {
     const Mesh& m = ghosts->scene.meshes[i];
-    if (!(ghosts->copies[i].opacity > 0.0f) && !m.positions.empty())
-      return std::vector<glm::vec3>(m.positions.size(), m.positions.front());
+    if (!(ghosts->copies[i].opacity > 0.0f) && !m.positions.empty()) {
+      glm::vec3 p = m.positions.front();
+      p.x += 1e-4f * std::max(1.0f, glm::length(p)) * float(i + 1);
+      return std::vector<glm::vec3>(m.positions.size(), p);
+    }
     return ghosts->deformed[i].empty() ? m.positions : ghosts->deformed[i];
   };
   const auto t0 = std::chrono::steady_clock::now();

@@ -569,12 +569,7 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
         gi.boss = bossFor;
         fr.stages.ghosts = buildGhosts(gi, ghostSet);
       }
-      // A frame whose copies are all hidden (a static scene, an offset of 0) has no ghost BVH:
-      // hidden copies collapse onto a point, and Embree's two-level builder asserts on copies
-      // that all collapse onto the same one (two ghosts of one mesh).
-      const bool ghostsShow = std::any_of(ghostSet.copies.begin(), ghostSet.copies.end(),
-                                          [](const GhostCopy& c) { return c.opacity > 0.0f; });
-      fr.stages.bvh += renderer->setGhosts(ghosting && ghostsShow ? &ghostSet : nullptr) * 1e-3;
+      fr.stages.bvh += renderer->setGhosts(ghosting ? &ghostSet : nullptr) * 1e-3;
       RenderOptions ro;
       ro.settings = rs;
       ro.threads = options.threads;

@@ -215,9 +215,10 @@ TEST(Ghosts, ACopyIsNotSeenInAMirror) {
 }
 
 // Many ghosts of a moving card over a static floor: the floor's copies are all hidden. The
-// renderer collapses a hidden copy onto its first vertex; copies of one mesh sharing that point
-// made Embree's two-level builder abort ("diag[dim] > 0") on a group of them. Each hidden copy
-// gets its own point, the BVH builds, and the hidden floor copies change no pixel.
+// renderer collapses a hidden copy onto one point; copies of one mesh sharing that point made
+// Embree's two-level builder abort ("diag[dim] > 0") on a group of them. The renderer gives
+// each hidden copy its own point (buildGhosts leaves the copies' geometry as it is), the BVH
+// builds, and the hidden floor copies change no pixel.
 TEST(Ghosts, ManyHiddenCopiesOfOneMeshBuildABvh) {
   Scene scene = cardScene();
   const std::vector<glm::vec3> base = scene.meshes[1].positions;
@@ -247,13 +248,12 @@ TEST(Ghosts, ManyHiddenCopiesOfOneMeshBuildABvh) {
   GhostSet g;
   buildGhosts(in, g);
   ASSERT_EQ(g.copies.size(), 32u);
-  std::vector<glm::vec3> points;
   for (std::size_t i = 0; i < g.copies.size(); ++i) {
     EXPECT_EQ(g.copies[i].opacity, g.copies[i].source == 0 ? 0.0f : 0.2f) << i;
-    if (g.copies[i].source == 0) points.push_back(g.scene.meshes[i].positions.front());
+    if (g.copies[i].source == 0) {
+      EXPECT_EQ(g.scene.meshes[i].positions, scene.meshes[0].positions);
+    }
   }
-  for (std::size_t a = 0; a < points.size(); ++a)
-    for (std::size_t b = a + 1; b < points.size(); ++b) EXPECT_NE(points[a], points[b]) << a << b;
 
   RenderOptions o;
   o.settings = settings(32, 32, 1);
