@@ -15,19 +15,17 @@
 #include <vector>
 
 #include "support/cli.h"
+#include "support/files.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using ryan::test::fileBytes;
+
 using ryan::test::quote;
 using ryan::test::runCli;
 using ryan::test::scratch;
-
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // A shot of `model` at 4 frames per second (frames 1..6 span 0 to 1.25 s), tiny and fast.
 fs::path writeShot(const fs::path& dir, const fs::path& model, const std::string& extra = "") {
@@ -64,13 +62,13 @@ TEST(Animation, FrameAloneEqualsFrameInSequence) {
                    &out),
             0)
       << out;
-  const std::string inSequence = bytes(dir / "seq" / "anim.0004.png");
-  const std::string alone = bytes(dir / "one" / "anim.0004.png");
+  const std::string inSequence = fileBytes(dir / "seq" / "anim.0004.png");
+  const std::string alone = fileBytes(dir / "one" / "anim.0004.png");
   ASSERT_FALSE(alone.empty());
   EXPECT_TRUE(inSequence == alone) << "frame 4 differs between the sequence and a lone render";
   // The box moves: frames 1 and 6 differ, and so do 3 and 4.
-  EXPECT_NE(bytes(dir / "seq" / "anim.0001.png"), bytes(dir / "seq" / "anim.0006.png"));
-  EXPECT_NE(bytes(dir / "seq" / "anim.0003.png"), bytes(dir / "seq" / "anim.0004.png"));
+  EXPECT_NE(fileBytes(dir / "seq" / "anim.0001.png"), fileBytes(dir / "seq" / "anim.0006.png"));
+  EXPECT_NE(fileBytes(dir / "seq" / "anim.0003.png"), fileBytes(dir / "seq" / "anim.0004.png"));
 
   // Statistics: frame times (f - start) / fps, the BVH built on the first frame and refitted
   // on every frame.
@@ -97,7 +95,7 @@ TEST(Animation, TimeOffsetAndScaleMapFramesToAnimationTime) {
                    &out),
             0)
       << out;
-  const std::string reference = bytes(dir / "plain" / "anim.0003.png");
+  const std::string reference = fileBytes(dir / "plain" / "anim.0003.png");
   ASSERT_FALSE(reference.empty());
   struct Case {
     std::string frames;
@@ -118,14 +116,14 @@ TEST(Animation, TimeOffsetAndScaleMapFramesToAnimationTime) {
         << out;
     char name[32];
     std::snprintf(name, sizeof name, "anim.%04d.png", c.frame);
-    EXPECT_TRUE(bytes(sub / "out" / name) == reference) << c.frames;
+    EXPECT_TRUE(fileBytes(sub / "out" / name) == reference) << c.frames;
   }
   // And an unmapped frame 1 is a different pose (the test can fail).
   ASSERT_EQ(runCli(quote(writeShot(dir, model).string()) + " -o " +
                        quote((dir / "plain").string()) + " --frame 1 -q",
                    &out),
             0);
-  EXPECT_FALSE(bytes(dir / "plain" / "anim.0001.png") == reference);
+  EXPECT_FALSE(fileBytes(dir / "plain" / "anim.0001.png") == reference);
 }
 
 TEST(Animation, RiggedSimpleFramesDifferOverTime) {
@@ -137,14 +135,14 @@ TEST(Animation, RiggedSimpleFramesDifferOverTime) {
   ASSERT_EQ(
       runCli(quote(shot.string()) + " -o " + quote(dir.string()) + " --frames 1-5:4 -q", &out), 0)
       << out;
-  EXPECT_NE(bytes(dir / "anim.0001.png"), bytes(dir / "anim.0005.png"));
+  EXPECT_NE(fileBytes(dir / "anim.0001.png"), fileBytes(dir / "anim.0005.png"));
   // Rendering the same frame twice gives the same bytes.
   ASSERT_EQ(
       runCli(quote(shot.string()) + " -o " + quote((dir / "again").string()) + " --frame 5 -q",
              &out),
       0)
       << out;
-  EXPECT_EQ(bytes(dir / "anim.0005.png"), bytes(dir / "again" / "anim.0005.png"));
+  EXPECT_EQ(fileBytes(dir / "anim.0005.png"), fileBytes(dir / "again" / "anim.0005.png"));
 }
 
 TEST(Animation, StaticSceneKeepsItsBvh) {
@@ -163,7 +161,7 @@ TEST(Animation, StaticSceneKeepsItsBvh) {
   EXPECT_FALSE(stats["animated"].get<bool>());
   EXPECT_EQ(stats["frames"][0]["bvh"], "built");
   EXPECT_EQ(stats["frames"][2]["bvh"], "kept");
-  EXPECT_EQ(bytes(dir / "anim.0001.png"), bytes(dir / "anim.0003.png"));
+  EXPECT_EQ(fileBytes(dir / "anim.0001.png"), fileBytes(dir / "anim.0003.png"));
 }
 
 // Subdivided and skinned: the base pose is refined again every frame (same topology), and a
@@ -184,10 +182,10 @@ TEST(Animation, SubdividedSkinFrameAloneEqualsFrameInSequence) {
       runCli(quote(shot.string()) + " -o " + quote((dir / "one").string()) + " --frame 3 -q", &out),
       0)
       << out;
-  const std::string alone = bytes(dir / "one" / "anim.0003.png");
+  const std::string alone = fileBytes(dir / "one" / "anim.0003.png");
   ASSERT_FALSE(alone.empty());
-  EXPECT_TRUE(bytes(dir / "seq" / "anim.0003.png") == alone);
-  EXPECT_NE(bytes(dir / "seq" / "anim.0001.png"), bytes(dir / "seq" / "anim.0003.png"));
+  EXPECT_TRUE(fileBytes(dir / "seq" / "anim.0003.png") == alone);
+  EXPECT_NE(fileBytes(dir / "seq" / "anim.0001.png"), fileBytes(dir / "seq" / "anim.0003.png"));
   std::ifstream in(dir / "s.json");
   const auto stats = nlohmann::json::parse(in);
   // Refined: more triangles than the file's 188.

@@ -12,20 +12,18 @@
 #include <string>
 
 #include "support/cli.h"
+#include "support/files.h"
 #include "support/image_compare.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using ryan::test::fileBytes;
+
 using ryan::test::q;
 using ryan::test::runCli;
 using ryan::test::scratch;
-
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 const fs::path kShot = fs::path(RYAN_SOURCE_DIR) / "scenes/projection/keyed.yaml";
 
@@ -42,9 +40,9 @@ TEST(Keyframes, SequenceEqualsFrameByFrame) {
         << out;
     // PNG byte for byte; EXR pixel for pixel and channel for channel (its header carries the
     // time of writing).
-    const std::string png = bytes(dir / "seq" / frameFile(f, ".png"));
+    const std::string png = fileBytes(dir / "seq" / frameFile(f, ".png"));
     ASSERT_FALSE(png.empty()) << frameFile(f, ".png");
-    EXPECT_EQ(png, bytes(dir / "one" / frameFile(f, ".png"))) << "frame " << f;
+    EXPECT_EQ(png, fileBytes(dir / "one" / frameFile(f, ".png"))) << "frame " << f;
     const auto exr =
         ryan::test::compareImages((dir / "seq" / frameFile(f, ".exr")).string(),
                                   (dir / "one" / frameFile(f, ".exr")).string(), 0.0f, 0.0f, "");
@@ -52,8 +50,8 @@ TEST(Keyframes, SequenceEqualsFrameByFrame) {
   }
   // The keys move something on every frame: the camera dollies throughout.
   for (int f = 1; f < 6; ++f)
-    EXPECT_NE(bytes(dir / "seq" / frameFile(f, ".png")),
-              bytes(dir / "seq" / frameFile(f + 1, ".png")))
+    EXPECT_NE(fileBytes(dir / "seq" / frameFile(f, ".png")),
+              fileBytes(dir / "seq" / frameFile(f + 1, ".png")))
         << "frames " << f << " and " << f + 1;
 
   // Every frame's stages are reported, and they account for the frame's render time.
@@ -77,11 +75,11 @@ TEST(Keyframes, GainKeysSwitchTheLackeyOff) {
   ASSERT_EQ(runCli(q(kShot) + " -o " + q(dir / "linear") + " --format png --view linear", &out), 0)
       << out;
   for (int f : {1, 6})
-    EXPECT_EQ(bytes(dir / "boss" / frameFile(f, ".png")),
-              bytes(dir / "linear" / frameFile(f, ".png")))
+    EXPECT_EQ(fileBytes(dir / "boss" / frameFile(f, ".png")),
+              fileBytes(dir / "linear" / frameFile(f, ".png")))
         << "frame " << f;
-  EXPECT_NE(bytes(dir / "boss" / frameFile(3, ".png")),
-            bytes(dir / "linear" / frameFile(3, ".png")));
+  EXPECT_NE(fileBytes(dir / "boss" / frameFile(3, ".png")),
+            fileBytes(dir / "linear" / frameFile(3, ".png")));
 }
 
 TEST(Keyframes, AnInvalidKeyedFrameFailsBeforeAnyFrameIsWritten) {
@@ -123,9 +121,9 @@ TEST(Keyframes, GhostsThatAreAllHiddenRenderTheFrameAlone) {
   ASSERT_EQ(runCli(q(dir / "hidden.yaml") + " -o " + q(dir / "out") + " --format png", &out), 0)
       << out;
   for (const char* f : {".0001.png", ".0002.png"}) {
-    const std::string plain = bytes(dir / "out" / (std::string("plain") + f));
+    const std::string plain = fileBytes(dir / "out" / (std::string("plain") + f));
     ASSERT_FALSE(plain.empty()) << f;
-    EXPECT_EQ(plain, bytes(dir / "out" / (std::string("hidden") + f))) << f;
+    EXPECT_EQ(plain, fileBytes(dir / "out" / (std::string("hidden") + f))) << f;
   }
 }
 

@@ -1,6 +1,8 @@
 // A fresh, empty scratch folder per test, removed afterwards.
 #pragma once
 
+#include "support/files.h"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -42,10 +44,7 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-inline std::string readText(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+inline std::string readText(const std::filesystem::path& file) { return fileBytes(file); }
 
 inline void writeText(const std::filesystem::path& file, const std::string& text) {
   std::ofstream(file, std::ios::binary) << text;

@@ -10,16 +10,14 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include "support/files.h"
 
 namespace ryan {
 namespace {
 
-namespace fs = std::filesystem;
+using ryan::test::fileBytes;
 
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+namespace fs = std::filesystem;
 
 Shot fig3() { return loadShot(fs::path(RYAN_SOURCE_DIR) / "scenes/paper/fig3/shot.yaml"); }
 
@@ -46,10 +44,10 @@ TEST(GhostSequence, AFrameAloneEqualsTheFrameInASequence) {
   const RunReport alone = run(shot, "alone", {3, 3, 1});
   ASSERT_EQ(seq.frames.size(), 3u);
   ASSERT_EQ(alone.frames.size(), 1u);
-  const std::string a = bytes(png(alone, 0));
+  const std::string a = fileBytes(png(alone, 0));
   ASSERT_FALSE(a.empty());
-  EXPECT_TRUE(bytes(png(seq, 2)) == a) << "frame 3 differs between the sequence and alone";
-  EXPECT_NE(bytes(png(seq, 0)), bytes(png(seq, 2)));  // the runner and its trail move
+  EXPECT_TRUE(fileBytes(png(seq, 2)) == a) << "frame 3 differs between the sequence and alone";
+  EXPECT_NE(fileBytes(png(seq, 0)), fileBytes(png(seq, 2)));  // the runner and its trail move
   for (const FrameReport& f : seq.frames) EXPECT_GT(f.stages.ghosts, 0.0) << f.frame;
 
   // Without ghosts: no ghost time, and a different image.
@@ -57,7 +55,7 @@ TEST(GhostSequence, AFrameAloneEqualsTheFrameInASequence) {
   plain.ghosts.clear();
   const RunReport none = run(plain, "none", {3, 3, 1});
   EXPECT_EQ(none.frames.at(0).stages.ghosts, 0.0);
-  EXPECT_NE(bytes(png(none, 0)), a);
+  EXPECT_NE(fileBytes(png(none, 0)), a);
 }
 
 TEST(GhostSequence, TheLinearViewDrawsNoGhosts) {
@@ -65,9 +63,9 @@ TEST(GhostSequence, TheLinearViewDrawsNoGhosts) {
   plain.ghosts.clear();
   const RunReport with = run(fig3(), "linear-ghosts", {1, 1, 1}, ViewSpec::Kind::Linear);
   const RunReport without = run(plain, "linear-plain", {1, 1, 1}, ViewSpec::Kind::Linear);
-  const std::string w = bytes(png(with, 0));
+  const std::string w = fileBytes(png(with, 0));
   ASSERT_FALSE(w.empty());
-  EXPECT_TRUE(w == bytes(png(without, 0)));
+  EXPECT_TRUE(w == fileBytes(png(without, 0)));
   EXPECT_EQ(with.frames.at(0).stages.ghosts, 0.0);
 }
 
