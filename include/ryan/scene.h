@@ -104,17 +104,32 @@ struct Mesh {
 
 enum class LightType { Point, Spot, Directional };
 
+// How a spot light fades between its inner and outer cone (docs/rendering-model.md "Lights"):
+// Gltf, KHR_lights_punctual's reference (a squared linear ramp in cos θ); Blender, Cycles'
+// (a smoothstep over the outer part of the cone, times cos θ), for spots made in Blender.
+enum class SpotFalloff { Gltf, Blender };
+
+// How the intensities of a file's lights are written (include/ryan/light_units.h converts):
+// - Photometric: glTF KHR_lights_punctual's units: point and spot lights in candela (lm/sr),
+//   directional lights in lux (lm/m²). What the glTF spec asks and Blender's exporter writes.
+// - Radiometric: Blender's: point and spot lights as their radiant power in watts (a spot as
+//   the point light its cone is cut from), directional lights as irradiance in W/m².
+enum class LightUnits { Photometric, Radiometric };
+
 // KHR_lights_punctual, in world space (also the shot file's extra lights).
 struct Light {
   std::string name;
   LightType type = LightType::Point;
   glm::vec3 color{1.0f};
-  float intensity = 1.0f;  // candela (point, spot) or lux (directional), as glTF
+  // Radiometric (include/ryan/light_units.h): radiant intensity in W/sr (point, spot) or
+  // irradiance in W/m² (directional); the loader and the shot convert the file's units.
+  float intensity = 1.0f;
   glm::vec3 position{0.0f};
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // the way the light travels (the node's -Z)
   float range = 0.0f;                      // 0: infinite
   float innerConeAngle = 0.0f;             // radians, spot only
   float outerConeAngle = 0.7853981634f;    // radians, spot only
+  SpotFalloff spotFalloff = SpotFalloff::Gltf;
 };
 
 enum class CameraType { Perspective, Orthographic };
@@ -166,8 +181,15 @@ struct Scene {
   }
 };
 
+// How to read what the file does not say for certain.
+struct LoadOptions {
+  // The units of the file's KHR_lights_punctual intensities: photometric, as the spec says,
+  // unless a shot says the tool that wrote the file ignored it (`lights.units`).
+  LightUnits lightUnits = LightUnits::Photometric;
+};
+
 // Loads a .gltf or .glb file (default scene, else scenes[0]). Throws InputError naming the
 // file for anything the loader cannot take; warns (ryan::warn) once per skipped feature.
-Scene loadScene(const std::filesystem::path& file);
+Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = {});
 
 }  // namespace ryan

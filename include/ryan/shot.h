@@ -52,6 +52,11 @@ struct LightKeys {
 // Weights: one channel per lackey, named after it ("weight.NAME"); Displacement: |P' - P|.
 enum class Aov { Depth, Normal, Albedo, ObjectId, Weights, Displacement };
 
+// PNG previews (docs/output.md "View transforms"): Standard, the sRGB transfer function of
+// the linear values clamped to [0, 1]; Filmic, a log encoding and an S-shaped look that
+// rolls highlights off instead of clipping them.
+enum class ViewTransform { Standard, Filmic };
+
 struct RenderSettings {
   int width = 640;
   int height = 360;
@@ -66,6 +71,17 @@ struct RenderSettings {
   // Mirror bounces of metallic smooth surfaces (`render.max_bounces`, 0 turns reflections
   // off; at most RenderOptions::kMaxBounces).
   int maxBounces = 1;
+  // `render.exposure`, in stops: the film's colour is scaled by 2^exposure (EXR and PNG
+  // alike). Keyable: this is its value at the shot's frame (Shot::renderKeys).
+  float exposure = 0.0f;
+  // `render.view_transform`: how the PNG preview maps scene-linear colour to the display
+  // (docs/output.md "View transforms"); the EXR stays scene-linear.
+  ViewTransform viewTransform = ViewTransform::Standard;
+};
+
+// The render values that may be keyed, as the file gives them.
+struct RenderKeys {
+  std::optional<Keyed<float>> exposure;  // stops
 };
 
 enum class DefaultLights { Auto, On, Off };  // Auto: the rig only when there is no light
@@ -192,12 +208,18 @@ struct Shot {
   std::vector<std::string> animations;
   SourceLocation animationsWhere;
   RenderSettings render;
+  RenderKeys renderKeys;
   CameraSpec camera;  // the boss
   // `overview:`: the third-person camera of --view overview (docs/views.md); unset: framed
   // on the scene and every camera's eye.
   std::optional<CameraSpec> overview;
-  std::vector<Light> lights;         // extra lights, world space
+  std::vector<Light> lights;         // extra lights, world space, radiometric (light_units.h)
   std::vector<LightKeys> lightKeys;  // lights[i] as the file gives it
+  // `lights.units`: the units of the scene's KHR_lights_punctual intensities and of the
+  // shot's own lights' (docs/shot-format.md "lights").
+  LightUnits lightUnits = LightUnits::Photometric;
+  // `lights.spot_falloff`: the cone of every spot light, the scene's and the shot's.
+  SpotFalloff spotFalloff = SpotFalloff::Gltf;
   DefaultLights defaultLights = DefaultLights::Auto;
 
   // The non-linear projection (docs/projection-model.md).

@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace ryan {
 
@@ -41,6 +42,12 @@ Film makeFilm(const RenderSettings& rs, const AovSet& aovs,
     film.weights.assign(pixels * film.weightNames.size(), 0.0f);
   }
   return film;
+}
+
+void applyExposure(Film& film, float stops) {
+  if (stops == 0.0f) return;
+  const float scale = std::exp2(stops);
+  for (glm::vec4& c : film.color) c = glm::vec4(glm::vec3(c) * scale, c.w);
 }
 
 }  // namespace render

@@ -26,6 +26,10 @@ struct AovSet {
 Film makeFilm(const RenderSettings& settings, const AovSet& aovs,
               const std::vector<std::string>& weightNames);
 
+// `render.exposure`: the colour (background included, alpha not) times 2^stops, as a camera's
+// exposure scales everything it records (Cycles' Film exposure). 0 stops leaves the film as is.
+void applyExposure(Film& film, float stops);
+
 // What one pixel accumulates over its samples.
 struct PixelAccum {
   glm::vec4 color{0.0f};

@@ -386,6 +386,8 @@ Camera Job::chooseView() const {
 std::vector<Light> Job::frameLights() const {
   std::vector<Light> l = poser_->scene().lights;
   l.insert(l.end(), shot_.lights.begin(), shot_.lights.end());
+  // `lights.spot_falloff` is the job's: the scene's spots and the shot's fade alike.
+  for (Light& light : l) light.spotFalloff = source_.spotFalloff;
   l.insert(l.end(), rig_.begin(), rig_.end());
   return l;
 }

@@ -210,6 +210,7 @@ Film Renderer::render(const FrameInput& frame, RenderStats& stats) const {
   const shade::RayCounts rays = tiles.renderTiles(threads, options.progress);
   stats.renderSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  render::applyExposure(film, rs.exposure);
   stats.primaryRays = rays.primary;
   stats.shadowRays = rays.shadow;
   stats.reflectionRays = rays.reflection;

@@ -16,7 +16,8 @@ double secondsBetween(Clock::time_point a, Clock::time_point b) {
 
 }  // namespace
 
-ScenePoser::ScenePoser(const Shot& shot) : anim_(loadAnimatedScene(shot.scene)) {
+ScenePoser::ScenePoser(const Shot& shot)
+    : anim_(loadAnimatedScene(shot.scene, LoadOptions{.lightUnits = shot.lightUnits})) {
   if (!shot.animations.empty()) selectAnimations(anim_, shot.animations, shot.animationsWhere);
   animated_ = anim_.animated();
   // A static scene is loadScene's and is never posed: the poser keeps only the copy it renders.

@@ -92,7 +92,8 @@ std::optional<SceneCamera> readCamera(const GltfFile& file, std::size_t node,
 
 // The light node `node` carries, placed at `world`; nullopt when it carries none, or (with a
 // warning) when the transform leaves it no direction.
-std::optional<Light> readLight(const GltfFile& file, std::size_t node, const glm::mat4& world);
+std::optional<Light> readLight(const GltfFile& file, std::size_t node, const glm::mat4& world,
+                               LightUnits units);
 
 // ---- gltf_meshes.cpp: primitives, decoded once and placed per instance --------------------
 

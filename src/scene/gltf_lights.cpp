@@ -1,6 +1,8 @@
 // KHR_lights_punctual: point, spot and directional lights placed by their nodes, with the
-// extension's values as the file gives them (docs/rendering-model.md, "Lights").
+// extension's values as the file gives them (docs/rendering-model.md, "Lights"), the
+// intensity converted to the renderer's radiometric units ("Light units").
 #include <fmt/format.h>
+#include <ryan/light_units.h>
 
 #include <cmath>
 
@@ -38,7 +40,8 @@ int lightIndex(const GltfFile& file, std::size_t node) {
 
 }  // namespace
 
-std::optional<Light> readLight(const GltfFile& file, std::size_t node, const glm::mat4& world) {
+std::optional<Light> readLight(const GltfFile& file, std::size_t node, const glm::mat4& world,
+                               LightUnits units) {
   const int index = lightIndex(file, node);
   if (index < 0) return std::nullopt;
   const auto& n = file.model.nodes[node];
@@ -47,7 +50,7 @@ std::optional<Light> readLight(const GltfFile& file, std::size_t node, const glm
   out.name = !n.name.empty() ? n.name : !l.name.empty() ? l.name : fmt::format("light{}", index);
   out.type = lightType(file, l, index);
   if (l.color.size() == 3) out.color = {f32(l.color[0]), f32(l.color[1]), f32(l.color[2])};
-  out.intensity = f32(l.intensity);
+  out.intensity = f32(l.intensity);  // checked below, then converted
   out.range = f32(l.range);
   out.innerConeAngle = f32(l.spot.innerConeAngle);
   out.outerConeAngle = f32(l.spot.outerConeAngle);
@@ -65,6 +68,7 @@ std::optional<Light> readLight(const GltfFile& file, std::size_t node, const glm
     if (!std::isfinite(v) || v < 0.0f)
       file.fail(
           fmt::format("light {} ('{}'): a parameter is negative or not finite", index, l.name));
+  out.intensity = radiometricIntensity(out.type, out.intensity, units);
   return out;
 }
 

@@ -34,7 +34,8 @@ bool posable(const tinygltf::Model& model) {
 
 class Loader {
  public:
-  Loader(const std::filesystem::path& file, AnimatedScene* keep) : file_(file), keep_(keep) {}
+  Loader(const std::filesystem::path& file, const LoadOptions& options, AnimatedScene* keep)
+      : file_(file), options_(options), keep_(keep) {}
 
   Scene load() {
     checkExtensions();
@@ -82,7 +83,7 @@ class Loader {
         node.camera = int(scene_.cameras.size());
         scene_.cameras.push_back(*camera);
       }
-      if (auto light = readLight(file_, i, node.world)) {
+      if (auto light = readLight(file_, i, node.world, options_.lightUnits)) {
         node.light = int(scene_.lights.size());
         scene_.lights.push_back(*light);
       }
@@ -135,6 +136,7 @@ class Loader {
   }
 
   GltfFile file_;
+  LoadOptions options_;
   AnimatedScene* keep_ = nullptr;  // loadAnimatedScene: also keep what posing needs
   Scene scene_;
   int nextObjectId_ = 1;
@@ -142,11 +144,13 @@ class Loader {
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file) { return Loader(file, nullptr).load(); }
+Scene loadScene(const std::filesystem::path& file, const LoadOptions& options) {
+  return Loader(file, options, nullptr).load();
+}
 
-AnimatedScene loadAnimatedScene(const std::filesystem::path& file) {
+AnimatedScene loadAnimatedScene(const std::filesystem::path& file, const LoadOptions& options) {
   AnimatedScene anim;
-  anim.scene = Loader(file, &anim).load();
+  anim.scene = Loader(file, options, &anim).load();
   finishAnimatedScene(anim);
   return anim;
 }

@@ -182,12 +182,38 @@ SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
   return s;
 }
 
+float spotCone(const Light& light, float cosTheta) {
+  const float cosOuter = std::cos(light.outerConeAngle);
+  if (light.spotFalloff == SpotFalloff::Blender) {
+    // Cycles 3.4's spot_attenuation, with the spot Blender's glTF importer makes of the cone:
+    // spot_size = 2 outer, spot_blend = 1 - inner / outer. Inside the cone the light is
+    // cos θ, times a smoothstep over the last `blend` of the way from the axis (in 1 - cos θ).
+    if (!(cosTheta > cosOuter)) return 0.0f;
+    const float blend = light.outerConeAngle > 0.0f
+                            ? std::clamp(1.0f - light.innerConeAngle / light.outerConeAngle, 0.0f, 1.0f)
+                            : 0.0f;
+    const float smooth = (1.0f - cosOuter) * blend;
+    const float t = cosTheta - cosOuter;
+    if (smooth > 0.0f && t < smooth) {
+      const float x = t / smooth;
+      return cosTheta * x * x * (3.0f - 2.0f * x);
+    }
+    return cosTheta;
+  }
+  // The extension's reference cone: linear in cos θ between cos(outer) and cos(inner), squared.
+  const float cosInner = std::cos(light.innerConeAngle);
+  const float scale = 1.0f / std::max(0.001f, cosInner - cosOuter);
+  const float offset = -cosOuter * scale;
+  const float t = std::clamp(cosTheta * scale + offset, 0.0f, 1.0f);
+  return t * t;
+}
+
 LightSample sampleLight(const Light& light, const glm::vec3& position) {
   LightSample ls;
   if (light.type == LightType::Directional) {
     ls.toLight = -safeNormalize(light.direction, glm::vec3(0.0f, 0.0f, -1.0f));
     ls.distance = std::numeric_limits<float>::infinity();
-    ls.radiance = light.color * light.intensity;  // lux
+    ls.radiance = light.color * light.intensity;  // W/m²
     return ls;
   }
   const glm::vec3 d = light.position - position;
@@ -196,7 +222,7 @@ LightSample sampleLight(const Light& light, const glm::vec3& position) {
   const float dist = std::sqrt(d2);
   ls.toLight = d / dist;
   ls.distance = dist;
-  float atten = light.intensity / d2;  // candela -> lux at distance d
+  float atten = light.intensity / d2;  // W/sr -> W/m² at distance d
   if (light.range > 0.0f) {
     // KHR_lights_punctual's recommended smooth cut-off to zero at `range`.
     const float r = dist / light.range;
@@ -205,15 +231,8 @@ LightSample sampleLight(const Light& light, const glm::vec3& position) {
     atten *= w * w;
   }
   if (light.type == LightType::Spot) {
-    // The extension's reference cone: smooth between cos(outer) and cos(inner), squared.
-    const float cosOuter = std::cos(light.outerConeAngle);
-    const float cosInner = std::cos(light.innerConeAngle);
-    const float scale = 1.0f / std::max(0.001f, cosInner - cosOuter);
-    const float offset = -cosOuter * scale;
     const glm::vec3 axis = safeNormalize(light.direction, glm::vec3(0.0f, 0.0f, -1.0f));
-    const float cd = glm::dot(axis, -ls.toLight);
-    const float t = std::clamp(cd * scale + offset, 0.0f, 1.0f);
-    atten *= t * t;
+    atten *= spotCone(light, glm::dot(axis, -ls.toLight));
   }
   ls.radiance = light.color * atten;
   return ls;

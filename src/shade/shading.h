@@ -51,10 +51,15 @@ float evaluateAlpha(const Scene& scene, const Material& material, const SurfaceI
 struct LightSample {
   glm::vec3 toLight{0.0f, 0.0f, 1.0f};  // unit direction from the point to the light
   float distance = 0.0f;                // to the light; +inf for directional
-  glm::vec3 radiance{0.0f};             // irradiance on a surface facing the light (glTF units:
-                                        // intensity / d^2 with range window, spot cone smoothstep)
+  glm::vec3 radiance{0.0f};             // irradiance on a surface facing the light, W/m²:
+                                        // intensity / d^2 with range window and spot cone
 };
 LightSample sampleLight(const Light& light, const glm::vec3& position);
+
+// The spot cone's attenuation at angle θ from the axis (cosTheta = cos θ), as
+// light.spotFalloff says: 1 on the axis for Gltf, cos θ inside the blend for Blender; 0
+// outside the outer cone (docs/rendering-model.md "Lights").
+float spotCone(const Light& light, float cosTheta);
 
 // GGX (Trowbridge-Reitz) specular + Lambert diffuse, glTF 2.0 Appendix B model, times the
 // cosine term: returns the reflected radiance per unit incident irradiance, so

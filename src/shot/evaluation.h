@@ -63,6 +63,9 @@ class Sample {
   const Evaluation* at_;
 };
 
+// `render.exposure`, in stops: 2^±32 keeps any radiance a float holds finite and non-zero.
+inline const NumberRange kExposureStops = NumberRange::between(-32, 32, false, false);
+
 // "lackeys[0]" + "near" = "lackeys[0].near": the key a value has, given or not.
 std::string keyIn(const std::string& section, std::string_view name);
 

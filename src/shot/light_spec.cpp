@@ -1,5 +1,7 @@
 #include "shot/light_spec.h"
 
+#include <ryan/light_units.h>
+
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
@@ -52,8 +54,6 @@ void evaluateCones(const LightKeys& k, const Evaluation& at, Light& light) {
   light.outerConeAngle = static_cast<float>(outerDeg) * kDegrees;
 }
 
-}  // namespace
-
 Light readLight(const Field& item, std::size_t index, LightKeys& keys) {
   const Map m = item.asMap({"name", "type", "position", "direction", "target", "color", "intensity",
                             "range", "inner_cone", "outer_cone"});
@@ -82,7 +82,31 @@ Light readLight(const Field& item, std::size_t index, LightKeys& keys) {
   return light;
 }
 
-void evaluateLight(const LightKeys& k, const Evaluation& at, Light& light) {
+}  // namespace
+
+void readLights(const Field& f, Shot& s) {
+  if (!f || f.isNull()) return;
+  Field list = f;
+  if (f.isMap()) {
+    const Map m = f.asMap({"units", "spot_falloff", "extra"});
+    if (const Field v = m["units"])
+      s.lightUnits = v.asChoice({"photometric", "radiometric"}) == 0 ? LightUnits::Photometric
+                                                                     : LightUnits::Radiometric;
+    if (const Field v = m["spot_falloff"])
+      s.spotFalloff =
+          v.asChoice({"gltf", "blender"}) == 0 ? SpotFalloff::Gltf : SpotFalloff::Blender;
+    list = m["extra"];
+  } else if (!f.isList()) {
+    f.fail(fmt::format("expected a list of lights or a map of units, spot_falloff, extra, got {}",
+                       f.describe()));
+  }
+  for (const Field& item : list ? list.asList() : std::vector<Field>{}) {
+    s.lightKeys.emplace_back();
+    s.lights.push_back(readLight(item, s.lights.size(), s.lightKeys.back()));
+  }
+}
+
+void evaluateLight(const LightKeys& k, const Evaluation& at, LightUnits units, Light& light) {
   if (k.position) light.position = Sample(*k.position, at).vec3();
   if (k.direction) {
     const Sample direction(*k.direction, at);
@@ -97,8 +121,10 @@ void evaluateLight(const LightKeys& k, const Evaluation& at, Light& light) {
     light.direction = glm::normalize(d);
   }
   if (k.color) light.color = Sample(*k.color, at).vec3(NumberRange::atLeast(0));
-  if (k.intensity)
-    light.intensity = static_cast<float>(Sample(*k.intensity, at).number(NumberRange::atLeast(0)));
+  const float written =
+      k.intensity ? static_cast<float>(Sample(*k.intensity, at).number(NumberRange::atLeast(0)))
+                  : 1.0f;
+  light.intensity = radiometricIntensity(light.type, written, units);
   if (k.range)
     light.range = static_cast<float>(Sample(*k.range, at).number(NumberRange::atLeast(0)));
   evaluateCones(k, at, light);  // the defaults for a light without cones

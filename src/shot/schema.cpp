@@ -265,7 +265,7 @@ void Field::failExpected(const std::string& what) const {
   if (!animatable_ && isCurve())
     fail(
         fmt::format("expected {}, got keyframes: only values under camera, boss, overview, "
-                    "lights, lackeys, constraints and ghosts can be keyed",
+                    "lights, lackeys, constraints and ghosts can be keyed, and render.exposure",
                     what));
   fail(fmt::format("expected {}, got {}", what, describe()));
 }

@@ -89,9 +89,15 @@ std::vector<std::size_t> readChoiceSet(const Field& f,
   return out;
 }
 
-void readRender(const Field& f, const Shot& s, RenderSettings& r) {
+void readRender(const Field& f, Shot& s, RenderSettings& r) {
   const Map m = f.asMap({"resolution", "samples", "tile_size", "output", "formats", "aovs",
-                         "background", "ambient", "max_bounces"});
+                         "background", "ambient", "max_bounces", "exposure", "view_transform"});
+  // The one keyable render value: exposure may follow the light through a shot.
+  if (const Field v = m["exposure"].animatable())
+    s.renderKeys.exposure = v.asKeyed<float>(shot::kExposureStops);
+  if (const Field v = m["view_transform"])
+    r.viewTransform =
+        v.asChoice({"standard", "filmic"}) == 0 ? ViewTransform::Standard : ViewTransform::Filmic;
   if (const Field v = m["max_bounces"]) r.maxBounces = v.asInt(IntRange{0, 2});
   if (const Field res = m["resolution"]) {
     const std::vector<int> wh = res.asInts(2, IntRange{1, 16384});
@@ -256,11 +262,7 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
   if (const Field ov = top["overview"])
     s.overview = shot::readCameraSpec(ov.animatable().asMap(shot::cameraKeys()));
 
-  const Field lights = top["lights"].animatable();
-  for (const Field& item : lights.present() ? lights.asList() : std::vector<Field>{}) {
-    s.lightKeys.emplace_back();
-    s.lights.push_back(shot::readLight(item, s.lights.size(), s.lightKeys.back()));
-  }
+  shot::readLights(top["lights"].animatable(), s);
 
   if (const Field v = top["default_lights"]) {
     static const DefaultLights modes[] = {DefaultLights::Auto, DefaultLights::On,

@@ -23,7 +23,9 @@ void evaluateShot(Shot& s, const Evaluation& at) {
   evaluateCamera(s.camera.keys, at, s.camera);
   if (s.overview) evaluateCamera(s.overview->keys, at, *s.overview);
   for (std::size_t i = 0; i < s.lightKeys.size(); ++i)
-    evaluateLight(s.lightKeys[i], at, s.lights[i]);
+    evaluateLight(s.lightKeys[i], at, s.lightUnits, s.lights[i]);
+  if (s.renderKeys.exposure)
+    s.render.exposure = float(Sample(*s.renderKeys.exposure, at).number(kExposureStops));
   for (LackeySpec& l : s.lackeys) evaluateLackey(l, at);
   for (ConstraintSpec& c : s.constraints) evaluateConstraint(c, at);
   for (GhostSpec& g : s.ghosts) evaluateGhost(g, at);

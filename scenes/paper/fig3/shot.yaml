@@ -11,8 +11,8 @@ render:
 camera: {eye: [0, 1.3, 5], target: [0, 0.8, 0], fov: 40}
 default_lights: off
 lights:
-  - {name: sun, type: directional, direction: [-0.3, -1, -0.4], intensity: 2.5}
-  - {name: fill, type: point, position: [-1, 2.5, 3.5], intensity: 8}
+  - {name: sun, type: directional, direction: [-0.3, -1, -0.4], intensity: 1707.5}
+  - {name: fill, type: point, position: [-1, 2.5, 3.5], intensity: 5464}
 illumination: boss
 # The lackey looks down on the figure from the front right; its painted weight (0 at the
 # feet, 1 at the head) bends the upper body towards the lackey's view.

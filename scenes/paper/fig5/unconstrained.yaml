@@ -8,8 +8,8 @@ render:
 camera: {eye: [0, 1.6, 2.8], target: [0, 1.2, -1.5], fov: 55}
 default_lights: off
 lights:
-  - {name: lamp, type: point, position: [0, 2.6, 0.5], intensity: 12}
-  - {name: fill, type: directional, direction: [0.3, -1, -0.6], intensity: 1}
+  - {name: lamp, type: point, position: [0, 2.6, 0.5], intensity: 8196}
+  - {name: fill, type: directional, direction: [0.3, -1, -0.6], intensity: 683}
 illumination: boss
 # A strong lackey: low on the left in front of the table, looking up across the room; weight 1
 # on everything.

@@ -11,8 +11,8 @@ camera: {eye: [0, 1.4, 4], target: [0.3, 0.8, 0], fov: 40}
 overview: {eye: [-2.2, 2.4, 3.2], target: [0.4, 0.8, 0], fov: 45}
 default_lights: off
 lights:
-  - {name: sun, type: directional, direction: [-0.4, -1, -0.5], intensity: 2.5}
-  - {name: fill, type: point, position: [1, 2.5, 3], intensity: 6}
+  - {name: sun, type: directional, direction: [-0.4, -1, -0.5], intensity: 1707.5}
+  - {name: fill, type: point, position: [1, 2.5, 3], intensity: 4098}
 illumination: boss
 # The lackey looks down on the pillar from the right; weight 1 on the pillar alone. The
 # constraint makes F_f (PillarFrom, on the pillar's axis), seen through the lackey, appear

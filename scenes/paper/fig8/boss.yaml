@@ -11,7 +11,7 @@ default_lights: off
 # A dim key from the front, and a light in front of each side lackey (45° off the axis): from
 # the boss their highlights sit near the middle of the body, from the lackeys near its edges.
 lights:
-  - {name: key, type: point, position: [0.5, 2, 3], intensity: 3}
-  - {name: side_left, type: point, position: [-2.5, 1.6, 2.5], intensity: 25}
-  - {name: side_right, type: point, position: [2.5, 1.6, 2.5], intensity: 25}
+  - {name: key, type: point, position: [0.5, 2, 3], intensity: 2049}
+  - {name: side_left, type: point, position: [-2.5, 1.6, 2.5], intensity: 17075}
+  - {name: side_right, type: point, position: [2.5, 1.6, 2.5], intensity: 17075}
 illumination: blend

@@ -11,9 +11,9 @@ default_lights: off
 # A dim key from the front, and a light in front of each side lackey (45° off the axis): from
 # the boss their highlights sit near the middle of the body, from the lackeys near its edges.
 lights:
-  - {name: key, type: point, position: [0.5, 2, 3], intensity: 3}
-  - {name: side_left, type: point, position: [-2.5, 1.6, 2.5], intensity: 25}
-  - {name: side_right, type: point, position: [2.5, 1.6, 2.5], intensity: 25}
+  - {name: key, type: point, position: [0.5, 2, 3], intensity: 2049}
+  - {name: side_left, type: point, position: [-2.5, 1.6, 2.5], intensity: 17075}
+  - {name: side_right, type: point, position: [2.5, 1.6, 2.5], intensity: 17075}
 illumination: blend
 # Two shade-only lackeys (deform: false: no geometry moves) at the figure's sides. A point's
 # weight for a lackey rises with how squarely its normal faces that lackey's eye, so the
