@@ -58,7 +58,7 @@ enum class Eyes { None, SamePass, SeparatePass };
 void run(benchmark::State& state, ryan::BlendMode blend, std::size_t vertices,
          Eyes eyes = Eyes::None) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  const ryan::ProjectionFrame frame = ryan::ProjectionFrame::build(benchSetup(blend), {}, false);
+  const ryan::FrameProjection frame = ryan::FrameProjection::build(benchSetup(blend), {}, false);
   const BenchMesh& m = benchMesh();
   ryan::MeshView view;
   view.name = "bench";

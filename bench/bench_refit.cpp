@@ -39,7 +39,7 @@ const Scene& benchScene() {
 }
 
 // The bench_deform setup, with the lackeys moved by `t` (a second frame).
-ProjectionFrame benchFrame(float t) {
+FrameProjection benchFrame(float t) {
   ProjectionSetup s;
   s.boss = Camera::lookAt({0.0f, 1.0f, 8.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.8f, 1.6f,
                           0.1f, 100.0f);
@@ -55,7 +55,7 @@ ProjectionFrame benchFrame(float t) {
     s.lackeys.push_back(l);
   }
   s.normalize = true;
-  return ProjectionFrame::build(s, {}, false);
+  return FrameProjection::build(s, {}, false);
 }
 
 const Deformation& benchDeformation(int which) {
@@ -72,7 +72,7 @@ trace::AccelOptions refittable() {
 
 void BM_DeformScene(benchmark::State& state) {
   const Scene& scene = benchScene();
-  const ProjectionFrame frame = benchFrame(0.0f);
+  const FrameProjection frame = benchFrame(0.0f);
   std::size_t vertices = 0;
   for (const Mesh& m : scene.meshes) vertices += m.positions.size();
   for (auto _ : state) {
@@ -88,7 +88,7 @@ void BM_DeformScene(benchmark::State& state) {
 // virtual eyes.
 void BM_DeformMeshOnly(benchmark::State& state) {
   const Scene& scene = benchScene();
-  const ProjectionFrame frame = benchFrame(0.0f);
+  const FrameProjection frame = benchFrame(0.0f);
   std::vector<std::vector<glm::vec3>> out;
   std::vector<std::vector<float>> w;
   for (const Mesh& m : scene.meshes) {

@@ -41,7 +41,7 @@ struct Sequence {
   double time[2] = {0.0, 0.0};
   Scene posed[2];    // base meshes at each time (what subdivision reads)
   Scene refined[2];  // the undeformed scene of each frame
-  std::optional<ProjectionFrame> frame[2];
+  std::optional<FrameProjection> frame[2];
   Deformation deformation[2];
   std::size_t vertices = 0;
 
@@ -57,7 +57,7 @@ struct Sequence {
       refined[k] = pass->active() ? pass->apply(posed[k]) : posed[k];
       const Camera boss = resolveBossCamera(shot, refined[k]);
       frame[k].emplace(
-          ProjectionFrame::build(resolveProjection(shot, refined[k], boss), mid + k, false));
+          FrameProjection::build(resolveProjection(shot, refined[k], boss), mid + k, false));
       deformation[k] = deformScene(*frame[k], refined[k]);
     }
     for (const Mesh& m : refined[0].meshes) vertices += m.positions.size();
@@ -99,7 +99,7 @@ void BM_Subdivide(benchmark::State& state) {
 void BM_Weights(benchmark::State& state) {
   threads(state);
   const Sequence& s = sequence();
-  const ProjectionFrame& frame = *s.frame[0];
+  const FrameProjection& frame = *s.frame[0];
   const std::size_t nLackeys = frame.lackeyCount();
   std::vector<glm::vec3> eyes, axes;
   for (std::size_t i = 0; i < nLackeys; ++i) {
@@ -176,7 +176,7 @@ void BM_DeformScene(benchmark::State& state) {
 void BM_DeformMeshesOnePass(benchmark::State& state) {
   threads(state);
   const Sequence& s = sequence();
-  const ProjectionFrame& frame = *s.frame[0];
+  const FrameProjection& frame = *s.frame[0];
   const std::size_t nLackeys = frame.lackeyCount();
   const std::vector<Mesh>& meshes = s.refined[0].meshes;
   std::vector<std::vector<glm::vec3>> positions(meshes.size()), eyes(meshes.size());

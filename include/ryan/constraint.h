@@ -13,7 +13,7 @@
 namespace ryan {
 
 // A reference frame, local -> world = translation * rotation * scale (no shear).
-struct ConstraintFrame {
+struct CoordinateFrame {
   glm::dvec3 translation{0.0};
   glm::dquat rotation{1.0, 0.0, 0.0, 0.0};  // w, x, y, z; normalised when used
   glm::dvec3 scale{1.0};
@@ -22,11 +22,11 @@ struct ConstraintFrame {
 
   // Rotation from Euler angles in degrees, applied X, then Y, then Z (R = Rz Ry Rx), as the
   // shot file writes them.
-  static ConstraintFrame fromEulerDegrees(const glm::dvec3& translation,
+  static CoordinateFrame fromEulerDegrees(const glm::dvec3& translation,
                                           const glm::dvec3& eulerDegrees, const glm::dvec3& scale);
   // A glTF node's world matrix decomposed into TRS. A mirror (det < 0) becomes a negative x
   // scale. Throws InputError "<what>: ..." for non-finite values, a zero axis or shear.
-  static ConstraintFrame fromMatrix(const glm::dmat4& m, const std::string& what);
+  static CoordinateFrame fromMatrix(const glm::dmat4& m, const std::string& what);
 };
 
 // Con = Cart(S_b F_t) Cart(S_i F_f)^-1. Where it applies (its scope):
@@ -38,8 +38,8 @@ struct ConstraintFrame {
 // constraintsFor in projection.h); several matches of that scope are blended per vertex.
 struct Constraint {
   std::string name;                  // for messages
-  ConstraintFrame from;              // F_f, seen through the lackey
-  ConstraintFrame to;                // F_t, seen through the boss
+  CoordinateFrame from;              // F_f, seen through the lackey
+  CoordinateFrame to;                // F_t, seen through the boss
   std::vector<std::string> objects;  // glTF node names or glob patterns; empty: all objects
 };
 
@@ -56,15 +56,15 @@ glm::dmat4 constraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, 
                             const std::string& what);
 
 // The same without throwing (per-vertex use): false where it would throw.
-bool tryConstraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey,
-                         const glm::dmat4& frameTo, const glm::dmat4& frameFrom, glm::dmat4& out);
+bool tryConstraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, const glm::dmat4& to,
+                         const glm::dmat4& from, glm::dmat4& out);
 
 // Several constraints on one object (§2.1 end): the frames blended for point p with weights
 // proportional to 1 / |p - origin(F_f j)|, normalised; translation and scale linearly,
 // rotation as the normalised quaternion mean, each quaternion sign-aligned to the first. A
 // point on an origin takes that frame. Writes F_f(p) and F_t(p). `constraints` is not empty.
-void blendConstraintFrames(std::span<const Constraint* const> constraints, const glm::dvec3& p,
-                           ConstraintFrame& from, ConstraintFrame& to);
+void blendCoordinateFrames(std::span<const Constraint* const> constraints, const glm::dvec3& p,
+                           CoordinateFrame& from, CoordinateFrame& to);
 
 // Index of the constraint whose F_f origin is exactly p, or -1.
 int constraintAtOrigin(std::span<const Constraint* const> constraints, const glm::dvec3& p);

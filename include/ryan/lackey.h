@@ -1,5 +1,5 @@
 // A lackey camera as the shot describes it (paper §2, docs/projection-model.md): its pose, its
-// slab, its weight terms, constraints and chain link. A plain description; ProjectionFrame turns it
+// slab, its weight terms, constraints and chain link. A plain description; FrameProjection turns it
 // into matrices for one frame. Angles in radians, lengths in scene units.
 #pragma once
 

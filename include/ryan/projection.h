@@ -29,7 +29,7 @@ struct ProjectionSetup {
 };
 
 // A camera on a lackey's path with its matrices: S = V M C and A = S_b^-1 Con S for Con = I
-// and for each constraint that can apply to the term (index into ProjectionFrame::constraints).
+// and for each constraint that can apply to the term (index into FrameProjection::constraints).
 struct PathCamera {
   Camera camera;
   glm::dmat4 s{1.0};                     // S (the paper's Apre, Eq. 4)
@@ -53,13 +53,13 @@ struct ConstraintEntry {
   int lackey = -1;  // -1: shared (ProjectionSetup::constraints), else that lackey's own
 };
 
-class ProjectionFrame {
+class FrameProjection {
  public:
   // Precomputes every matrix. Throws InputError naming the lackey (and frame when given) for a
   // bad camera, an unknown parent or a cycle, a constraint frame behind a camera, a singular or
   // non-finite matrix, or a log blend where no real logarithm exists. Warns (ryan::warn) when a
   // lackey's mapped depth at infinity exceeds the boss's (its singular plane is in front).
-  static ProjectionFrame build(const ProjectionSetup& setup, std::optional<int> frame = {},
+  static FrameProjection build(const ProjectionSetup& setup, std::optional<int> frame = {},
                                bool warnings = true);
 
   const ProjectionSetup& setup() const { return setup_; }
@@ -111,7 +111,7 @@ T walkChain(double w, const T& c0, int m, PathPoint&& pathPoint) {
 // `virtual`, paper §3.3): eye_b + sum over terms of (eye(w) - eye_b), where eye(w) walks a
 // chain's eyes like the points (c0 = the boss) and is lerp(eye_b, eye_i, w) for one lackey.
 // `weights` is one vertex's row of deformMesh's output (lackeyCount() entries).
-glm::vec3 virtualEye(const ProjectionFrame& frame, std::span<const float> weights);
+glm::vec3 virtualEye(const FrameProjection& projection, std::span<const float> weights);
 
 // The vertices of one mesh, undeformed, world space.
 struct MeshView {
@@ -142,7 +142,7 @@ inline constexpr std::size_t kSerialDeformVertices = 8192;
 // lackey per vertex (after the validity rule and normalisation; 0 for path-only lackeys);
 // `virtualEyes` is empty or positions.size(): virtualEye of each vertex's weights. Output is
 // always finite: where every term is skipped, P' = P.
-DeformStats deformMesh(const ProjectionFrame& frame, const MeshView& mesh,
+DeformStats deformMesh(const FrameProjection& projection, const MeshView& mesh,
                        std::span<glm::vec3> deformed, std::span<float> weights = {},
                        std::span<glm::vec3> virtualEyes = {});
 

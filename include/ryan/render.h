@@ -64,7 +64,7 @@ struct Deformation {
   std::vector<std::vector<float>> weights;          // vertexCount * lackeys.size()
   std::vector<std::vector<glm::vec3>> virtualEyes;  // per vertex (Illumination::Virtual)
   glm::vec3 bossEye{0.0f};                          // the boss eye the terms were built with (c0)
-  std::vector<BlendTerm> terms;  // ProjectionFrame::terms(): the views of Illumination::Blend
+  std::vector<BlendTerm> terms;  // FrameProjection::terms(): the views of Illumination::Blend
 };
 
 // Ghost copies (paper §3.4, Fig. 3; docs/rendering-model.md "Ghosts"): meshes as they are at
@@ -91,7 +91,7 @@ struct GhostSet {
 // Evaluates weights and deformation of every mesh for one frame (src/projection does the
 // math; OpenMP over vertices). Never NaN or Inf. A mesh no lackey gives a weight (all its
 // weights 0, so P' = P) keeps empty vectors: nothing to store, nothing to refit.
-Deformation deformScene(const ProjectionFrame& frame, const Scene& scene);
+Deformation deformScene(const FrameProjection& projection, const Scene& scene);
 
 // RenderOptions::meshIllumination for a shot: per Scene mesh, the mode of the first of
 // shot.illuminationObjects whose nodes match the mesh's node name, else shot.illumination.

@@ -89,22 +89,22 @@ enum class ShadowSource { Undeformed, Deformed };
 
 // A constraint frame as the shot gives it: explicit TRS, or a glTF node's world frame
 // (`node`, resolved against the scene; then `frame` is unused).
-struct FrameKeys {  // of an explicit TRS, as the file gives them
+struct CoordinateFrameKeys {  // of an explicit TRS, as the file gives them
   std::optional<Keyed<glm::dvec3>> position, scale, euler;  // a single scale number: splat
   std::optional<Keyed<glm::dvec4>> quaternion;              // [x, y, z, w]
 };
-struct FrameSpec {
-  ConstraintFrame frame;
+struct CoordinateFrameSpec {
+  CoordinateFrame frame;
   std::string node;
   SourceLocation where;
-  FrameKeys keys;
+  CoordinateFrameKeys keys;
 };
 
 // A constraint before its node frames are resolved (docs/shot-format.md "constraints").
 struct ConstraintSpec {
   std::string name;                  // default "constraints[i]" / "lackeys[j].constraints[i]"
-  FrameSpec from;                    // F_f, seen through the lackey
-  FrameSpec to;                      // F_t, seen through the boss
+  CoordinateFrameSpec from;          // F_f, seen through the lackey
+  CoordinateFrameSpec to;            // F_t, seen through the boss
   std::vector<std::string> objects;  // node names / globs; empty: all objects
   SourceLocation where;
   SourceLocation objectsWhere;

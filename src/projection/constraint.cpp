@@ -11,7 +11,7 @@
 
 namespace ryan {
 
-glm::dmat4 ConstraintFrame::matrix() const {
+glm::dmat4 CoordinateFrame::matrix() const {
   glm::dmat4 m = glm::dmat4(glm::mat3_cast(detail::unitQuat(rotation)));
   m[0] *= scale.x;
   m[1] *= scale.y;
@@ -20,11 +20,11 @@ glm::dmat4 ConstraintFrame::matrix() const {
   return m;
 }
 
-ConstraintFrame ConstraintFrame::fromEulerDegrees(const glm::dvec3& translation,
+CoordinateFrame CoordinateFrame::fromEulerDegrees(const glm::dvec3& translation,
                                                   const glm::dvec3& eulerDegrees,
                                                   const glm::dvec3& scale) {
   const glm::dvec3 r = glm::radians(eulerDegrees);
-  ConstraintFrame f;
+  CoordinateFrame f;
   f.translation = translation;
   f.rotation = glm::angleAxis(r.z, glm::dvec3(0.0, 0.0, 1.0)) *
                glm::angleAxis(r.y, glm::dvec3(0.0, 1.0, 0.0)) *
@@ -33,7 +33,7 @@ ConstraintFrame ConstraintFrame::fromEulerDegrees(const glm::dvec3& translation,
   return f;
 }
 
-ConstraintFrame ConstraintFrame::fromMatrix(const glm::dmat4& m, const std::string& what) {
+CoordinateFrame CoordinateFrame::fromMatrix(const glm::dmat4& m, const std::string& what) {
   if (!detail::finite(m)) throw InputError(what + ": frame matrix has non-finite entries");
   if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
     throw InputError(what + ": frame matrix is projective, not translation-rotation-scale");
@@ -51,7 +51,7 @@ ConstraintFrame ConstraintFrame::fromMatrix(const glm::dmat4& m, const std::stri
     scale.x = -scale.x;
     axis[0] = -axis[0];
   }
-  ConstraintFrame f;
+  CoordinateFrame f;
   f.translation = glm::dvec3(m[3]);
   f.rotation = glm::normalize(glm::quat_cast(glm::dmat3(axis[0], axis[1], axis[2])));
   f.scale = scale;
@@ -92,11 +92,10 @@ bool invertAffine(const glm::dmat4& m, glm::dmat4& out) {
 
 }  // namespace
 
-bool tryConstraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey,
-                         const glm::dmat4& frameTo, const glm::dmat4& frameFrom, glm::dmat4& out) {
+bool tryConstraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, const glm::dmat4& to,
+                         const glm::dmat4& from, glm::dmat4& out) {
   glm::dmat4 cartTo, cartFrom, cartFromInv;
-  if (!cartesianize(sBoss, frameTo, cartTo) || !cartesianize(sLackey, frameFrom, cartFrom))
-    return false;
+  if (!cartesianize(sBoss, to, cartTo) || !cartesianize(sLackey, from, cartFrom)) return false;
   if (!invertAffine(cartFrom, cartFromInv)) return false;
   out = cartTo * cartFromInv;
   return detail::finite(out);
@@ -105,7 +104,7 @@ bool tryConstraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey,
 glm::dmat4 constraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, const Constraint& c,
                             const std::string& what) {
   const std::string who = what + ": constraint '" + c.name + "'";
-  for (const ConstraintFrame* f : {&c.from, &c.to})
+  for (const CoordinateFrame* f : {&c.from, &c.to})
     if (!detail::finite(f->translation) || !detail::finite(f->scale) ||
         !detail::finite(glm::dvec4(f->rotation.x, f->rotation.y, f->rotation.z, f->rotation.w)) ||
         !(glm::length(f->rotation) > 0.0))
@@ -133,8 +132,8 @@ int constraintAtOrigin(std::span<const Constraint* const> constraints, const glm
   return -1;
 }
 
-void blendConstraintFrames(std::span<const Constraint* const> constraints, const glm::dvec3& p,
-                           ConstraintFrame& from, ConstraintFrame& to) {
+void blendCoordinateFrames(std::span<const Constraint* const> constraints, const glm::dvec3& p,
+                           CoordinateFrame& from, CoordinateFrame& to) {
   const int at = constraintAtOrigin(constraints, p);
   if (at >= 0 || constraints.size() == 1) {
     const Constraint& c = *constraints[at >= 0 ? static_cast<std::size_t>(at) : 0];

@@ -1,5 +1,5 @@
 // Per-vertex deformation (paper Eq. 2, 4; §2.1 multiple constraints; §2.3 chains;
-// docs/projection-model.md). Matrices come precomputed from ProjectionFrame. The vertices are
+// docs/projection-model.md). Matrices come precomputed from FrameProjection. The vertices are
 // processed in blocks of detail::kBlock, each pass over a block a loop over plain arrays that
 // the compiler vectorises (weights, the validity rule and P_i, normalisation, the blend), so a
 // block is read once and stays in cache between its passes; nothing is allocated per vertex.
@@ -39,14 +39,14 @@ using detail::BossInfo;
 using detail::kBlock;
 using detail::PathMatrix;
 
-BossInfo bossInfo(const ProjectionFrame& frame) {
+BossInfo bossInfo(const FrameProjection& projection) {
   BossInfo boss;
-  boss.s = frame.bossS();
-  boss.sInv = frame.bossSInverse();
-  boss.perspective = frame.boss().type() == CameraType::Perspective;
-  boss.far = frame.boss().far();
-  boss.eye = glm::dvec3(frame.boss().eye());
-  boss.forward = glm::dvec3(frame.boss().forward());
+  boss.s = projection.bossS();
+  boss.sInv = projection.bossSInverse();
+  boss.perspective = projection.boss().type() == CameraType::Perspective;
+  boss.far = projection.boss().far();
+  boss.eye = glm::dvec3(projection.boss().eye());
+  boss.forward = glm::dvec3(projection.boss().forward());
   return boss;
 }
 
@@ -108,16 +108,17 @@ const float* paintedValues(const PaintedWeight& pw, const MeshView& mesh, std::s
 
 // The matrices of the term's path cameras for this mesh (Eq. 3): A with the one constraint
 // that applies, or the constraints to blend per vertex (§2.1 end).
-void planConstraints(const ProjectionFrame& frame, const MeshView& mesh, std::size_t t,
+void planConstraints(const FrameProjection& projection, const MeshView& mesh, std::size_t t,
                      TermPlan& plan) {
-  const std::vector<int> cons = frame.constraintsFor(static_cast<int>(t), mesh.name);
+  const std::vector<int> cons = projection.constraintsFor(static_cast<int>(t), mesh.name);
   if (cons.size() >= 2) {
     if (plan.log)
       throw InputError("lackey '" + plan.lackey->name +
                        "': log blend with several constraints on '" + std::string(mesh.name) +
                        "' is not supported; use blend: linear");
     plan.mode = ConstraintMode::PerVertex;
-    for (int k : cons) plan.constraints.push_back(&frame.constraints()[std::size_t(k)].constraint);
+    for (int k : cons)
+      plan.constraints.push_back(&projection.constraints()[std::size_t(k)].constraint);
   }
   const bool single = cons.size() == 1;
   for (const PathCamera& pc : plan.term->path) {
@@ -128,10 +129,10 @@ void planConstraints(const ProjectionFrame& frame, const MeshView& mesh, std::si
   }
 }
 
-TermPlan planTerm(const ProjectionFrame& frame, const MeshView& mesh, std::size_t t) {
+TermPlan planTerm(const FrameProjection& projection, const MeshView& mesh, std::size_t t) {
   TermPlan plan;
-  const ProjectionTerm& term = frame.terms()[t];
-  const Lackey& lackey = frame.setup().lackeys[static_cast<std::size_t>(term.lackey)];
+  const ProjectionTerm& term = projection.terms()[t];
+  const Lackey& lackey = projection.setup().lackeys[static_cast<std::size_t>(term.lackey)];
   plan.term = &term;
   plan.lackey = &lackey;
   plan.deform = lackey.deform;
@@ -144,22 +145,22 @@ TermPlan planTerm(const ProjectionFrame& frame, const MeshView& mesh, std::size_
     plan.painted = paintedValues(*lackey.painted, mesh, plan.paintedStride);
     if (!plan.painted) plan.active = false;  // not painted here: weight 0
   }
-  if (plan.active && plan.deform) planConstraints(frame, mesh, t, plan);
+  if (plan.active && plan.deform) planConstraints(projection, mesh, t, plan);
   return plan;
 }
 
 // The deformation of one mesh: the plans of every term, then P' block by block.
 class MeshDeformer {
  public:
-  MeshDeformer(const ProjectionFrame& frame, const MeshView& mesh)
+  MeshDeformer(const FrameProjection& projection, const MeshView& mesh)
       : mesh_(mesh),
-        boss_(bossInfo(frame)),
-        bossEye_(frame.boss().eye()),
-        normalize_(frame.setup().normalize),
+        boss_(bossInfo(projection)),
+        bossEye_(projection.boss().eye()),
+        normalize_(projection.setup().normalize),
         haveNormals_(mesh.normals.size() == mesh.positions.size()) {
-    for (std::size_t t = 0; t < frame.terms().size(); ++t) {
-      plans_.push_back(planTerm(frame, mesh, t));
-      maxPath_ = std::max(maxPath_, frame.terms()[t].path.size());
+    for (std::size_t t = 0; t < projection.terms().size(); ++t) {
+      plans_.push_back(planTerm(projection, mesh, t));
+      maxPath_ = std::max(maxPath_, projection.terms()[t].path.size());
       const TermPlan& plan = plans_.back();
       anyLog_ = anyLog_ || (plan.active && plan.log);
       needNormals_ = needNormals_ || (plan.active && plan.lackey->facing);
@@ -283,8 +284,8 @@ class MeshDeformer {
         continue;
       }
       const glm::dvec3 p(s.px[i], s.py[i], s.pz[i]);
-      ConstraintFrame from, to;
-      blendConstraintFrames(plan.constraints, p, from, to);
+      CoordinateFrame from, to;
+      blendCoordinateFrames(plan.constraints, p, from, to);
       const glm::dmat4 fFrom = from.matrix(), fTo = to.matrix();
       const glm::dvec4 ph(p, 1.0);
       bool ok = true;
@@ -373,18 +374,18 @@ class MeshDeformer {
 
 }  // namespace
 
-DeformStats deformMesh(const ProjectionFrame& frame, const MeshView& mesh,
+DeformStats deformMesh(const FrameProjection& projection, const MeshView& mesh,
                        std::span<glm::vec3> deformed, std::span<float> weights,
                        std::span<glm::vec3> virtualEyes) {
   const std::size_t count = mesh.positions.size();
-  const std::size_t nLackeys = frame.lackeyCount();
+  const std::size_t nLackeys = projection.lackeyCount();
   if (deformed.size() != count)
     throw RenderError("deformMesh: output size differs from the vertex count");
   if (!weights.empty() && weights.size() != count * nLackeys)
     throw RenderError("deformMesh: weight output must be vertexCount * lackeyCount");
   if (!virtualEyes.empty() && virtualEyes.size() != count)
     throw RenderError("deformMesh: virtual eye output size differs from the vertex count");
-  const MeshDeformer deformer(frame, mesh);
+  const MeshDeformer deformer(projection, mesh);
 
   std::size_t skipped = 0, logRejected = 0;
   bool weighs = false, moves = false;

@@ -26,7 +26,7 @@ namespace {
 
 // Whether some lackey can give this mesh a weight: selected, with a positive gain. Others
 // would get weight 0 everywhere (P' = P), so deformMesh is not run on them at all.
-bool touched(const ProjectionFrame& frame, const Mesh& mesh) {
+bool touched(const FrameProjection& frame, const Mesh& mesh) {
   for (std::size_t i = 0; i < frame.lackeyCount(); ++i) {
     const Lackey& l = frame.setup().lackeys[i];
     if (!frame.pathOnly(int(i)) && l.gain > 0.0f && selected(l, mesh.name)) return true;
@@ -36,7 +36,7 @@ bool touched(const ProjectionFrame& frame, const Mesh& mesh) {
 
 // What the renderer needs of the frame besides the per-mesh buffers: lackey names, the boss
 // eye and the blend's terms (their path eyes), with one empty buffer per mesh.
-Deformation frameViews(const ProjectionFrame& frame, std::size_t meshCount) {
+Deformation frameViews(const FrameProjection& frame, std::size_t meshCount) {
   Deformation d;
   for (const Lackey& l : frame.setup().lackeys) d.lackeys.push_back(l.name);
   d.bossEye = frame.boss().eye();
@@ -59,7 +59,7 @@ struct WeightUse {
   bool moves = false;
 };
 
-WeightUse weightUse(const ProjectionFrame& frame, const std::vector<float>& w) {
+WeightUse weightUse(const FrameProjection& frame, const std::vector<float>& w) {
   const std::size_t nLackeys = frame.lackeyCount();
   WeightUse use;
   for (std::size_t v = 0; v < w.size() / nLackeys; ++v)
@@ -73,7 +73,7 @@ WeightUse weightUse(const ProjectionFrame& frame, const std::vector<float>& w) {
 
 // One mesh: weights and P' (deformMesh), then the virtual eye per vertex, into mesh g's
 // buffers of `d`.
-void deformOne(const ProjectionFrame& frame, const Mesh& mesh, std::size_t g, Deformation& d) {
+void deformOne(const FrameProjection& frame, const Mesh& mesh, std::size_t g, Deformation& d) {
   const std::size_t nLackeys = frame.lackeyCount();
   const std::size_t n = mesh.positions.size();
   std::vector<glm::vec3>& p = d.positions[g];
@@ -124,7 +124,7 @@ void parallelEach(const std::vector<std::size_t>& items, F f) {
 
 }  // namespace
 
-Deformation deformScene(const ProjectionFrame& frame, const Scene& scene) {
+Deformation deformScene(const FrameProjection& frame, const Scene& scene) {
   Deformation d = frameViews(frame, scene.meshes.size());
   if (frame.lackeyCount() == 0) return d;
 

@@ -42,7 +42,7 @@ ProjectionSetup ghostProjection(const GhostSpec& ghost, const Shot& gshot, const
                                 int frame, const Camera& boss) {
   try {
     ProjectionSetup setup = resolveProjection(gshot, scene, boss);
-    (void)ProjectionFrame::build(setup, frame, false);
+    (void)FrameProjection::build(setup, frame, false);
     return setup;
   } catch (const InputError& e) {
     // A parameter ghost's own values come from no line of the file: name the ghost's.
@@ -88,7 +88,7 @@ double buildGhosts(const GhostInputs& in, GhostSet& out) {
     Deformation d;
     if (!gshot.lackeys.empty()) {
       const ProjectionSetup setup = ghostProjection(ghost, gshot, scene, in.frame, in.boss(gshot));
-      d = deformScene(ProjectionFrame::build(setup, in.frame, false), scene);
+      d = deformScene(FrameProjection::build(setup, in.frame, false), scene);
     }
     Deformation view;
     view.lackeys = d.lackeys;

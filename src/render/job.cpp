@@ -169,7 +169,7 @@ void Job::checkKeyedFrames() {
       for (const GhostSpec& g : at.ghosts) ghosts.push_back(source_.ghostAt(g, f));
     if (poser_->animated()) continue;  // cameras on moving nodes: checked as each frame is posed
     const Camera b = resolveBossCamera(at, scene);
-    (void)ProjectionFrame::build(resolveProjection(at, scene, b), f, false);
+    (void)FrameProjection::build(resolveProjection(at, scene, b), f, false);
     for (std::size_t i = 0; i < ghosts.size(); ++i)
       (void)ghostProjection(at.ghosts[i], ghosts[i], scene, f, bossFor(ghosts[i]));
   }
@@ -211,7 +211,7 @@ void Job::setupFrame(int index) {
 
   // A static shot has the same setup every frame; built per frame all the same (cheap), so
   // animated cameras and keyed gains need no special case. Warnings once, on the first frame.
-  frame_.projection = ProjectionFrame::build(setup_, fr.frame, index == 0);
+  frame_.projection = FrameProjection::build(setup_, fr.frame, index == 0);
   fr.stages.shot = secondsSince(ts) - fr.stages.animate - fr.stages.subdivide;
   reportCameras();
 }

@@ -56,7 +56,7 @@ class Job {
     int index = 0;
     std::string base;  // render.output expanded
     FrameReport report;
-    ProjectionFrame projection;
+    FrameProjection projection;
     Deformation deformation;
     GhostSet ghosts;
     Film film;

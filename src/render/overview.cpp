@@ -87,8 +87,8 @@ void appendScreenRect(std::vector<OverviewLine>& out, const Camera& boss, const 
   addRect(out, c, color);
 }
 
-void appendFrameAxes(std::vector<OverviewLine>& out, const ConstraintFrame& frame, float length,
-                     float brightness) {
+void appendCoordinateFrameAxes(std::vector<OverviewLine>& out, const CoordinateFrame& frame,
+                               float length, float brightness) {
   const glm::dmat3 r = glm::mat3_cast(glm::normalize(frame.rotation));
   const glm::vec3 o(frame.translation);
   for (int k = 0; k < 3; ++k) {
@@ -98,7 +98,7 @@ void appendFrameAxes(std::vector<OverviewLine>& out, const ConstraintFrame& fram
   }
 }
 
-std::vector<OverviewLine> overviewLines(const ProjectionFrame& frame, const Bounds& bounds) {
+std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Bounds& bounds) {
   namespace oc = overview_colors;
   std::vector<OverviewLine> lines;
   const Camera& boss = frame.boss();
@@ -122,9 +122,9 @@ std::vector<OverviewLine> overviewLines(const ProjectionFrame& frame, const Boun
 
   const float axis = bounds.empty() ? 0.5f : 0.08f * std::max(glm::length(bounds.extent()), 1e-3f);
   for (const ConstraintEntry& e : frame.constraints()) {
-    appendFrameAxes(lines, e.constraint.to, axis, 1.0f);
+    appendCoordinateFrameAxes(lines, e.constraint.to, axis, 1.0f);
     // F_f longer and dimmer: a pinned object's F_f and F_t coincide, and both stay visible.
-    appendFrameAxes(lines, e.constraint.from, 1.5f * axis, oc::kFrameFrom);
+    appendCoordinateFrameAxes(lines, e.constraint.from, 1.5f * axis, oc::kFromAxesScale);
   }
   return lines;
 }

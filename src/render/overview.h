@@ -33,8 +33,8 @@ inline constexpr glm::vec3 kLackeys[] = {
     {0.2f, 1.0f, 0.3f},   // green
     {0.55f, 0.45f, 1.0f}  // violet
 };
-inline constexpr float kInbetween = 0.4f;  // chain in-betweens: the lackey's colour times this
-inline constexpr float kFrameFrom = 0.5f;  // F_f axes: RGB times this (F_t: full RGB)
+inline constexpr float kInbetween = 0.4f;      // chain in-betweens: the lackey's colour times this
+inline constexpr float kFromAxesScale = 0.5f;  // F_f axes: RGB times this (F_t: full RGB)
 }  // namespace overview_colors
 
 // How far a camera's frustum is drawn along its axis: min(far, 1.2 x the axis distance of the
@@ -58,12 +58,12 @@ void appendScreenRect(std::vector<OverviewLine>& out, const Camera& boss, const 
 
 // A frame's three axes from its origin, `length` long (the frame's scale ignored), red, green
 // and blue times `brightness`.
-void appendFrameAxes(std::vector<OverviewLine>& out, const ConstraintFrame& frame, float length,
-                     float brightness);
+void appendCoordinateFrameAxes(std::vector<OverviewLine>& out, const CoordinateFrame& frame,
+                               float length, float brightness);
 
 // Every line of the overview for one frame: the boss (frustum), each term's path cameras
 // (frustum and filmbox; in-betweens dimmer), each constraint's F_t and F_f.
-std::vector<OverviewLine> overviewLines(const ProjectionFrame& frame, const Bounds& bounds);
+std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Bounds& bounds);
 
 // The shot's `overview:` camera (node or eye/target), else one framed on the union of the
 // scene bounds and every camera's eye (frameBounds).

@@ -40,7 +40,8 @@ std::string listNames(const Range& items, Name name) {
   return out.empty() ? "none" : out;
 }
 
-ConstraintFrame resolveFrame(const FrameSpec& spec, const Scene& scene, const std::string& what) {
+CoordinateFrame resolveCoordinateFrame(const CoordinateFrameSpec& spec, const Scene& scene,
+                                       const std::string& what) {
   if (spec.node.empty()) return spec.frame;
   const SourceLocation where = orDescribed(spec.where, what);
   auto it = std::find_if(scene.nodes.begin(), scene.nodes.end(),
@@ -48,7 +49,7 @@ ConstraintFrame resolveFrame(const FrameSpec& spec, const Scene& scene, const st
   if (it == scene.nodes.end())
     throw InputError(where, fmt::format("no node named '{}' in {}", spec.node,
                                         scene.source.filename().string()));
-  return ConstraintFrame::fromMatrix(glm::dmat4(it->world), where.str());
+  return CoordinateFrame::fromMatrix(glm::dmat4(it->world), where.str());
 }
 
 Constraint resolveConstraint(const ConstraintSpec& spec, const Scene& scene,
@@ -56,8 +57,8 @@ Constraint resolveConstraint(const ConstraintSpec& spec, const Scene& scene,
   requireMeshMatches(spec.objects, scene, spec.objectsWhere, what + " objects");
   Constraint c;
   c.name = spec.name.empty() ? what : spec.name;
-  c.from = resolveFrame(spec.from, scene, what + ".from");
-  c.to = resolveFrame(spec.to, scene, what + ".to");
+  c.from = resolveCoordinateFrame(spec.from, scene, what + ".from");
+  c.to = resolveCoordinateFrame(spec.to, scene, what + ".to");
   c.objects = spec.objects;
   return c;
 }

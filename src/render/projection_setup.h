@@ -1,5 +1,5 @@
 // The shot's lackeys and constraints resolved against the scene (node names, camera nodes,
-// painted attributes): the ProjectionSetup that ProjectionFrame::build takes each frame.
+// painted attributes): the ProjectionSetup that FrameProjection::build takes each frame.
 #pragma once
 
 #include <ryan/camera.h>

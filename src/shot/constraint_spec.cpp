@@ -7,8 +7,8 @@ namespace ryan::shot {
 
 namespace {
 
-FrameSpec readFrame(const Field& f) {
-  FrameSpec spec;
+CoordinateFrameSpec readCoordinateFrame(const Field& f) {
+  CoordinateFrameSpec spec;
   spec.where = f.keyWhere();
   if (!f.isMap())
     f.fail(fmt::format("expected a map of position, rotation, scale, or of node, got {}",
@@ -29,7 +29,7 @@ FrameSpec readFrame(const Field& f) {
     return spec;
   }
 
-  FrameKeys& k = spec.keys;
+  CoordinateFrameKeys& k = spec.keys;
   if (position) k.position = position.asKeyed<glm::dvec3>();
   if (scale) {
     if (!scale.isScalar()) {
@@ -53,15 +53,15 @@ FrameSpec readFrame(const Field& f) {
   return spec;
 }
 
-void evaluateFrame(FrameSpec& spec, const Evaluation& at) {
+void evaluateFrame(CoordinateFrameSpec& spec, const Evaluation& at) {
   if (!spec.node.empty()) return;
-  const FrameKeys& k = spec.keys;
+  const CoordinateFrameKeys& k = spec.keys;
   const glm::dvec3 t = k.position ? Sample(*k.position, at).dvec3() : glm::dvec3(0.0);
   const glm::dvec3 s =
       k.scale ? Sample(*k.scale, at).dvec3(NumberRange::above(0)) : glm::dvec3(1.0);
   if (!k.quaternion) {
     const glm::dvec3 euler = k.euler ? Sample(*k.euler, at).dvec3() : glm::dvec3(0.0);
-    spec.frame = ConstraintFrame::fromEulerDegrees(t, euler, s);
+    spec.frame = CoordinateFrame::fromEulerDegrees(t, euler, s);
     return;
   }
   const Sample q(*k.quaternion, at);
@@ -87,8 +87,8 @@ ConstraintSpec readConstraint(const Field& item) {
   const Field objects = m["objects"];
   c.objects = readNames(objects);
   c.objectsWhere = objects ? objects.where() : item.where();
-  c.from = readFrame(m.require("from", " (F_f: the frame seen through the lackey)"));
-  c.to = readFrame(m.require("to", " (F_t: where the boss sees it)"));
+  c.from = readCoordinateFrame(m.require("from", " (F_f: the frame seen through the lackey)"));
+  c.to = readCoordinateFrame(m.require("to", " (F_t: where the boss sees it)"));
   return c;
 }
 

@@ -67,7 +67,7 @@ Rendered render(const std::string& shot, const std::string& tag,
 
 using ryan::test::objectId;
 using Frame = ryan::test::ExrFrame;
-constexpr auto* readFrame = &ryan::test::readExrFrame;
+constexpr auto* readCoordinateFrame = &ryan::test::readExrFrame;
 
 // Sizes of the 8-connected components of `mask` (w × h) with at least `minSize` pixels,
 // largest first.
@@ -186,9 +186,12 @@ INSTANTIATE_TEST_SUITE_P(
 // blending the boss's and the lackey's shading gives four, each attenuated.
 TEST(PaperFigure, Fig4BlendedIlluminationShowsFourHighlightsTheOthersTwo) {
   const float ball = float(objectId("scenes/paper/fig4/fig4.glb", "Ball"));
-  const Frame b = readFrame(render("scenes/paper/fig4/4b.yaml", "paper-fig4b").exr.string());
-  const Frame c = readFrame(render("scenes/paper/fig4/4c.yaml", "paper-fig4c").exr.string());
-  const Frame d = readFrame(render("scenes/paper/fig4/4d.yaml", "paper-fig4d").exr.string());
+  const Frame b =
+      readCoordinateFrame(render("scenes/paper/fig4/4b.yaml", "paper-fig4b").exr.string());
+  const Frame c =
+      readCoordinateFrame(render("scenes/paper/fig4/4c.yaml", "paper-fig4c").exr.string());
+  const Frame d =
+      readCoordinateFrame(render("scenes/paper/fig4/4d.yaml", "paper-fig4d").exr.string());
   const auto hb = highlights(b, ball, 0.5f), hc = highlights(c, ball, 0.5f),
              hd = highlights(d, ball, 0.5f);
   std::printf("fig4: highlights (px, luminance > 0.5): 4b %zu, 4c %zu, 4d %zu\n", hb.size(),
@@ -203,9 +206,9 @@ TEST(PaperFigure, Fig4BlendedIlluminationShowsFourHighlightsTheOthersTwo) {
 TEST(PaperFigure, Fig10MirrorSphereShowsTheFigureTwice) {
   const float sphere = float(objectId("scenes/paper/fig10/fig10.glb", "Sphere"));
   const std::string shot = "scenes/paper/fig10/shot.yaml";
-  const Frame boss = readFrame(render(shot, "paper-fig10").exr.string());
-  const Frame linear =
-      readFrame(render(shot, "paper-fig10-linear", ryan::ViewSpec::Kind::Linear).exr.string());
+  const Frame boss = readCoordinateFrame(render(shot, "paper-fig10").exr.string());
+  const Frame linear = readCoordinateFrame(
+      render(shot, "paper-fig10-linear", ryan::ViewSpec::Kind::Linear).exr.string());
   const auto twice = orangeRuns(boss, sphere), once = orangeRuns(linear, sphere);
   std::printf("fig10: reflected shirt in %zu column runs (linear view: %zu)\n", twice.size(),
               once.size());
@@ -219,10 +222,10 @@ TEST(PaperFigure, Fig10MirrorSphereShowsTheFigureTwice) {
 TEST(PaperFigure, Fig9DeformedShadowsMoveUndeformedOnesStay) {
   const float floor = float(objectId("scenes/paper/fig9/fig9.glb", "Floor"));
   const Frame def =
-      readFrame(render("scenes/paper/fig9/deformed.yaml", "paper-fig9d").exr.string());
+      readCoordinateFrame(render("scenes/paper/fig9/deformed.yaml", "paper-fig9d").exr.string());
   const Frame und =
-      readFrame(render("scenes/paper/fig9/undeformed.yaml", "paper-fig9u").exr.string());
-  const Frame lin = readFrame(
+      readCoordinateFrame(render("scenes/paper/fig9/undeformed.yaml", "paper-fig9u").exr.string());
+  const Frame lin = readCoordinateFrame(
       render("scenes/paper/fig9/undeformed.yaml", "paper-fig9l", ryan::ViewSpec::Kind::Linear)
           .exr.string());
   const auto sd = shadowOn(def, floor, 0.1f), su = shadowOn(und, floor, 0.1f),
@@ -243,8 +246,10 @@ TEST(PaperFigure, Fig9DeformedShadowsMoveUndeformedOnesStay) {
 TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
   const std::string glb = "scenes/paper/fig8/fig8.glb";
   const float floor = float(objectId(glb, "Floor"));
-  const Frame boss = readFrame(render("scenes/paper/fig8/boss.yaml", "paper-fig8b").exr.string());
-  const Frame rim = readFrame(render("scenes/paper/fig8/rim.yaml", "paper-fig8r").exr.string());
+  const Frame boss =
+      readCoordinateFrame(render("scenes/paper/fig8/boss.yaml", "paper-fig8b").exr.string());
+  const Frame rim =
+      readCoordinateFrame(render("scenes/paper/fig8/rim.yaml", "paper-fig8r").exr.string());
   ASSERT_EQ(boss.r.size(), rim.r.size());
   ASSERT_FALSE(boss.r.empty());
   long moved = 0, figure = 0, brighter = 0, darker = 0, edge = 0;
@@ -282,10 +287,10 @@ TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
 TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallsInPlace) {
   const std::string glb = "scenes/paper/fig5/fig5.glb";
   const Frame pinned =
-      readFrame(render("scenes/paper/fig5/constrained.yaml", "paper-fig5c").exr.string());
-  const Frame loose =
-      readFrame(render("scenes/paper/fig5/unconstrained.yaml", "paper-fig5u").exr.string());
-  const Frame linear = readFrame(
+      readCoordinateFrame(render("scenes/paper/fig5/constrained.yaml", "paper-fig5c").exr.string());
+  const Frame loose = readCoordinateFrame(
+      render("scenes/paper/fig5/unconstrained.yaml", "paper-fig5u").exr.string());
+  const Frame linear = readCoordinateFrame(
       render("scenes/paper/fig5/constrained.yaml", "paper-fig5l", ryan::ViewSpec::Kind::Linear)
           .exr.string());
   // The pixels of node `name`, or of its two triangles `nameA` and `nameB`.
@@ -337,11 +342,11 @@ TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallsInPlace) {
 TEST(PaperFigure, Fig6PillarMovesToTheTargetFrameAndTheOverviewShowsBothFrames) {
   const std::string shot = "scenes/paper/fig6/shot.yaml";
   const float pillar = float(objectId("scenes/paper/fig6/fig6.glb", "Pillar"));
-  const Frame boss = readFrame(render(shot, "paper-fig6").exr.string());
-  const Frame linear =
-      readFrame(render(shot, "paper-fig6-linear", ryan::ViewSpec::Kind::Linear).exr.string());
-  const Frame overview =
-      readFrame(render(shot, "paper-fig6-overview", ryan::ViewSpec::Kind::Overview).exr.string());
+  const Frame boss = readCoordinateFrame(render(shot, "paper-fig6").exr.string());
+  const Frame linear = readCoordinateFrame(
+      render(shot, "paper-fig6-linear", ryan::ViewSpec::Kind::Linear).exr.string());
+  const Frame overview = readCoordinateFrame(
+      render(shot, "paper-fig6-overview", ryan::ViewSpec::Kind::Overview).exr.string());
   auto centroidX = [&](const Frame& f, long& n) {
     double sx = 0;
     n = 0;
@@ -407,8 +412,9 @@ double runnerX(double frame) { return -3.0 + 6.0 * (0.6 + (frame - 1.0) / 24.0);
 // the runner was 2, 4 and 6 frames ago, and each ghost is fainter than the one before it.
 TEST(PaperFigure, Fig3GhostsTrailAtTheEarlierPositionsFadingWithTheirOpacity) {
   const float runner = float(objectId("scenes/paper/fig3/fig3.glb", "Runner"));
-  const Frame ghosts = readFrame(render("scenes/paper/fig3/shot.yaml", "paper-fig3").exr.string());
-  const Frame plain = readFrame(renderFig3WithoutGhosts("paper-fig3-plain").exr.string());
+  const Frame ghosts =
+      readCoordinateFrame(render("scenes/paper/fig3/shot.yaml", "paper-fig3").exr.string());
+  const Frame plain = readCoordinateFrame(renderFig3WithoutGhosts("paper-fig3-plain").exr.string());
   ASSERT_EQ(ghosts.w, 320);
   ASSERT_EQ(plain.w, 320);
   const ryan::Shot shot = fig3Shot();
@@ -477,9 +483,11 @@ TEST(PaperFigure, Fig3ParameterGhostDrawsTheUnbentRunnerOverTheBentOne) {
            "objects: [Runner]}\n";
   }
   const float runner = float(objectId("scenes/paper/fig3/fig3.glb", "Runner"));
-  const Frame ghost = readFrame(render(shotFile.string(), "paper-fig3-param").exr.string());
-  const Frame boss = readFrame(renderFig3WithoutGhosts("paper-fig3-param-boss").exr.string());
-  const Frame linear = readFrame(
+  const Frame ghost =
+      readCoordinateFrame(render(shotFile.string(), "paper-fig3-param").exr.string());
+  const Frame boss =
+      readCoordinateFrame(renderFig3WithoutGhosts("paper-fig3-param-boss").exr.string());
+  const Frame linear = readCoordinateFrame(
       render("scenes/paper/fig3/shot.yaml", "paper-fig3-param-linear", ryan::ViewSpec::Kind::Linear)
           .exr.string());
   ASSERT_EQ(ghost.id.size(), boss.id.size());

@@ -36,7 +36,7 @@ void expectNear(const glm::vec3& a, const glm::dvec3& b, double tol, const std::
 }
 
 TEST(Chain, PathIsBossMidInbetweensEnd) {
-  const ProjectionFrame frame = ProjectionFrame::build(chainSetup(1.0f));
+  const FrameProjection frame = FrameProjection::build(chainSetup(1.0f));
   ASSERT_EQ(frame.terms().size(), 1u);
   const auto& path = frame.terms()[0].path;
   ASSERT_EQ(path.size(), 4u);  // mid, two in-betweens, end
@@ -95,9 +95,9 @@ TEST(Chain, WalkIsExactAtBothEndsAndOnThePathPoints) {
 
 TEST(Chain, EndpointsAreThePointAndTheTerminalLackeysPoint) {
   const auto pts = test::pointsInView(testBoss(), 300, 3.0f, 15.0f);
-  const auto at0 = deformPoints(ProjectionFrame::build(chainSetup(0.0f)), pts);
+  const auto at0 = deformPoints(FrameProjection::build(chainSetup(0.0f)), pts);
   EXPECT_EQ(at0.points, pts);
-  const ProjectionFrame frame = ProjectionFrame::build(chainSetup(1.0f));
+  const FrameProjection frame = FrameProjection::build(chainSetup(1.0f));
   const auto at1 = deformPoints(frame, pts);
   int checked = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -111,13 +111,13 @@ TEST(Chain, EndpointsAreThePointAndTheTerminalLackeysPoint) {
 
 TEST(Chain, ContinuousAtTheInbetweens) {
   const auto pts = test::pointsInView(testBoss(), 100, 3.0f, 15.0f);
-  const ProjectionFrame frame = ProjectionFrame::build(chainSetup(1.0f));
+  const FrameProjection frame = FrameProjection::build(chainSetup(1.0f));
   const int m = 4;
   for (int k = 1; k < m; ++k) {
     const float w = float(k) / m;
-    const auto below = deformPoints(ProjectionFrame::build(chainSetup(w - 1e-5f)), pts);
-    const auto above = deformPoints(ProjectionFrame::build(chainSetup(w + 1e-5f)), pts);
-    const auto at = deformPoints(ProjectionFrame::build(chainSetup(w)), pts);
+    const auto below = deformPoints(FrameProjection::build(chainSetup(w - 1e-5f)), pts);
+    const auto above = deformPoints(FrameProjection::build(chainSetup(w + 1e-5f)), pts);
+    const auto at = deformPoints(FrameProjection::build(chainSetup(w)), pts);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       if (at.weights[2 * i + 1] == 0.0f) continue;
       // At w = k/m the point is the k-th path camera's P_ck, from either side.
@@ -135,7 +135,7 @@ TEST(Chain, ValidityAppliesToEveryCameraOfThePath) {
   s.lackeys[0].pose.target = {1.0f, 1.3f, 20.0f};
   s.lackeys[1].inbetweens = 0;
   const auto pts = test::pointsInView(testBoss(), 50, 3.0f, 10.0f);
-  const auto d = deformPoints(ProjectionFrame::build(s), pts);
+  const auto d = deformPoints(FrameProjection::build(s), pts);
   EXPECT_EQ(d.points, pts);
   EXPECT_EQ(d.stats.skippedInvalid, pts.size());
 }
@@ -157,8 +157,8 @@ TEST(LogBlend, EqualsLinearForAPureTranslation) {
     l.gain = w;
     ProjectionSetup lin = logSetup(l);
     lin.lackeys[0].blend = BlendMode::Linear;
-    const auto a = deformPoints(ProjectionFrame::build(lin), pts);
-    const auto b = deformPoints(ProjectionFrame::build(logSetup(l)), pts);
+    const auto a = deformPoints(FrameProjection::build(lin), pts);
+    const auto b = deformPoints(FrameProjection::build(logSetup(l)), pts);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       // A = T(-t): both blends give P - w t.
       expectNear(b.points[i], glm::dvec3(pts[i]) - double(w) * glm::dvec3(t), 1e-5, "log");
@@ -169,7 +169,7 @@ TEST(LogBlend, EqualsLinearForAPureTranslation) {
 
 TEST(LogBlend, ExactAtWeightOne) {
   Lackey l = testLackey("near", {0.6f, 1.3f, 7.6f}, {0.1f, 1.0f, 0.0f}, 0.85f);
-  const ProjectionFrame frame = ProjectionFrame::build(logSetup(l));
+  const FrameProjection frame = FrameProjection::build(logSetup(l));
   const auto pts = test::pointsInView(testBoss(), 200, 3.0f, 15.0f);
   const auto d = deformPoints(frame, pts);
   int checked = 0;
@@ -182,7 +182,7 @@ TEST(LogBlend, ExactAtWeightOne) {
   // Half way it is a real blend: finite, and different from both ends.
   Lackey half = l;
   half.gain = 0.5f;
-  const auto h = deformPoints(ProjectionFrame::build(logSetup(half)), pts);
+  const auto h = deformPoints(FrameProjection::build(logSetup(half)), pts);
   EXPECT_TRUE(test::allFinite(h.points));
   EXPECT_NE(h.points, pts);
   EXPECT_NE(h.points, d.points);
@@ -191,7 +191,7 @@ TEST(LogBlend, ExactAtWeightOne) {
 TEST(LogBlend, LackeyFacingTheBossIsAnErrorNamingIt) {
   const Lackey l = testLackey("opposite", {0.0f, 1.0f, -8.0f}, {0.0f, 1.0f, 0.0f});
   EXPECT_THAT(
-      [&] { ProjectionFrame::build(logSetup(l), 7); },
+      [&] { FrameProjection::build(logSetup(l), 7); },
       testing::ThrowsMessage<InputError>(testing::AllOf(
           testing::HasSubstr("lackey 'opposite' (frame 7)"), testing::HasSubstr("logarithm"))));
 }
@@ -199,7 +199,7 @@ TEST(LogBlend, LackeyFacingTheBossIsAnErrorNamingIt) {
 TEST(LogBlend, ChainsAreAnAlternative) {
   ProjectionSetup s = chainSetup(1.0f);
   s.lackeys[1].blend = BlendMode::Log;
-  EXPECT_THAT([&] { ProjectionFrame::build(s); },
+  EXPECT_THAT([&] { FrameProjection::build(s); },
               testing::ThrowsMessage<InputError>(testing::HasSubstr("lackey 'end'")));
 }
 
@@ -211,7 +211,7 @@ TEST(LogBlend, ExactAtWeightOneWithAConstraint) {
   c.to.translation = {0.1, 1.1, 0.2};
   c.to.scale = glm::dvec3(1.05);
   l.constraints.push_back(c);
-  const ProjectionFrame frame = ProjectionFrame::build(logSetup(l));
+  const FrameProjection frame = FrameProjection::build(logSetup(l));
   const auto pts = test::pointsInView(testBoss(), 100, 3.0f, 15.0f);
   const auto d = deformPoints(frame, pts);
   int checked = 0;
@@ -235,7 +235,7 @@ TEST(OrthographicBoss, WeightOneShowsTheLackeyViewAndStaysFinite) {
   ProjectionSetup s;
   s.boss = Camera::fromSceneCamera(sc, 1.6f, 100.0f);
   s.lackeys.push_back(testLackey("side"));
-  const ProjectionFrame frame = ProjectionFrame::build(s);
+  const FrameProjection frame = FrameProjection::build(s);
   const Camera lackeyCam = frame.terms()[0].path[0].camera;
   const glm::dmat4 si = test::screenOf(lackeyCam), sb = test::screenOf(s.boss);
   const auto pts = test::pointsInView(lackeyCam, 500, 1.0f, 30.0f);
@@ -258,7 +258,7 @@ TEST(OrthographicBoss, WeightOneShowsTheLackeyViewAndStaysFinite) {
 TEST(VirtualEye, WalksTheChainsEyesAndIsTheBossAtWeightZero) {
   ProjectionSetup s = chainSetup(1.0f);
   s.lackeys.push_back(testLackey("solo", {-2.0f, 1.0f, 6.0f}));
-  const ProjectionFrame frame = ProjectionFrame::build(s);
+  const FrameProjection frame = FrameProjection::build(s);
   const auto& path = frame.terms()[0].path;
   const glm::vec3 eb = s.boss.eye();
   auto eyeAt = [&](float wEnd, float wSolo) {

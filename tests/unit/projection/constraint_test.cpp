@@ -66,7 +66,7 @@ TEST(Cartesianize, FrameBehindTheCameraIsRejected) {
 TEST(Constraint, LandsFromOriginOnToOrigin) {
   Constraint c = pin("pin", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
   c.objects = {"pinned"};
-  const ProjectionFrame frame = ProjectionFrame::build(setupWith({c}));
+  const FrameProjection frame = FrameProjection::build(setupWith({c}));
   const glm::dmat4 ff = c.from.matrix(), ft = c.to.matrix();
   std::vector<glm::vec3> pts;
   std::vector<glm::dvec3> expected;
@@ -87,8 +87,8 @@ TEST(Constraint, SeveralReduceToOne) {
   const Constraint c = pin("pin", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
   // The blend of one frame is that frame, bitwise.
   const Constraint* one[] = {&c};
-  ConstraintFrame from, to;
-  blendConstraintFrames(one, {3.0, 2.0, 1.0}, from, to);
+  CoordinateFrame from, to;
+  blendCoordinateFrames(one, {3.0, 2.0, 1.0}, from, to);
   EXPECT_EQ(from.translation, c.from.translation);
   EXPECT_EQ(from.rotation, c.from.rotation);
   EXPECT_EQ(from.scale, c.from.scale);
@@ -99,8 +99,8 @@ TEST(Constraint, SeveralReduceToOne) {
   Constraint twin = c;
   twin.name = "twin";
   const auto pts = test::pointsInView(testBoss(), 500, 3.0f, 15.0f);
-  const auto single = deformPoints(ProjectionFrame::build(setupWith({c})), pts);
-  const auto twice = deformPoints(ProjectionFrame::build(setupWith({c, twin})), pts);
+  const auto single = deformPoints(FrameProjection::build(setupWith({c})), pts);
+  const auto twice = deformPoints(FrameProjection::build(setupWith({c, twin})), pts);
   int compared = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     EXPECT_EQ(single.weights[i], twice.weights[i]);
@@ -115,7 +115,7 @@ TEST(Constraint, SeveralReduceToOne) {
 TEST(Constraint, VertexOnAnOriginTakesThatFrame) {
   const Constraint a = pin("a", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
   const Constraint b = pin("b", {-0.5, 0.5, -1.0}, {1.0, 0.5, 0.0});
-  const ProjectionFrame frame = ProjectionFrame::build(setupWith({a, b}));
+  const FrameProjection frame = FrameProjection::build(setupWith({a, b}));
   const auto d =
       deformPoints(frame, {glm::vec3(b.from.translation), glm::vec3(a.from.translation)});
   // The float vertex is the origin only within float rounding: compare loosely.
@@ -129,14 +129,14 @@ TEST(Constraint, InverseDistanceBlendWithSignAlignedQuaternions) {
   b.from.scale = {3.0, 3.0, 3.0};
   b.from.rotation = -a.from.rotation;  // the same rotation, opposite sign
   const Constraint* both[] = {&a, &b};
-  ConstraintFrame from, to;
-  blendConstraintFrames(both, {1.0, 0.0, 0.0}, from, to);  // distances 1 and 3: weights 3/4, 1/4
+  CoordinateFrame from, to;
+  blendCoordinateFrames(both, {1.0, 0.0, 0.0}, from, to);  // distances 1 and 3: weights 3/4, 1/4
   EXPECT_NEAR(from.translation.x, 0.75 * 0.0 + 0.25 * 4.0, 1e-12);
   EXPECT_NEAR(to.translation.x, 0.25 * 8.0, 1e-12);
   EXPECT_NEAR(from.scale.x, 0.75 * 1.0 + 0.25 * 3.0, 1e-12);
   EXPECT_NEAR(from.scale.y, 0.75 * 0.5 + 0.25 * 3.0, 1e-12);
   // Equidistant: without sign alignment q and -q would cancel to a zero quaternion.
-  blendConstraintFrames(both, {2.0, 1.0, 0.0}, from, to);
+  blendCoordinateFrames(both, {2.0, 1.0, 0.0}, from, to);
   EXPECT_NEAR(from.translation.x, 2.0, 1e-12);
   const glm::dquat qa = a.from.rotation;
   EXPECT_NEAR(std::abs(glm::dot(from.rotation, qa)), 1.0, 1e-12);
@@ -145,7 +145,7 @@ TEST(Constraint, InverseDistanceBlendWithSignAlignedQuaternions) {
 
 TEST(Constraint, FrameBehindTheBossIsAnErrorNamingIt) {
   const Constraint c = pin("pin", {0.5, 1.0, 0.0}, {0.0, 1.0, 20.0});
-  EXPECT_THAT([&] { ProjectionFrame::build(setupWith({c}), 3); },
+  EXPECT_THAT([&] { FrameProjection::build(setupWith({c}), 3); },
               testing::ThrowsMessage<InputError>(testing::AllOf(
                   testing::HasSubstr("lackey 'side' (frame 3)"),
                   testing::HasSubstr("constraint 'pin'"), testing::HasSubstr("'to'"))));
@@ -166,7 +166,7 @@ TEST(Constraint, MostSpecificScopeWins) {
   ownAll.name = "ownAll";
   s.lackeys[0].constraints = {ownOne, ownAll};  // table indices 2, 3
   s.lackeys.push_back(testLackey("other", {-2.0f, 1.0f, 7.0f}));
-  const ProjectionFrame frame = ProjectionFrame::build(s);
+  const FrameProjection frame = FrameProjection::build(s);
   ASSERT_EQ(frame.terms().size(), 2u);
   EXPECT_EQ(frame.constraintsFor(0, "Table_02"), std::vector<int>{2});
   EXPECT_EQ(frame.constraintsFor(0, "Table_01"), std::vector<int>{3});
@@ -177,18 +177,18 @@ TEST(Constraint, MostSpecificScopeWins) {
 TEST(Constraint, DegenerateFromFrameIsASingularError) {
   Constraint c = pin("flat", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
   c.from.scale = {1.0, 0.0, 1.0};
-  EXPECT_THAT([&] { ProjectionFrame::build(setupWith({c}), 5); },
+  EXPECT_THAT([&] { FrameProjection::build(setupWith({c}), 5); },
               testing::ThrowsMessage<InputError>(testing::AllOf(
                   testing::HasSubstr("lackey 'side' (frame 5)"),
                   testing::HasSubstr("constraint 'flat'"), testing::HasSubstr("singular"))));
 }
 
-TEST(ConstraintFrame, EulerDegreesAndMatrixRoundTrip) {
+TEST(CoordinateFrame, EulerDegreesAndMatrixRoundTrip) {
   // 90 degrees about Z takes x to y; the X-Y-Z order is checked against single-axis rotations.
-  const ConstraintFrame z = ConstraintFrame::fromEulerDegrees({0, 0, 0}, {0, 0, 90}, {1, 1, 1});
+  const CoordinateFrame z = CoordinateFrame::fromEulerDegrees({0, 0, 0}, {0, 0, 90}, {1, 1, 1});
   const glm::dvec3 x = glm::dvec3(z.matrix() * glm::dvec4(1, 0, 0, 0));
   EXPECT_NEAR(x.y, 1.0, 1e-12);
-  const ConstraintFrame xyz = ConstraintFrame::fromEulerDegrees({1, 2, 3}, {30, 40, 50}, {2, 1, 1});
+  const CoordinateFrame xyz = CoordinateFrame::fromEulerDegrees({1, 2, 3}, {30, 40, 50}, {2, 1, 1});
   const glm::dmat4 expected = glm::translate(glm::dmat4(1.0), {1.0, 2.0, 3.0}) *
                               glm::rotate(glm::dmat4(1.0), glm::radians(50.0), {0.0, 0.0, 1.0}) *
                               glm::rotate(glm::dmat4(1.0), glm::radians(40.0), {0.0, 1.0, 0.0}) *
@@ -199,16 +199,16 @@ TEST(ConstraintFrame, EulerDegreesAndMatrixRoundTrip) {
     for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[c][r], expected[c][r], 1e-12);
   // Decomposing the matrix gives the same frame back (mirror included).
   for (glm::dvec3 scale : {glm::dvec3(2, 1, 1), glm::dvec3(-0.5, 3, 1)}) {
-    ConstraintFrame f = xyz;
+    CoordinateFrame f = xyz;
     f.scale = scale;
-    const ConstraintFrame back = ConstraintFrame::fromMatrix(f.matrix(), "node");
+    const CoordinateFrame back = CoordinateFrame::fromMatrix(f.matrix(), "node");
     const glm::dmat4 a = f.matrix(), b = back.matrix();
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) EXPECT_NEAR(a[c][r], b[c][r], 1e-12);
   }
   glm::dmat4 shear(1.0);
   shear[1][0] = 0.5;
-  EXPECT_THAT([&] { ConstraintFrame::fromMatrix(shear, "node 'Pillar'"); },
+  EXPECT_THAT([&] { CoordinateFrame::fromMatrix(shear, "node 'Pillar'"); },
               testing::ThrowsMessage<InputError>(testing::AllOf(testing::HasSubstr("node 'Pillar'"),
                                                                 testing::HasSubstr("shear"))));
 }

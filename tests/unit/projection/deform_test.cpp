@@ -46,7 +46,7 @@ TEST(LackeyTransform, DefiningPropertyWithAndWithoutConstraint) {
   Lackey l = testLackey("side");
   l.constraints.push_back(testConstraint());
   l.constraints.back().objects = {"pinned"};
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l));
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
   ASSERT_EQ(frame.terms().size(), 1u);
   const PathCamera& pc = frame.terms()[0].path[0];
   const glm::dmat4 sb = frame.bossS(), si = test::screenOf(pc.camera);
@@ -69,7 +69,7 @@ TEST(LackeyTransform, DefiningPropertyWithAndWithoutConstraint) {
 TEST(Deform, WeightZeroLeavesPointsExactly) {
   Lackey l = testLackey("side");
   l.centreOfInterest = CentreOfInterest{{0.0f, 1.0f, 0.0f}, 1.0f, 3.0f, Falloff::Smooth};
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l));
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
   const auto pts = test::pointsInView(testBoss(), 2000, 2.0f, 20.0f);
   const auto d = deformPoints(frame, pts);
   int zeros = 0, moved = 0;
@@ -85,7 +85,7 @@ TEST(Deform, WeightZeroLeavesPointsExactly) {
   EXPECT_GT(moved, 100);
 
   l.gain = 0.0f;
-  const auto d0 = deformPoints(ProjectionFrame::build(oneLackey(l)), pts);
+  const auto d0 = deformPoints(FrameProjection::build(oneLackey(l)), pts);
   EXPECT_EQ(d0.points, pts);
 }
 
@@ -94,7 +94,7 @@ TEST(Deform, WeightZeroLeavesPointsExactly) {
 TEST(Deform, WeightOneShowsTheLackeyViewThroughTheBoss) {
   Lackey l = testLackey("side");
   l.depthRange = glm::vec2(0.1f, 0.9f);  // a different slab: depth is mapped, not copied
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l), {}, false);
+  const FrameProjection frame = FrameProjection::build(oneLackey(l), {}, false);
   const Camera lackeyCam = lackeyCamera(l, testBoss());
   const glm::dmat4 si = test::screenOf(lackeyCam), sb = test::screenOf(testBoss());
   const auto pts = test::pointsInView(lackeyCam, 2000, 1.0f, 25.0f);
@@ -116,7 +116,7 @@ TEST(Deform, WeightOneShowsTheLackeyViewThroughTheBoss) {
 TEST(Deform, PointsBehindTheLackeyOrBeyondTheBossFarAreSkipped) {
   // The lackey stands between the boss and the scene, looking the same way.
   Lackey l = testLackey("front", {0.0f, 1.0f, 3.0f}, {0.0f, 1.0f, 0.0f}, 0.8f);
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l));
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
   const std::vector<glm::vec3> pts = {
       {0.1f, 1.1f, 5.0f},     // behind the lackey, in front of the boss
       {0.1f, 1.1f, 3.0f},     // on the lackey's eye plane
@@ -141,7 +141,7 @@ TEST(Deform, DifferentSlabWarnsAndItsSingularPlaneIsSkipped) {
   });
   Lackey l = testLackey("slab", {0.0f, 1.0f, 8.0f}, {0.0f, 1.0f, 0.0f}, 0.8f);
   l.pose.near = 1.0f;  // canonical depth at infinity 100/99 > the boss's 100/99.9
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l), 12);
+  const FrameProjection frame = FrameProjection::build(oneLackey(l), 12);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_THAT(warnings[0], testing::HasSubstr("lackey 'slab' (frame 12)"));
   EXPECT_THAT(warnings[0], testing::HasSubstr("singular plane"));
@@ -166,7 +166,7 @@ TEST(Deform, DifferentSlabWarnsAndItsSingularPlaneIsSkipped) {
   // Equal slabs (the default): no warning.
   warnings.clear();
   setLogSink([&](LogLevel, const std::string& m) { warnings.push_back(m); });
-  ProjectionFrame::build(oneLackey(testLackey("same")));
+  FrameProjection::build(oneLackey(testLackey("same")));
   EXPECT_TRUE(warnings.empty());
   setLogSink(nullptr);
 }
@@ -195,7 +195,7 @@ std::vector<glm::vec3> nastyPoints(const Camera& boss, const Camera& lackey) {
 }
 
 void expectFinite(const ProjectionSetup& setup, const char* what) {
-  const ProjectionFrame frame = ProjectionFrame::build(setup, {}, false);
+  const FrameProjection frame = FrameProjection::build(setup, {}, false);
   const Camera lackeyCam = frame.terms()[0].path.back().camera;
   const auto pts = nastyPoints(setup.boss, lackeyCam);
   const auto d = deformPoints(frame, pts, "object");
@@ -278,7 +278,7 @@ TEST(Deform, AMeshDeformsAsItsPointsOneByOne) {
   b.from.translation = {-1.0, 0.5, -2.0};
   s.lackeys[3].constraints = {a, b};
   s.normalize = true;
-  const ProjectionFrame frame = ProjectionFrame::build(s, {}, false);
+  const FrameProjection frame = FrameProjection::build(s, {}, false);
   std::vector<glm::vec3> pts = test::pointsInView(testBoss(), 700, 0.5f, 120.0f);
   const std::vector<glm::vec3> more = nastyPoints(s.boss, frame.terms()[1].path.back().camera);
   pts.insert(pts.end(), more.begin(), more.end());
@@ -318,7 +318,7 @@ TEST(Deform, AMeshDeformsAsItsPointsOneByOne) {
 TEST(Deform, ReportsWhetherAnyWeightIsPositiveAndWhetherItMoves) {
   Lackey l = testLackey("a");
   l.centreOfInterest = CentreOfInterest{{0.0f, 1.0f, 0.0f}, 0.5f, 1.0f};
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l));
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
   const auto far = deformPoints(frame, {glm::vec3(30.0f, 1.0f, -20.0f)});
   EXPECT_FALSE(far.stats.weighs);
   EXPECT_FALSE(far.stats.moves);
@@ -328,7 +328,7 @@ TEST(Deform, ReportsWhetherAnyWeightIsPositiveAndWhetherItMoves) {
   EXPECT_TRUE(near.stats.moves);
   l.deform = false;
   const auto rim =
-      deformPoints(ProjectionFrame::build(oneLackey(l)), {glm::vec3(0.0f, 1.0f, 0.0f)});
+      deformPoints(FrameProjection::build(oneLackey(l)), {glm::vec3(0.0f, 1.0f, 0.0f)});
   EXPECT_TRUE(rim.stats.weighs);
   EXPECT_FALSE(rim.stats.moves);
 }
@@ -336,41 +336,41 @@ TEST(Deform, ReportsWhetherAnyWeightIsPositiveAndWhetherItMoves) {
 TEST(Deform, ShadeOnlyLackeyReportsWeightsAndKeepsGeometry) {
   Lackey l = testLackey("rim");
   l.deform = false;
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l));
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
   const auto pts = test::pointsInView(testBoss(), 100, 2.0f, 20.0f);
   const auto d = deformPoints(frame, pts);
   EXPECT_EQ(d.points, pts);
   for (float w : d.weights) EXPECT_EQ(w, 1.0f);
 }
 
-TEST(ProjectionFrame, ErrorsNameTheLackeyAndFrame) {
+TEST(FrameProjection, ErrorsNameTheLackeyAndFrame) {
   ProjectionSetup s = oneLackey(testLackey("a"));
   s.lackeys.push_back(testLackey("b"));
   s.lackeys.back().parent = "nobody";
-  EXPECT_THAT([&] { ProjectionFrame::build(s, 4); },
+  EXPECT_THAT([&] { FrameProjection::build(s, 4); },
               testing::ThrowsMessage<InputError>(testing::AllOf(
                   testing::HasSubstr("lackey 'b' (frame 4)"), testing::HasSubstr("nobody"))));
   s.lackeys[1].parent = "b";
-  EXPECT_THAT([&] { ProjectionFrame::build(s); },
+  EXPECT_THAT([&] { FrameProjection::build(s); },
               testing::ThrowsMessage<InputError>(testing::HasSubstr("cycle")));
   s.lackeys[1].parent.clear();
   s.lackeys[1].name = "a";
-  EXPECT_THAT([&] { ProjectionFrame::build(s); },
+  EXPECT_THAT([&] { FrameProjection::build(s); },
               testing::ThrowsMessage<InputError>(testing::HasSubstr("two lackeys")));
   Lackey cone = testLackey("cone");
   cone.centreOfInterest = CentreOfInterest{{0.0f, 0.0f, 0.0f}, 3.0f, 2.0f, Falloff::Linear};
-  EXPECT_THAT([&] { ProjectionFrame::build(oneLackey(cone)); },
+  EXPECT_THAT([&] { FrameProjection::build(oneLackey(cone)); },
               testing::ThrowsMessage<InputError>(testing::AllOf(
                   testing::HasSubstr("lackey 'cone'"), testing::HasSubstr("inner <= outer"))));
   Lackey nan = testLackey("nan");
   nan.constraints.push_back(testConstraint());
   nan.constraints[0].to.translation.y = std::nan("");
-  EXPECT_THAT([&] { ProjectionFrame::build(oneLackey(nan)); },
+  EXPECT_THAT([&] { FrameProjection::build(oneLackey(nan)); },
               testing::ThrowsMessage<InputError>(testing::AllOf(
                   testing::HasSubstr("constraint 'pin'"), testing::HasSubstr("non-finite"))));
   Lackey bad = testLackey("flat");
   bad.pose.yfov = 0.0f;
-  EXPECT_THAT([&] { ProjectionFrame::build(oneLackey(bad), 9); },
+  EXPECT_THAT([&] { FrameProjection::build(oneLackey(bad), 9); },
               testing::ThrowsMessage<InputError>(testing::AllOf(testing::HasSubstr("lackey 'flat'"),
                                                                 testing::HasSubstr("frame 9"))));
 }

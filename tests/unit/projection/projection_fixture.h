@@ -56,7 +56,8 @@ struct Deformed {
   DeformStats stats;
 };
 
-inline Deformed deformPoints(const ProjectionFrame& frame, const std::vector<glm::vec3>& points,
+inline Deformed deformPoints(const FrameProjection& projection,
+                             const std::vector<glm::vec3>& points,
                              const std::string& node = "object",
                              const std::vector<glm::vec3>& normals = {}) {
   MeshView mesh;
@@ -65,8 +66,8 @@ inline Deformed deformPoints(const ProjectionFrame& frame, const std::vector<glm
   mesh.normals = normals;
   Deformed d;
   d.points.resize(points.size());
-  d.weights.resize(points.size() * frame.lackeyCount());
-  d.stats = deformMesh(frame, mesh, d.points, d.weights);
+  d.weights.resize(points.size() * projection.lackeyCount());
+  d.stats = deformMesh(projection, mesh, d.points, d.weights);
   return d;
 }
 

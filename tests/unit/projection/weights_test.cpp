@@ -186,7 +186,7 @@ TEST(WeightTerms, NormalisationInTheDeformerCountsAChainOnce) {
   s.lackeys.push_back(testLackey("end"));
   s.lackeys.back().parent = "mid";
   s.lackeys.push_back(testLackey("solo", {-1.0f, 1.2f, 7.5f}, {0.0f, 1.0f, 0.0f}));
-  const ProjectionFrame frame = ProjectionFrame::build(s);
+  const FrameProjection frame = FrameProjection::build(s);
   EXPECT_TRUE(frame.pathOnly(0));
   const auto d = deformPoints(frame, {glm::vec3(0.1f, 1.0f, 0.0f)});
   EXPECT_EQ(d.weights[0], 0.0f);  // a path point has no weight of its own
@@ -202,7 +202,7 @@ TEST(WeightTerms, PaintedFromAttributeOrColourChannel) {
   s.lackeys.push_back(testLackey("colour"));
   s.lackeys[1].painted = PaintedWeight{"COLOR_0", 2};
   s.lackeys[1].deform = false;
-  const ProjectionFrame frame = ProjectionFrame::build(s);
+  const FrameProjection frame = FrameProjection::build(s);
   const std::vector<glm::vec3> pts = {{0.0f, 1.0f, 0.0f}, {0.2f, 1.0f, 0.0f}};
   const std::vector<glm::vec4> colours = {{0.0f, 0.0f, 0.25f, 1.0f}, {1.0f, 1.0f, 0.75f, 0.0f}};
   std::map<std::string, CustomAttribute> custom;

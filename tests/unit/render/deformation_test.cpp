@@ -331,7 +331,7 @@ TEST(DeformScene, MatchesDeformMeshAndTheVirtualEyeIsTheLackeyEyeAtWeightOne) {
   Lackey l = everywhere("side", {2.0f, 1.6f, 7.0f});
   l.selection = {"card", "sphere"};  // not "other"
   setup.lackeys.push_back(l);
-  const ProjectionFrame frame = ProjectionFrame::build(setup, {}, false);
+  const FrameProjection frame = FrameProjection::build(setup, {}, false);
   const Deformation d = deformScene(frame, scene);
 
   ASSERT_EQ(d.lackeys, std::vector<std::string>{"side"});
@@ -367,7 +367,7 @@ TEST(DeformScene, ShadeOnlyLackeyWeighsButDoesNotMove) {
   Lackey l = everywhere("light", {-3.0f, 2.0f, 6.0f});
   l.deform = false;
   setup.lackeys.push_back(l);
-  const ProjectionFrame frame = ProjectionFrame::build(setup, {}, false);
+  const FrameProjection frame = FrameProjection::build(setup, {}, false);
   const Deformation d = deformScene(frame, scene);
   const glm::vec3 lackeyEye = lackeyCamera(l, setup.boss).eye();
   // deformMesh itself leaves every point where it is (src/projection/deform.cpp)...
@@ -397,7 +397,7 @@ TEST(DeformScene, FiniteForALackeyFacingTheBossAndPointsOnItsEyePlane) {
   Lackey l = everywhere("facing", {0.0f, 1.0f, -4.0f});
   l.pose.target = {0.0f, 1.0f, 8.0f};  // looking back at the boss
   setup.lackeys.push_back(l);
-  const ProjectionFrame frame = ProjectionFrame::build(setup, {}, false);
+  const FrameProjection frame = FrameProjection::build(setup, {}, false);
   const Deformation d = deformScene(frame, scene);
   for (std::size_t g = 0; g < scene.meshes.size(); ++g) {
     EXPECT_TRUE(allFinite(d.positions[g]));

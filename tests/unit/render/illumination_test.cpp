@@ -253,7 +253,7 @@ TEST(Blend, ShadeOnlyFacingLackeyKeepsTheGeometryAndLightsTheRim) {
   facing.relativeTo = FacingRelativeTo::Eye;
   rim.facing = facing;
   setup.lackeys.push_back(rim);
-  const ProjectionFrame frame = ProjectionFrame::build(setup);
+  const FrameProjection frame = FrameProjection::build(setup);
   const Deformation d = deformScene(frame, scene);
   ASSERT_TRUE(d.positions[0].empty());  // shade-only: nothing moves
   ASSERT_EQ(d.terms.size(), 1u);

@@ -243,7 +243,7 @@ TEST(OverviewLines, EveryCameraAndConstraintFrame) {
   pin.from.translation = {0.5, 0.2, 0};
   pin.to.translation = {0.5, 0.2, 0};
   setup.constraints = {pin};
-  const ProjectionFrame frame = ProjectionFrame::build(setup);
+  const FrameProjection frame = FrameProjection::build(setup);
   ASSERT_EQ(frame.terms().size(), 2u);
   ASSERT_EQ(frame.terms()[1].path.size(), 2u);  // the in-between, then the lackey
 
@@ -265,7 +265,7 @@ TEST(OverviewLines, EveryCameraAndConstraintFrame) {
     glm::vec3 c(0.0f);
     c[k] = 1.0f;
     EXPECT_EQ(count(c), 1) << k;
-    EXPECT_EQ(count(c * oc::kFrameFrom), 1) << k;
+    EXPECT_EQ(count(c * oc::kFromAxesScale), 1) << k;
   }
   EXPECT_EQ(lines.size(), 12u + 16 + 32 + 6);
   // The lackey filmbox sits in the boss image: the boss sees it as [0.1, 0.1, 0.5, 0.5].

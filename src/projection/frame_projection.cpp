@@ -230,7 +230,7 @@ std::vector<Camera> pathCameras(int i, const ProjectionSetup& setup, const std::
 }
 
 // What every path camera's matrices are formed from.
-struct FrameMatrices {
+struct ProjectionMatrices {
   const glm::dmat4& sBoss;
   const glm::dmat4& sBossInv;
   const std::vector<ConstraintEntry>& constraints;
@@ -238,7 +238,7 @@ struct FrameMatrices {
 
 // S, A = S_b^-1 S (Eq. 1 with Con = I) and A = S_b^-1 Con S for every constraint that can
 // apply to the term (Eq. 3), each checked; with the log blend also their logarithms.
-PathCamera pathCamera(const Camera& cam, const ProjectionTerm& term, const FrameMatrices& m,
+PathCamera pathCamera(const Camera& cam, const ProjectionTerm& term, const ProjectionMatrices& m,
                       bool useLog, const std::string& what) {
   PathCamera pc;
   pc.camera = cam;
@@ -264,7 +264,7 @@ PathCamera pathCamera(const Camera& cam, const ProjectionTerm& term, const Frame
 
 // The blend term of lackey i (not a path point): its path and the constraints that may apply.
 ProjectionTerm projectionTerm(int i, const ProjectionSetup& setup, const std::vector<int>& parent,
-                              const std::vector<Camera>& cams, const FrameMatrices& m,
+                              const std::vector<Camera>& cams, const ProjectionMatrices& m,
                               std::optional<int> frame) {
   const Lackey& l = setup.lackeys[std::size_t(i)];
   const std::string what = lackeyWhat(l.name, frame);
@@ -291,9 +291,9 @@ ChainSegment chainSegment(double w, int m) {
   return seg;
 }
 
-ProjectionFrame ProjectionFrame::build(const ProjectionSetup& setup, std::optional<int> frame,
+FrameProjection FrameProjection::build(const ProjectionSetup& setup, std::optional<int> frame,
                                        bool warnings) {
-  ProjectionFrame pf;
+  FrameProjection pf;
   pf.setup_ = setup;
   pf.sBoss_ = setup.boss.worldToScreenDouble();
   pf.sBossInv_ = glm::inverse(pf.sBoss_);
@@ -306,17 +306,17 @@ ProjectionFrame ProjectionFrame::build(const ProjectionSetup& setup, std::option
   for (int p : parent)
     if (p >= 0) pf.pathOnly_[std::size_t(p)] = 1;
   pf.constraints_ = constraintTable(setup);
-  const FrameMatrices m{pf.sBoss_, pf.sBossInv_, pf.constraints_};
+  const ProjectionMatrices m{pf.sBoss_, pf.sBossInv_, pf.constraints_};
   for (int i = 0; i < static_cast<int>(setup.lackeys.size()); ++i)
     if (!pf.pathOnly_[std::size_t(i)])
       pf.terms_.push_back(projectionTerm(i, setup, parent, cams, m, frame));
   return pf;
 }
 
-glm::vec3 virtualEye(const ProjectionFrame& frame, std::span<const float> weights) {
-  const glm::dvec3 eyeB(frame.boss().eye());
+glm::vec3 virtualEye(const FrameProjection& projection, std::span<const float> weights) {
+  const glm::dvec3 eyeB(projection.boss().eye());
   glm::dvec3 eye = eyeB;
-  for (const ProjectionTerm& term : frame.terms()) {
+  for (const ProjectionTerm& term : projection.terms()) {
     const double w = weights[static_cast<std::size_t>(term.lackey)];
     if (!(w > 0.0)) continue;
     eye += walkChain(w, eyeB, static_cast<int>(term.path.size()),
@@ -326,7 +326,7 @@ glm::vec3 virtualEye(const ProjectionFrame& frame, std::span<const float> weight
   return glm::vec3(eye);
 }
 
-std::vector<int> ProjectionFrame::constraintsFor(int termIndex, std::string_view nodeName) const {
+std::vector<int> FrameProjection::constraintsFor(int termIndex, std::string_view nodeName) const {
   const ProjectionTerm& term = terms_[static_cast<std::size_t>(termIndex)];
   auto names = [&](const Constraint& c) {
     return std::any_of(c.objects.begin(), c.objects.end(),
