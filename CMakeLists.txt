@@ -30,7 +30,8 @@ target_compile_definitions(ryan_headers INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE
                                                   RYAN_VERSION="${PROJECT_VERSION}")
 
 # One static library per pipeline stage (README.md "Layout"). Linking is the layering:
-# only ryan_trace sees Embree, only ryan_io sees OpenImageIO, only ryan_scene tinygltf.
+# only ryan_trace sees Embree, only ryan_io sees OpenImageIO and OpenColorIO, only ryan_scene
+# tinygltf.
 function(ryan_stage name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
@@ -52,7 +53,8 @@ ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
 ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
 ryan_stage(shade DEPS ryan_scene ryan_trace)
-ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
+ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR OpenColorIO::OpenColorIO
+                   nlohmann_json::nlohmann_json)
 ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_trace ryan_shade
                        ryan_io OpenMP::OpenMP_CXX)
 

@@ -3,6 +3,7 @@ find_package(embree 3.13 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 find_package(OpenEXR 3.1 CONFIG REQUIRED)
+find_package(OpenColorIO 2.1 CONFIG REQUIRED)  # the PNG preview's view transforms
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(OpenSubdiv 3.5 REQUIRED)

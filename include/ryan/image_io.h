@@ -27,8 +27,10 @@ struct FrameMetadata {
 void writeExr(const std::filesystem::path& file, const Film& film, const std::vector<Aov>& aovs,
               const FrameMetadata& meta);
 
-// 8-bit sRGB RGBA (alpha straight, not premultiplied). Throws RenderError on failure.
-void writePng(const std::filesystem::path& file, const Film& film);
+// 8-bit RGBA through the view transform `view` (alpha straight, not premultiplied; Standard:
+// sRGB). Throws RenderError on failure.
+void writePng(const std::filesystem::path& file, const Film& film,
+              ViewTransform view = ViewTransform::Standard);
 
 // Writes `write(tempPath)` then renames the temporary file onto `file`. Removes the temporary
 // on failure. Shared by every writer.

@@ -112,12 +112,13 @@ fs::path FrameWriter::exportFile(const std::string& base) const {
 }
 
 void FrameWriter::writeImages(const std::vector<fs::path>& files, const Film& film,
-                              const std::vector<Aov>& aovs, const FrameMetadata& meta) const {
+                              const std::vector<Aov>& aovs, const FrameMetadata& meta,
+                              ViewTransform view) const {
   for (const auto& path : files) {
     if (path.extension() == ".exr")
       writeExr(path, film, aovs, meta);
     else
-      writePng(path, film);
+      writePng(path, film, view);
   }
 }
 

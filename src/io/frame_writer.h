@@ -34,10 +34,11 @@ class FrameWriter {
   bool exporting() const { return !exportDir_.empty(); }
   std::filesystem::path exportFile(const std::string& base) const;  // base.glb
 
-  // Writes `film` to each of `files`, by extension: EXR with `aovs` and `meta`, else PNG.
-  // Throws RenderError naming the file.
+  // Writes `film` to each of `files`, by extension: EXR with `aovs` and `meta`, else PNG
+  // through `view`. Throws RenderError naming the file.
   void writeImages(const std::vector<std::filesystem::path>& files, const Film& film,
-                   const std::vector<Aov>& aovs, const FrameMetadata& meta) const;
+                   const std::vector<Aov>& aovs, const FrameMetadata& meta,
+                   ViewTransform view) const;
   // The deformed scene's .glb bytes (src/scene's exporter makes them). Throws RenderError.
   void writeExported(const std::filesystem::path& file, const std::vector<std::uint8_t>& glb) const;
   // The statistics file (nothing without one) with every frame of `report` so far: called

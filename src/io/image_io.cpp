@@ -4,6 +4,7 @@
 #include <ryan/image_io.h>
 
 #include "io/srgb.h"
+#include "io/view_transform.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -183,16 +184,22 @@ void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& ao
   });
 }
 
-void writePng(const fs::path& file, const Film& film) {
+void writePng(const fs::path& file, const Film& film, ViewTransform view) {
   writeAtomically(file, [&](const fs::path& temp) {
     checkFilm(film);
-    std::vector<std::uint8_t> pixels(film.color.size() * 4);
-    for (std::size_t i = 0; i < film.color.size(); ++i) {
+    const std::size_t n = film.color.size();
+    std::vector<float> rgb(n * 3);
+    for (std::size_t i = 0; i < n; ++i) {
       const glm::vec4 c = film.color[i];
       // Straight alpha for PNG; where alpha is 0 the background colour is kept as is.
       const float unpremultiply = c.w > 0.0f ? 1.0f / c.w : 1.0f;
-      for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = io::encodeSrgb8(c[k] * unpremultiply);
-      pixels[i * 4 + 3] = io::encodeLinear8(c.w);
+      for (int k = 0; k < 3; ++k) rgb[i * 3 + k] = c[k] * unpremultiply;
+    }
+    io::toDisplay(view, rgb.data(), n);
+    std::vector<std::uint8_t> pixels(n * 4);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = io::encodeLinear8(rgb[i * 3 + k]);
+      pixels[i * 4 + 3] = io::encodeLinear8(film.color[i].w);
     }
     OIIO::ImageSpec spec(film.width, film.height, 4, TypeDesc::UINT8);
     spec.alpha_channel = 3;

@@ -298,7 +298,7 @@ void Job::writeFrame() {
   meta.worldToNDC = viewCamera_.worldToClip();
   meta.shot = shot_.name;
   meta.frame = fr.frame;
-  writer_.writeImages(fr.files, frame_.film, shot_.render.aovs, meta);
+  writer_.writeImages(fr.files, frame_.film, shot_.render.aovs, meta, shot_.render.viewTransform);
   if (writer_.exporting()) {
     const Deformation& d = frame_.deformation;
     fr.exported = writer_.exportFile(frame_.base);

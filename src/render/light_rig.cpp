@@ -6,9 +6,9 @@
 namespace ryan {
 
 namespace {
-// A white Lambertian surface facing a directional light of illuminance E reflects E/pi:
-// E = 0.8 pi makes it 0.8 linear (glTF's dielectric Fresnel takes ~3% off that).
-constexpr float kKeyLux = 0.8f * 3.14159265f;
+// A white Lambertian surface facing a directional light of irradiance E (W/m²) reflects
+// E/pi: E = 0.8 pi makes it 0.8 linear (glTF's dielectric Fresnel takes ~3% off that).
+constexpr float kKeyIrradiance = 0.8f * 3.14159265f;
 constexpr float kFillRatio = 0.25f;
 }  // namespace
 
@@ -23,14 +23,14 @@ std::vector<Light> defaultLightRig(const Bounds& bounds, const Camera& boss) {
   Light key;
   key.name = "default key";
   key.type = LightType::Directional;
-  key.intensity = kKeyLux;
+  key.intensity = kKeyIrradiance;
   // From above-left of the camera and in front of the subject: lit faces are seen.
   key.direction = -glm::normalize(-0.5f * right + 0.8f * up + 0.6f * back);
 
   Light fill;
   fill.name = "default fill";
   fill.type = LightType::Directional;
-  fill.intensity = kKeyLux * kFillRatio;
+  fill.intensity = kKeyIrradiance * kFillRatio;
   // From the right, lower, and also from the camera side: opens up the key's shadows.
   fill.direction = -glm::normalize(0.7f * right + 0.2f * up + 0.7f * back);
   return {key, fill};

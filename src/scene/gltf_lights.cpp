@@ -68,7 +68,7 @@ std::optional<Light> readLight(const GltfFile& file, std::size_t node, const glm
     if (!std::isfinite(v) || v < 0.0f)
       file.fail(
           fmt::format("light {} ('{}'): a parameter is negative or not finite", index, l.name));
-  out.intensity = radiometricIntensity(out.type, out.intensity, units);
+  out.intensity = radiometricIntensity(out.type, l.intensity, units);  // from the double
   return out;
 }
 

@@ -121,9 +121,8 @@ void evaluateLight(const LightKeys& k, const Evaluation& at, LightUnits units, L
     light.direction = glm::normalize(d);
   }
   if (k.color) light.color = Sample(*k.color, at).vec3(NumberRange::atLeast(0));
-  const float written =
-      k.intensity ? static_cast<float>(Sample(*k.intensity, at).number(NumberRange::atLeast(0)))
-                  : 1.0f;
+  const double written = k.intensity ? Sample(*k.intensity, at).number(NumberRange::atLeast(0))
+                                     : 1.0;  // glTF's default: 1 cd or 1 lx
   light.intensity = radiometricIntensity(light.type, written, units);
   if (k.range)
     light.range = static_cast<float>(Sample(*k.range, at).number(NumberRange::atLeast(0)));

@@ -424,7 +424,7 @@ TEST(LoadScene, LightsAndCamerasPlacedByTheirNodes) {
                           {{{"type", "spot"},
                             {"name", "spot"},
                             {"color", {1, 0.5, 0.25}},
-                            {"intensity", 20},
+                            {"intensity", 13660},  // candela: 20 W/sr
                             {"range", 5},
                             {"spot", {{"innerConeAngle", 0.1}, {"outerConeAngle", 0.5}}}},
                            {{"type", "directional"}}}}}}};

@@ -182,14 +182,14 @@ TEST_F(Keyframes, AShotWithoutKeysIsNotKeyed) {
 TEST_F(Keyframes, LightsAndConstraintFramesCanBeKeyed) {
   const Shot s = load(std::string(kHeader) + R"(
 lights:
-  - {type: point, position: {keys: [[1, [0, 2, 0]], [10, [0, 11, 0]]]}, intensity: {keys: [[1, 5], [10, 50]]}}
+  - {type: point, position: {keys: [[1, [0, 2, 0]], [10, [0, 11, 0]]]}, intensity: {keys: [[1, 3415], [10, 34150]]}}
 constraints:
   - from: {position: {keys: [[1, [0, 0, 0]], [10, [9, 0, 0]]]}}
     to: {position: [0, 0, 0]}
 )");
   const Shot f = s.at(4);
   EXPECT_FLOAT_EQ(f.lights[0].position.y, 5.0f);
-  EXPECT_FLOAT_EQ(f.lights[0].intensity, 20.0f);
+  EXPECT_FLOAT_EQ(f.lights[0].intensity, 20.0f);  // 13660 cd: 20 W/sr
   EXPECT_DOUBLE_EQ(f.constraints[0].from.frame.translation.x, 3.0);
 }
 

@@ -192,7 +192,7 @@ TEST_F(ShotParse, LightsOfEachType) {
   EXPECT_EQ(s.lights[0].name, "lights[0]");  // unnamed: named by its place
   EXPECT_EQ(s.lights[0].type, LightType::Point);
   expectVec(s.lights[0].position, {1.0f, 2.0f, 3.0f});
-  EXPECT_FLOAT_EQ(s.lights[0].intensity, 1.0f);
+  EXPECT_FLOAT_EQ(s.lights[0].intensity, 1.0f / 683.0f);  // glTF's default, 1 cd, in W/sr
   EXPECT_EQ(s.lights[1].type, LightType::Spot);
   expectVec(s.lights[1].direction, {0.0f, -1.0f, 0.0f});  // normalised
   EXPECT_FLOAT_EQ(s.lights[1].innerConeAngle, 0.0f);
