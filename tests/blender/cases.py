@@ -482,8 +482,72 @@ def case_zip_install() -> None:
     check(os.path.exists(os.path.join(A.work, "out", "Scene.0001.png")), "no frame written")
 
 
+def cycles_luminance(scene: bpy.types.Scene, path: str) -> float:
+    """Mean luminance of a Cycles render of ``scene``: direct light only (no bounces), few
+    samples, no denoising, a linear EXR."""
+    scene.render.engine = "CYCLES"
+    scene.cycles.device = "CPU"
+    scene.cycles.samples = 16
+    scene.cycles.use_denoising = False
+    scene.cycles.max_bounces = 0
+    scene.render.image_settings.file_format = "OPEN_EXR"
+    scene.render.image_settings.color_depth = "32"
+    scene.render.filepath = path
+    bpy.ops.render.render(write_still=True)
+    return luminance(image_pixels(path))
+
+
+def case_light_units() -> None:
+    """A Blender light of P watts renders as bright in ryanrender as in Cycles (mean
+    luminance within 10 %, direct light only): point, spot and sun, one at a time, over a
+    grey diffuse plane seen from above. Needs the light-unit conversion of issue 11 (glTF's
+    candela and lux back to Blender's watts); prints the ratios either way."""
+    import ryanrender_blender as rb
+    scene = fresh_scene()
+    scene.render.resolution_x, scene.render.resolution_y = 64, 36
+    scene.frame_start = scene.frame_end = 1
+    scene.world.color = (0, 0, 0)
+    scene.ryanrender.samples = 16
+    scene.ryanrender.write_png = False
+    ground = mesh("plane", "Ground", (0.8, 0.8, 0.8), size=20)
+    ground.data.materials[0].node_tree.nodes["Principled BSDF"].inputs["Roughness"] \
+        .default_value = 1.0
+    cam = camera(scene, "Cam", (0, -1.5, 4), (0, 0, 0))
+    cam.ryanrender.role = "BOSS"
+    scene.camera = cam  # Cycles renders the scene camera
+    lights = {
+        "point": ("POINT", 100.0, (0.5, 0.3, 2.0), (0, 0, 0)),
+        "spot": ("SPOT", 200.0, (0.0, 0.0, 2.5), (0, 0, 0)),
+        "sun": ("SUN", 3.0, (0, 0, 5), (0.5, 0.2, 0)),
+    }
+    ratios = {}
+    for kind, (type_, power, location, rotation) in lights.items():
+        data = bpy.data.lights.new(kind, type_)
+        data.energy = power
+        if type_ != "SUN":
+            data.shadow_soft_size = 0.0  # a point, as glTF's
+        else:
+            data.angle = 0.0
+        if type_ == "SPOT":
+            data.spot_size = math.radians(70)
+            data.spot_blend = 0.0  # glTF inner = outer: a hard edge in both
+        light = link(scene, bpy.data.objects.new(kind, data))
+        light.location, light.rotation_euler = location, rotation
+        cycles = cycles_luminance(scene, os.path.join(A.work, f"cycles-{kind}.exr"))
+        files = rb.render(scene, os.path.join(A.work, kind), frames=1)
+        ryan = luminance(image_pixels(files[0]))
+        ratios[kind] = ryan / cycles
+        print(f"{kind} light of {power} {'W/m2' if type_ == 'SUN' else 'W'}: mean luminance "
+              f"ryanrender {ryan:.6g}, Cycles {cycles:.6g}, ratio {ratios[kind]:.4g}")
+        bpy.data.objects.remove(light)
+    bad = {k: r for k, r in ratios.items() if not 0.9 <= r <= 1.1}
+    check(not bad, "ryanrender / Cycles mean luminance outside [0.9, 1.1]: " +
+          ", ".join(f"{k} {r:.4g}" for k, r in bad.items()))
+
+
 CASES = {"export": case_export, "render": case_render, "lackey-view": case_lackey_view,
-         "roundtrip": case_roundtrip, "zip-install": case_zip_install}
+         "roundtrip": case_roundtrip, "zip-install": case_zip_install,
+         "light-units": case_light_units}
 
 
 def main() -> None:
