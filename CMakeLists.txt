@@ -53,7 +53,7 @@ ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
 ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
 ryan_stage(shade DEPS ryan_scene ryan_trace)
-ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR OpenColorIO::OpenColorIO
+ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR PkgConfig::OpenColorIO
                    nlohmann_json::nlohmann_json)
 ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_trace ryan_shade
                        ryan_io OpenMP::OpenMP_CXX)

@@ -3,7 +3,10 @@ find_package(embree 3.13 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 find_package(OpenEXR 3.1 CONFIG REQUIRED)
-find_package(OpenColorIO 2.1 CONFIG REQUIRED)  # the PNG preview's view transforms
+# The PNG preview's view transforms. Debian puts OpenColorIOConfig.cmake straight in
+# /usr/share/cmake, where find_package does not look: pkg-config finds it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenColorIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(OpenSubdiv 3.5 REQUIRED)

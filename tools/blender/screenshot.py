@@ -57,9 +57,8 @@ def build_scene() -> bpy.types.Object:
     for v in ball.data.vertices:
         group.add([v.index], max(0.0, min(1.0, (v.co.z + 0.2) / 0.6)), "REPLACE")
     bpy.ops.object.light_add(type="SUN", rotation=(0.6, 0.2, 0.0))
-    # 0.003 W/m2: as glTF lux (x 683) this reads well while ryanrender takes glTF lux as
-    # its own unit; once it converts them back (issue 11), 3 W/m2 gives the same picture.
-    bpy.context.active_object.data.energy = 0.003
+    # 3 W/m2, as in Cycles: the exporter writes 2049 lux and ryanrender reads that back.
+    bpy.context.active_object.data.energy = 3.0
     bpy.ops.object.empty_add(location=(1, 0, 0.9))
     focus = bpy.context.active_object
     focus.name = "Focus"
