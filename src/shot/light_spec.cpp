@@ -87,7 +87,8 @@ Light readLight(const Field& item, std::size_t index, LightKeys& keys) {
 void readLights(const Field& f, Shot& s) {
   if (!f || f.isNull()) return;
   Field list = f;
-  if (f.isMap()) {
+  // A map with a light's `type` is one light without its list: say a list is expected.
+  if (f.isMap() && !f.node()["type"]) {
     const Map m = f.asMap({"units", "spot_falloff", "extra"});
     if (const Field v = m["units"])
       s.lightUnits = v.asChoice({"photometric", "radiometric"}) == 0 ? LightUnits::Photometric
@@ -96,9 +97,6 @@ void readLights(const Field& f, Shot& s) {
       s.spotFalloff =
           v.asChoice({"gltf", "blender"}) == 0 ? SpotFalloff::Gltf : SpotFalloff::Blender;
     list = m["extra"];
-  } else if (!f.isList()) {
-    f.fail(fmt::format("expected a list of lights or a map of units, spot_falloff, extra, got {}",
-                       f.describe()));
   }
   for (const Field& item : list ? list.asList() : std::vector<Field>{}) {
     s.lightKeys.emplace_back();

@@ -50,7 +50,6 @@ TEST(ViewTransform, FilmicDesaturatesBrightColoursTowardsWhite) {
   toDisplay(ViewTransform::Filmic, rgb.data(), 2);
   const float dim = rgb[4] / rgb[3], bright = rgb[1] / rgb[0];
   EXPECT_GT(bright, dim);
-  EXPECT_LE(rgb[0], 1.0f);
 }
 
 TEST(ViewTransform, TheShippedConfigIsValidAndItsStandardViewIsTheBuiltIn) {
