@@ -264,8 +264,8 @@ void Field::failExpected(const std::string& what) const {
                                           what, ctx_->frame, describe()));
   if (!animatable_ && isCurve())
     fail(
-        fmt::format("expected {}, got keyframes: only render.exposure and the values under "
-                    "camera, boss, overview, lights, lackeys, constraints and ghosts can be keyed",
+        fmt::format("expected {}, got keyframes: only values under camera, boss, overview, "
+                    "lights, lackeys, constraints and ghosts can be keyed (and render.exposure)",
                     what));
   fail(fmt::format("expected {}, got {}", what, describe()));
 }

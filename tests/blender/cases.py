@@ -591,12 +591,14 @@ def case_spot_cone() -> None:
     cycles = ring_profile(image_pixels(cycles_render(scene, os.path.join(A.work, "cycles.exr"))),
                           half_width, height, rings)
     _, exported = rb.export_shot(scene, os.path.join(A.work, "shot"))
-    check("\nlights:" not in open(exported).read(), "the add-on wrote lights: already")
+    written = open(exported).read()
+    check(written.count("spot_falloff: blender") == 1, "the add-on did not write "
+          "lights.spot_falloff: blender")
     profiles = {}
     for falloff in ("gltf", "blender"):
         shot = exported.replace(".yaml", f"-{falloff}.yaml")  # beside it: the same scene path
         with open(shot, "w") as f:
-            f.write(open(exported).read() + f"lights: {{spot_falloff: {falloff}}}\n")
+            f.write(written.replace("spot_falloff: blender", f"spot_falloff: {falloff}"))
         out = os.path.join(A.work, falloff)
         r = run([A.cli, shot, "-o", out, "--format", "exr", "--quiet"])
         check(r.returncode == 0, r.stderr)

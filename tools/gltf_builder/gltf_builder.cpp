@@ -371,7 +371,7 @@ int GltfBuilder::addLight(const LightDesc& d, glm::vec3 position, glm::vec3 dire
   light.color = {d.color.x, d.color.y, d.color.z};
   // KHR_lights_punctual is photometric: W/sr × 683 = cd, W/m² × 683 = lux. Exact in double,
   // so the loader's cd / 683 gives d.intensity back bit for bit.
-  light.intensity = writtenIntensity(d.type, d.intensity, LightUnits::Photometric);
+  light.intensity = double(d.intensity) * kLumensPerWatt;
   light.range = d.range;
   if (d.type == LightType::Spot) {
     light.spot.innerConeAngle = d.innerConeAngle;

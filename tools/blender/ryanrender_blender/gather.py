@@ -414,7 +414,9 @@ def gather_shot(scene: bpy.types.Scene, cams: Cameras, glb_name: str, name: str)
     }
     if scene.ryanrender.overview_camera is not None:
         doc["overview"] = {"node": scene.ryanrender.overview_camera.name}
-    # Blender renders what its lights and world light: no extra rig.
+    # Blender renders what its lights and world light: no extra rig. Its spots fade as in
+    # Cycles (the exporter writes their blend as glTF's inner cone).
+    doc["lights"] = {"spot_falloff": "blender"}
     doc["default_lights"] = "off"
     if cams.lackeys:
         doc["lackeys"] = [_lackey(sampler, scene, cams, lk) for lk in cams.lackeys]
