@@ -5,7 +5,7 @@
 // a painted `_WEIGHT_PAINT` gradient (0 at its bottom, 1 at its top), a crate, the boss camera
 // `BossCam` and two lackey cameras `CloseCam` and `SideCam`, a sun and a point light. Every
 // camera has the same near and far planes, so lackeys from these nodes keep the boss's slab
-// (relative depths preserved, DESIGN.md §1). Metres, +Y up.
+// (relative depths preserved: docs/projection-model.md). Metres, +Y up.
 #include "gltf_builder.h"
 
 #include <cstdio>

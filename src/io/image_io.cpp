@@ -1,9 +1,9 @@
-// Frame output through OpenImageIO (DESIGN.md §2 "Output"): EXR with AOV channels and the
+// Frame output through OpenImageIO (docs/output.md): EXR with AOV channels and the
 // standard camera attributes, sRGB PNG previews, both written atomically.
 #include <ryan/error.h>
 #include <ryan/image_io.h>
 
-#include "io/srgb.h"
+#include <ryan/srgb.h>
 
 #include <OpenImageIO/imageio.h>
 
@@ -191,8 +191,8 @@ void writePng(const fs::path& file, const Film& film) {
       const glm::vec4 c = film.color[i];
       // Straight alpha for PNG; where alpha is 0 the background colour is kept as is.
       const float unpremultiply = c.w > 0.0f ? 1.0f / c.w : 1.0f;
-      for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = io::encodeSrgb8(c[k] * unpremultiply);
-      pixels[i * 4 + 3] = io::encodeLinear8(c.w);
+      for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = encodeSrgb8(c[k] * unpremultiply);
+      pixels[i * 4 + 3] = encodeLinear8(c.w);
     }
     OIIO::ImageSpec spec(film.width, film.height, 4, TypeDesc::UINT8);
     spec.alpha_channel = 3;

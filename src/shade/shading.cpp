@@ -4,6 +4,8 @@
 
 #include "shade/brdf.h"
 
+#include <ryan/srgb.h>
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -233,14 +235,6 @@ glm::vec3 bsdfCos(const SurfaceSample& s, const glm::vec3& toViewer, const glm::
   const float dv =
       brdf::distributionGgx(nDotH, alpha) * brdf::visibilitySmithGgxCorrelated(nDotL, nDotV, alpha);
   return (brdf::diffuseTerm(s.baseColor, s.metallic, f) + f * dv) * nDotL;
-}
-
-float linearToSrgb(float v) {
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
-float srgbToLinear(float v) {
-  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
 }  // namespace ryan::shade

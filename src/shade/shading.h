@@ -61,8 +61,4 @@ LightSample sampleLight(const Light& light, const glm::vec3& position);
 // radiance_out = bsdfCos(...) * lightSample.radiance. All vectors unit, from the point.
 glm::vec3 bsdfCos(const SurfaceSample& s, const glm::vec3& toViewer, const glm::vec3& toLight);
 
-// Converts a linear value to sRGB (for PNG output and tests), and back.
-float linearToSrgb(float v);
-float srgbToLinear(float v);
-
 }  // namespace ryan::shade

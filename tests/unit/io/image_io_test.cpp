@@ -1,7 +1,7 @@
 #include <ryan/error.h>
 #include <ryan/image_io.h>
 
-#include "io/srgb.h"
+#include <ryan/srgb.h>
 #include "io_test_util.h"
 
 #include <OpenImageIO/imageio.h>
@@ -218,17 +218,17 @@ TEST(WriteExr, WeightChannelsPerLackeyAndDisplacementRoundTripExactly) {
 }
 
 // Independent of the code under test: the sRGB decode, used to check the encode inverts it.
-float srgbToLinear(float s) {
+float referenceSrgbDecode(float s) {
   return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
 }
 
 TEST(Srgb, PiecewiseCurveIsContinuousAndInvertsEveryCode) {
   const float knee = 0.0031308f;
   EXPECT_NEAR(12.92f * knee, 1.055f * std::pow(knee, 1.0f / 2.4f) - 0.055f, 1e-6f);
-  EXPECT_EQ(io::linearToSrgb(0.0f), 0.0f);
-  EXPECT_EQ(io::linearToSrgb(1.0f), 1.0f);
+  EXPECT_EQ(linearToSrgb(0.0f), 0.0f);
+  EXPECT_EQ(linearToSrgb(1.0f), 1.0f);
   for (int code = 0; code < 256; ++code)
-    EXPECT_EQ(io::encodeSrgb8(srgbToLinear(code / 255.0f)), code) << code;
+    EXPECT_EQ(encodeSrgb8(referenceSrgbDecode(code / 255.0f)), code) << code;
 }
 
 TEST(WritePng, SrgbCodesAndStraightAlpha) {

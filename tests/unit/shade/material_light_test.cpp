@@ -1,4 +1,5 @@
 // Materials (factors x textures, normal maps, double-sided) and KHR_lights_punctual lights.
+#include <ryan/srgb.h>
 #include "shade/shading.h"
 
 #include <gtest/gtest.h>

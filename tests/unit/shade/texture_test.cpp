@@ -1,4 +1,5 @@
 // Texture sampling: texel centres, bilinear in linear space, wrap modes, KHR_texture_transform.
+#include <ryan/srgb.h>
 #include "shade/shading.h"
 
 #include <gtest/gtest.h>
