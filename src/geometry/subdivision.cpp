@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "geometry/subdivision_detail.h"
 #include "ryan/error.h"
@@ -21,21 +22,22 @@ using TopologyLevel = OpenSubdiv::Far::TopologyLevel;
 static_assert(sizeof(glm::vec2) == 2 * sizeof(float) && sizeof(glm::vec3) == 3 * sizeof(float) &&
               sizeof(glm::vec4) == 4 * sizeof(float));
 
+// The shot file's word for each scheme (OpenSubdiv's names).
+constexpr std::pair<SubdivisionScheme, const char*> kSchemeNames[] = {
+    {SubdivisionScheme::Catmark, "catmark"},
+    {SubdivisionScheme::Loop, "loop"},
+    {SubdivisionScheme::Bilinear, "bilinear"},
+};
+
 const char* subdivisionSchemeName(SubdivisionScheme scheme) {
-  switch (scheme) {
-    case SubdivisionScheme::Catmark:
-      return "catmark";
-    case SubdivisionScheme::Loop:
-      return "loop";
-    case SubdivisionScheme::Bilinear:
-      return "bilinear";
-  }
+  for (const auto& [s, name] : kSchemeNames)
+    if (s == scheme) return name;
   return "?";
 }
 
 std::optional<SubdivisionScheme> subdivisionSchemeFromName(std::string_view name) {
-  for (auto s : {SubdivisionScheme::Catmark, SubdivisionScheme::Loop, SubdivisionScheme::Bilinear})
-    if (name == subdivisionSchemeName(s)) return s;
+  for (const auto& [s, word] : kSchemeNames)
+    if (name == word) return s;
   return std::nullopt;
 }
 

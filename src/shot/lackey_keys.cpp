@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <map>
 #include <string>
@@ -31,7 +32,8 @@ Keyed<T> value(Components&& c, const SourceLocation& where) {
   return Keyed<T>(std::move(c), where, false);
 }
 
-// Every key of a lackey, each map's keys in the order its messages list them.
+// Every key of a lackey that holds a value, each map's keys in the order its messages list
+// them. A map ("weights", "weights.facing") is not listed: it is the section of its keys.
 const std::vector<Key>& allKeys() {
   using K = LackeyKeys;
   using C = Components&&;
@@ -59,15 +61,9 @@ const std::vector<Key>& allKeys() {
       {"blend", Kind::Choice},
       {"parent", Kind::Name},
       {"inbetweens", Kind::Integer},
-      {"weights", Kind::Map},
-      {"constraints", Kind::List},
       {"weights.gain", Kind::Number, 1,
        [](K& k, C c, W w) { k.gain = value<float>(std::move(c), w); }},
       {"weights.select", Kind::Name},
-      {"weights.centre_of_interest", Kind::Map},
-      {"weights.direction", Kind::Map},
-      {"weights.facing", Kind::Map},
-      {"weights.painted", Kind::Map},
       {"weights.centre_of_interest.point", Kind::Number, 3,
        [](K& k, C c, W w) { k.coiPoint = value<glm::vec3>(std::move(c), w); }},
       {"weights.centre_of_interest.inner", Kind::Number, 1,
@@ -88,6 +84,7 @@ const std::vector<Key>& allKeys() {
       {"weights.facing.falloff", Kind::Choice},
       {"weights.painted.attribute", Kind::Name},
       {"weights.painted.channel", Kind::Choice},
+      {"constraints", Kind::List},
   };
   return keys;
 }
@@ -97,9 +94,23 @@ std::string_view sectionOf(std::string_view path) {
   return dot == std::string_view::npos ? std::string_view() : path.substr(0, dot);
 }
 
+// The maps: every section of a listed key, in the order of their first keys.
+const std::vector<Key>& allMaps() {
+  static const std::vector<Key> maps = [] {
+    std::vector<Key> m;
+    for (const Key& k : allKeys())
+      for (std::string_view s = sectionOf(k.path); !s.empty(); s = sectionOf(s))
+        if (std::none_of(m.begin(), m.end(), [&](const Key& x) { return x.path == s; }))
+          m.push_back({s, Kind::Map});
+    return m;
+  }();
+  return maps;
+}
+
 const Key* findKey(std::string_view path) {
-  for (const Key& k : allKeys())
-    if (k.path == path) return &k;
+  for (const std::vector<Key>* table : {&allKeys(), &allMaps()})
+    for (const Key& k : *table)
+      if (k.path == path) return &k;
   return nullptr;
 }
 
@@ -201,9 +212,19 @@ const std::vector<std::string_view>& lackeyKeys(std::string_view section) {
   static const std::map<std::string_view, std::vector<std::string_view>, std::less<>> bySection =
       [] {
         std::map<std::string_view, std::vector<std::string_view>, std::less<>> m;
+        // A map is listed in its section where its first key would be.
+        const auto add = [&m](std::string_view path) {
+          const std::string_view s = sectionOf(path);
+          std::vector<std::string_view>& keys = m[s];
+          const std::string_view name = path.substr(s.empty() ? 0 : s.size() + 1);
+          if (std::find(keys.begin(), keys.end(), name) == keys.end()) keys.push_back(name);
+        };
         for (const Key& k : allKeys()) {
-          const std::string_view s = sectionOf(k.path);
-          m[s].push_back(k.path.substr(s.empty() ? 0 : s.size() + 1));
+          std::vector<std::string_view> chain;  // "weights", "weights.facing", the key
+          for (std::string_view s = sectionOf(k.path); !s.empty(); s = sectionOf(s))
+            chain.insert(chain.begin(), s);
+          for (std::string_view p : chain) add(p);
+          add(k.path);
         }
         return m;
       }();

@@ -129,6 +129,13 @@ void readPainted(const Field& v, LackeySpec& spec) {
   spec.lackey.painted = painted;
 }
 
+// A weight term's two band edges (inner/outer, low/high), each optional and keyable.
+void readBand(const Map& term, std::pair<const char*, const char*> keys, NumberRange range,
+              std::optional<Keyed<double>>& first, std::optional<Keyed<double>>& second) {
+  if (const Field x = term[keys.first]) first = x.asKeyed<double>(range);
+  if (const Field x = term[keys.second]) second = x.asKeyed<double>(range);
+}
+
 // `weights:`: which terms the lackey has, and their keys (evaluateWeights reads the values).
 void readWeights(const Field& f, LackeySpec& spec) {
   Lackey& l = spec.lackey;
@@ -142,27 +149,24 @@ void readWeights(const Field& f, LackeySpec& spec) {
   if (const Field v = m["centre_of_interest"]) {
     const Map c = v.asMap(lackeyKeys("weights.centre_of_interest"));
     k.coiPoint = c.require("point", " ([x, y, z], world space)").asKeyed<glm::vec3>();
-    if (const Field x = c["inner"]) k.coiInner = x.asKeyed<double>(NumberRange::atLeast(0));
-    if (const Field x = c["outer"]) k.coiOuter = x.asKeyed<double>(NumberRange::atLeast(0));
-    l.centreOfInterest = CentreOfInterest{};
-    l.centreOfInterest->falloff = readFalloff(c["falloff"], l.centreOfInterest->falloff);
+    readBand(c, {"inner", "outer"}, NumberRange::atLeast(0), k.coiInner, k.coiOuter);
+    CentreOfInterest& term = l.centreOfInterest.emplace();
+    term.falloff = readFalloff(c["falloff"], term.falloff);
   }
   if (const Field v = m["direction"]) {
     const Map c = v.asMap(lackeyKeys("weights.direction"));
-    if (const Field x = c["inner"]) k.directionInner = x.asKeyed<double>(kConeDegrees);
-    if (const Field x = c["outer"]) k.directionOuter = x.asKeyed<double>(kConeDegrees);
-    l.direction = DirectionCone{};
-    l.direction->falloff = readFalloff(c["falloff"], l.direction->falloff);
+    readBand(c, {"inner", "outer"}, kConeDegrees, k.directionInner, k.directionOuter);
+    DirectionCone& term = l.direction.emplace();
+    term.falloff = readFalloff(c["falloff"], term.falloff);
   }
   if (const Field v = m["facing"]) {
     const Map c = v.asMap(lackeyKeys("weights.facing"));
-    if (const Field x = c["low"]) k.facingLow = x.asKeyed<double>(kFacing);
-    if (const Field x = c["high"]) k.facingHigh = x.asKeyed<double>(kFacing);
-    l.facing = FacingRatio{};
+    readBand(c, {"low", "high"}, kFacing, k.facingLow, k.facingHigh);
+    FacingRatio& term = l.facing.emplace();
     if (const Field r = c["relative_to"])
-      l.facing->relativeTo =
+      term.relativeTo =
           r.asChoice({"axis", "eye"}) == 0 ? FacingRelativeTo::Axis : FacingRelativeTo::Eye;
-    l.facing->falloff = readFalloff(c["falloff"], l.facing->falloff);
+    term.falloff = readFalloff(c["falloff"], term.falloff);
   }
   if (const Field v = m["painted"]) readPainted(v, spec);
 }

@@ -332,10 +332,8 @@ KeyedNumber Field::asKeyedNumber(NumberRange range) const {
 }
 
 std::vector<KeyedNumber> Field::asKeyedNumbers(std::size_t count, NumberRange range) const {
-  const std::string what = fmt::format("a list of {} numbers", count);
-  if (!isList() || size() != count) failExpected(what);
   std::vector<KeyedNumber> out;
-  for (const Field& item : asList()) out.push_back(item.asKeyedNumber(range));
+  for (const Field& item : listOf(count, "numbers")) out.push_back(item.asKeyedNumber(range));
   return out;
 }
 
@@ -368,20 +366,21 @@ std::size_t Field::asChoice(const std::vector<std::string_view>& choices) const 
   fail(message);
 }
 
+// The items of a list that must hold `count` of them ("a list of 3 numbers" otherwise).
+std::vector<Field> Field::listOf(std::size_t count, std::string_view items) const {
+  if (!isList() || size() != count) failExpected(fmt::format("a list of {} {}", count, items));
+  return asList();
+}
+
 std::vector<int> Field::asInts(std::size_t count, IntRange range) const {
-  const std::string what = fmt::format("a list of {} integers", count);
-  if (!isList()) failExpected(what);
-  if (node_.size() != count) failExpected(what);
   std::vector<int> out;
-  for (const Field& item : asList()) out.push_back(item.asInt(range));
+  for (const Field& item : listOf(count, "integers")) out.push_back(item.asInt(range));
   return out;
 }
 
 std::vector<double> Field::asNumbers(std::size_t count, NumberRange range) const {
-  const std::string what = fmt::format("a list of {} numbers", count);
-  if (!isList() || size() != count) failExpected(what);
   std::vector<double> out;
-  for (const Field& item : asList()) out.push_back(item.asNumber(range));
+  for (const Field& item : listOf(count, "numbers")) out.push_back(item.asNumber(range));
   return out;
 }
 

@@ -144,6 +144,7 @@ class Field {
         present_(present) {}
   SourceLocation at(const YAML::Mark& mark) const;
   [[noreturn]] void failExpected(const std::string& what) const;
+  std::vector<Field> listOf(std::size_t count, std::string_view items) const;
   void refuseKeyed(const char* what) const;  // fails for a keyed string, bool, choice, integer
   bool isCurve() const;                      // a map with a `keys` entry
   Field child(YAML::Node node, std::string path, YAML::Mark mark, YAML::Mark keyMark) const;
