@@ -99,11 +99,11 @@ void BM_Subdivide(benchmark::State& state) {
 void BM_Weights(benchmark::State& state) {
   threads(state);
   const Sequence& s = sequence();
-  const FrameProjection& frame = *s.frame[0];
-  const std::size_t nLackeys = frame.lackeyCount();
+  const FrameProjection& projection = *s.frame[0];
+  const std::size_t nLackeys = projection.lackeyCount();
   std::vector<glm::vec3> eyes, axes;
   for (std::size_t i = 0; i < nLackeys; ++i) {
-    const Camera c = lackeyCamera(frame.setup().lackeys[i], frame.boss());
+    const Camera c = lackeyCamera(projection.setup().lackeys[i], projection.boss());
     eyes.push_back(c.eye());
     axes.push_back(c.forward());
   }
@@ -120,8 +120,9 @@ void BM_Weights(benchmark::State& state) {
     const std::size_t n = m.positions.size();
     const bool normals = m.normals.size() == n;
     std::vector<char> sel(nLackeys);
-    for (std::size_t i = 0; i < nLackeys; ++i) sel[i] = selected(frame.setup().lackeys[i], m.name);
-    const bool normalize = frame.setup().normalize;
+    for (std::size_t i = 0; i < nLackeys; ++i)
+      sel[i] = selected(projection.setup().lackeys[i], m.name);
+    const bool normalize = projection.setup().normalize;
     const auto runs = std::ptrdiff_t((n + kRun - 1) / kRun);
 #pragma omp parallel if (n > kSerialDeformVertices)
     {
@@ -132,7 +133,7 @@ void BM_Weights(benchmark::State& state) {
         for (std::size_t i = 0; i < nLackeys; ++i) {
           if (sel[i])
             lackeyWeights(
-                frame.setup().lackeys[i], eyes[i], axes[i],
+                projection.setup().lackeys[i], eyes[i], axes[i],
                 std::span(m.positions).subspan(begin, count),
                 normals ? std::span(m.normals).subspan(begin, count) : std::span<const glm::vec3>(),
                 {}, 1, std::span(run).first(count));
@@ -176,8 +177,8 @@ void BM_DeformScene(benchmark::State& state) {
 void BM_DeformMeshesOnePass(benchmark::State& state) {
   threads(state);
   const Sequence& s = sequence();
-  const FrameProjection& frame = *s.frame[0];
-  const std::size_t nLackeys = frame.lackeyCount();
+  const FrameProjection& projection = *s.frame[0];
+  const std::size_t nLackeys = projection.lackeyCount();
   const std::vector<Mesh>& meshes = s.refined[0].meshes;
   std::vector<std::vector<glm::vec3>> positions(meshes.size()), eyes(meshes.size());
   std::vector<std::vector<float>> weights(meshes.size());
@@ -190,7 +191,7 @@ void BM_DeformMeshesOnePass(benchmark::State& state) {
   }
   auto deformOne = [&](std::size_t g) {
     const DeformStats st =
-        deformMesh(frame, MeshView::of(meshes[g]), positions[g], weights[g], eyes[g]);
+        deformMesh(projection, MeshView::of(meshes[g]), positions[g], weights[g], eyes[g]);
     benchmark::DoNotOptimize(st.weighs);
   };
   const auto nSmall = std::ptrdiff_t(small.size());

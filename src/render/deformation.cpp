@@ -26,21 +26,21 @@ namespace {
 
 // Whether some lackey can give this mesh a weight: selected, with a positive gain. Others
 // would get weight 0 everywhere (P' = P), so deformMesh is not run on them at all.
-bool touched(const FrameProjection& frame, const Mesh& mesh) {
-  for (std::size_t i = 0; i < frame.lackeyCount(); ++i) {
-    const Lackey& l = frame.setup().lackeys[i];
-    if (!frame.pathOnly(int(i)) && l.gain > 0.0f && selected(l, mesh.name)) return true;
+bool touched(const FrameProjection& projection, const Mesh& mesh) {
+  for (std::size_t i = 0; i < projection.lackeyCount(); ++i) {
+    const Lackey& l = projection.setup().lackeys[i];
+    if (!projection.pathOnly(int(i)) && l.gain > 0.0f && selected(l, mesh.name)) return true;
   }
   return false;
 }
 
 // What the renderer needs of the frame besides the per-mesh buffers: lackey names, the boss
 // eye and the blend's terms (their path eyes), with one empty buffer per mesh.
-Deformation frameViews(const FrameProjection& frame, std::size_t meshCount) {
+Deformation frameViews(const FrameProjection& projection, std::size_t meshCount) {
   Deformation d;
-  for (const Lackey& l : frame.setup().lackeys) d.lackeys.push_back(l.name);
-  d.bossEye = frame.boss().eye();
-  for (const ProjectionTerm& t : frame.terms()) {
+  for (const Lackey& l : projection.setup().lackeys) d.lackeys.push_back(l.name);
+  d.bossEye = projection.boss().eye();
+  for (const ProjectionTerm& t : projection.terms()) {
     BlendTerm b;
     b.lackey = t.lackey;
     for (const PathCamera& c : t.path) b.eyes.push_back(c.camera.eye());
@@ -59,30 +59,30 @@ struct WeightUse {
   bool moves = false;
 };
 
-WeightUse weightUse(const FrameProjection& frame, const std::vector<float>& w) {
-  const std::size_t nLackeys = frame.lackeyCount();
+WeightUse weightUse(const FrameProjection& projection, const std::vector<float>& w) {
+  const std::size_t nLackeys = projection.lackeyCount();
   WeightUse use;
   for (std::size_t v = 0; v < w.size() / nLackeys; ++v)
     for (std::size_t i = 0; i < nLackeys; ++i)
       if (w[v * nLackeys + i] > 0.0f) {
         use.weighs = true;
-        use.moves = use.moves || frame.setup().lackeys[i].deform;
+        use.moves = use.moves || projection.setup().lackeys[i].deform;
       }
   return use;
 }
 
 // One mesh: weights and P' (deformMesh), then the virtual eye per vertex, into mesh g's
 // buffers of `d`.
-void deformOne(const FrameProjection& frame, const Mesh& mesh, std::size_t g, Deformation& d) {
-  const std::size_t nLackeys = frame.lackeyCount();
+void deformOne(const FrameProjection& projection, const Mesh& mesh, std::size_t g, Deformation& d) {
+  const std::size_t nLackeys = projection.lackeyCount();
   const std::size_t n = mesh.positions.size();
   std::vector<glm::vec3>& p = d.positions[g];
   std::vector<float>& w = d.weights[g];
   p.resize(n);
   w.resize(n * nLackeys);
-  deformMesh(frame, MeshView::of(mesh), p, w);
+  deformMesh(projection, MeshView::of(mesh), p, w);
 
-  const WeightUse use = weightUse(frame, w);
+  const WeightUse use = weightUse(projection, w);
   if (!use.weighs) {  // every weight 0 (e.g. outside every centre of interest): P' = P
     std::vector<glm::vec3>().swap(p);
     std::vector<float>().swap(w);
@@ -97,7 +97,7 @@ void deformOne(const FrameProjection& frame, const Mesh& mesh, std::size_t g, De
 #pragma omp parallel for schedule(static) if (n > kSerialDeformVertices)
   for (std::ptrdiff_t vi = 0; vi < count; ++vi) {
     const auto v = static_cast<std::size_t>(vi);
-    eyes[v] = virtualEye(frame, std::span<const float>(&w[v * nLackeys], nLackeys));
+    eyes[v] = virtualEye(projection, std::span<const float>(&w[v * nLackeys], nLackeys));
   }
 #ifndef NDEBUG
   for (std::size_t v = 0; v < n; ++v) assert((p.empty() || finite(p[v])) && finite(eyes[v]));
@@ -124,20 +124,20 @@ void parallelEach(const std::vector<std::size_t>& items, F f) {
 
 }  // namespace
 
-Deformation deformScene(const FrameProjection& frame, const Scene& scene) {
-  Deformation d = frameViews(frame, scene.meshes.size());
-  if (frame.lackeyCount() == 0) return d;
+Deformation deformScene(const FrameProjection& projection, const Scene& scene) {
+  Deformation d = frameViews(projection, scene.meshes.size());
+  if (projection.lackeyCount() == 0) return d;
 
   // Large meshes one at a time, each over every thread; small ones (which deform serially)
   // shared out between the threads in one parallel region, not one region per mesh.
   std::vector<std::size_t> small, large;
   for (std::size_t g = 0; g < scene.meshes.size(); ++g) {
     const std::size_t n = scene.meshes[g].positions.size();
-    if (n == 0 || !touched(frame, scene.meshes[g])) continue;
+    if (n == 0 || !touched(projection, scene.meshes[g])) continue;
     (n > kSerialDeformVertices ? large : small).push_back(g);
   }
-  for (std::size_t g : large) deformOne(frame, scene.meshes[g], g, d);
-  parallelEach(small, [&](std::size_t g) { deformOne(frame, scene.meshes[g], g, d); });
+  for (std::size_t g : large) deformOne(projection, scene.meshes[g], g, d);
+  parallelEach(small, [&](std::size_t g) { deformOne(projection, scene.meshes[g], g, d); });
   return d;
 }
 

@@ -98,10 +98,10 @@ void appendCoordinateFrameAxes(std::vector<OverviewLine>& out, const CoordinateF
   }
 }
 
-std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Bounds& bounds) {
+std::vector<OverviewLine> overviewLines(const FrameProjection& projection, const Bounds& bounds) {
   namespace oc = overview_colors;
   std::vector<OverviewLine> lines;
-  const Camera& boss = frame.boss();
+  const Camera& boss = projection.boss();
   const float bossDistance = frustumDisplayDistance(boss, bounds);
   appendFrustum(lines, boss, bossDistance, oc::kBoss);
 
@@ -109,8 +109,8 @@ std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Boun
   // inside its frustum, in front of most of the scene (docs/views.md).
   const float filmboxDistance = std::max(boss.near(), 0.35f * bossDistance);
   const int palette = int(std::size(oc::kLackeys));
-  for (std::size_t t = 0; t < frame.terms().size(); ++t) {
-    const ProjectionTerm& term = frame.terms()[t];
+  for (std::size_t t = 0; t < projection.terms().size(); ++t) {
+    const ProjectionTerm& term = projection.terms()[t];
     const glm::vec3 color = oc::kLackeys[int(t) % palette];
     for (std::size_t k = 0; k < term.path.size(); ++k) {
       const Camera& cam = term.path[k].camera;
@@ -121,7 +121,7 @@ std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Boun
   }
 
   const float axis = bounds.empty() ? 0.5f : 0.08f * std::max(glm::length(bounds.extent()), 1e-3f);
-  for (const ConstraintEntry& e : frame.constraints()) {
+  for (const ConstraintEntry& e : projection.constraints()) {
     appendCoordinateFrameAxes(lines, e.constraint.to, axis, 1.0f);
     // F_f longer and dimmer: a pinned object's F_f and F_t coincide, and both stay visible.
     appendCoordinateFrameAxes(lines, e.constraint.from, 1.5f * axis, oc::kFromAxesScale);

@@ -63,7 +63,7 @@ void appendCoordinateFrameAxes(std::vector<OverviewLine>& out, const CoordinateF
 
 // Every line of the overview for one frame: the boss (frustum), each term's path cameras
 // (frustum and filmbox; in-betweens dimmer), each constraint's F_t and F_f.
-std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Bounds& bounds);
+std::vector<OverviewLine> overviewLines(const FrameProjection& projection, const Bounds& bounds);
 
 // The shot's `overview:` camera (node or eye/target), else one framed on the union of the
 // scene bounds and every camera's eye (frameBounds).
