@@ -1,9 +1,10 @@
-// Frame output through OpenImageIO (DESIGN.md §2 "Output"): EXR with AOV channels and the
+// Frame output through OpenImageIO (docs/output.md): EXR with AOV channels and the
 // standard camera attributes, sRGB PNG previews, both written atomically.
 #include <ryan/error.h>
 #include <ryan/image_io.h>
 
-#include "io/srgb.h"
+#include <ryan/srgb.h>
+
 #include "io/view_transform.h"
 
 #include <OpenImageIO/imageio.h>
@@ -198,8 +199,8 @@ void writePng(const fs::path& file, const Film& film, ViewTransform view) {
     io::toDisplay(view, rgb.data(), n);
     std::vector<std::uint8_t> pixels(n * 4);
     for (std::size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = io::encodeLinear8(rgb[i * 3 + k]);
-      pixels[i * 4 + 3] = io::encodeLinear8(film.color[i].w);
+      for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = encodeLinear8(rgb[i * 3 + k]);
+      pixels[i * 4 + 3] = encodeLinear8(film.color[i].w);
     }
     OIIO::ImageSpec spec(film.width, film.height, 4, TypeDesc::UINT8);
     spec.alpha_channel = 3;

@@ -2,10 +2,9 @@
 
 #include <OpenColorIO/OpenColorIO.h>
 #include <ryan/error.h>
+#include <ryan/srgb.h>
 
 #include <sstream>
-
-#include "io/srgb.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 

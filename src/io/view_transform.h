@@ -17,7 +17,7 @@ const std::string& ocioConfigText();
 
 // Maps `pixels` straight-alpha linear RGB triplets, in place, to display-encoded [0, 1] values
 // through `view`. Standard is the sRGB transfer function of the values clamped to [0, 1]
-// (io/srgb.h, exact); Filmic goes through OpenColorIO's processor for the config's Filmic view.
+// (include/ryan/srgb.h, exact); Filmic goes through OpenColorIO's processor for the config's Filmic view.
 void toDisplay(ViewTransform view, float* rgb, std::size_t pixels);
 
 }  // namespace ryan::io

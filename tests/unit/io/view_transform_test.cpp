@@ -6,7 +6,7 @@
 #include <sstream>
 #include <vector>
 
-#include "io/srgb.h"
+#include <ryan/srgb.h>
 #include "io/view_transform.h"
 
 namespace ryan::io {
