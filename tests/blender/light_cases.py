@@ -41,14 +41,11 @@ def cycles_luminance(scene: bpy.types.Scene, path: str) -> float:
     return luminance(image_pixels(cycles_render(scene, path)))
 
 
-def case_light_units() -> None:
-    """A Blender light of P watts renders as bright in ryanrender as in Cycles (mean
-    luminance within 10 %, direct light only): point, spot and sun, one at a time, over a
-    grey diffuse plane seen from above. Needs the light-unit conversion of issue 11 (glTF's
-    candela and lux back to Blender's watts); prints the ratios either way."""
-    import ryanrender_blender as rb
+def grey_ground_scene(width: int, height: int) -> bpy.types.Scene:
+    """One frame of a black world with a grey (0.8) diffuse ground, 20 m wide, at z = 0:
+    16 samples, EXR only."""
     scene = fresh_scene()
-    scene.render.resolution_x, scene.render.resolution_y = 64, 36
+    scene.render.resolution_x, scene.render.resolution_y = width, height
     scene.frame_start = scene.frame_end = 1
     scene.world.color = (0, 0, 0)
     scene.ryanrender.samples = 16
@@ -56,6 +53,16 @@ def case_light_units() -> None:
     ground = mesh("plane", "Ground", (0.8, 0.8, 0.8), size=20)
     ground.data.materials[0].node_tree.nodes["Principled BSDF"].inputs["Roughness"] \
         .default_value = 1.0
+    return scene
+
+
+def case_light_units() -> None:
+    """A Blender light of P watts renders as bright in ryanrender as in Cycles (mean
+    luminance within 10 %, direct light only): point, spot and sun, one at a time, over a
+    grey diffuse plane seen from above. Needs the light-unit conversion of issue 11 (glTF's
+    candela and lux back to Blender's watts); prints the ratios either way."""
+    import ryanrender_blender as rb
+    scene = grey_ground_scene(64, 36)
     cam = camera(scene, "Cam", (0, -1.5, 4), (0, 0, 0))
     cam.ryanrender.role = "BOSS"
     scene.camera = cam  # Cycles renders the scene camera
@@ -107,15 +114,7 @@ def case_spot_cone() -> None:
     ``lights.spot_falloff: gltf`` and ``blender``. The ``blender`` cone is within 5 % of
     Cycles' on every ring Cycles lights at 5 % of the axis or more; prints all three."""
     import ryanrender_blender as rb
-    scene = fresh_scene()
-    scene.render.resolution_x = scene.render.resolution_y = 96
-    scene.frame_start = scene.frame_end = 1
-    scene.world.color = (0, 0, 0)
-    scene.ryanrender.samples = 16
-    scene.ryanrender.write_png = False
-    ground = mesh("plane", "Ground", (0.8, 0.8, 0.8), size=20)
-    ground.data.materials[0].node_tree.nodes["Principled BSDF"].inputs["Roughness"] \
-        .default_value = 1.0
+    scene = grey_ground_scene(96, 96)
     height = 2.0
     cam = camera(scene, "Cam", (0, 0, height), (0, 0, 0))
     cam.rotation_euler = (0, 0, 0)  # straight down, image x along world x
