@@ -15,9 +15,9 @@ namespace ryan::io {
 // transform, from OpenColorIO's built-in transforms: no LUT files).
 const std::string& ocioConfigText();
 
-// Maps `pixels` straight-alpha linear RGB triplets, in place, to display-encoded [0, 1] values
-// through `view`. Standard is the sRGB transfer function of the values clamped to [0, 1]
-// (include/ryan/srgb.h, exact); Filmic goes through OpenColorIO's processor for the config's Filmic view.
+// Maps `pixels` straight-alpha linear RGB triplets, in place, to display-encoded values
+// through `view`. Standard: the sRGB transfer function of the values clamped to [0, 1]
+// (include/ryan/srgb.h, exact). Filmic: OpenColorIO's processor for the config's Filmic view.
 void toDisplay(ViewTransform view, float* rgb, std::size_t pixels);
 
 }  // namespace ryan::io

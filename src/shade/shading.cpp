@@ -191,9 +191,10 @@ float spotCone(const Light& light, float cosTheta) {
     // spot_size = 2 outer, spot_blend = 1 - inner / outer. Inside the cone the light is
     // cos θ, times a smoothstep over the last `blend` of the way from the axis (in 1 - cos θ).
     if (!(cosTheta > cosOuter)) return 0.0f;
-    const float blend = light.outerConeAngle > 0.0f
-                            ? std::clamp(1.0f - light.innerConeAngle / light.outerConeAngle, 0.0f, 1.0f)
-                            : 0.0f;
+    const float blend =
+        light.outerConeAngle > 0.0f
+            ? std::clamp(1.0f - light.innerConeAngle / light.outerConeAngle, 0.0f, 1.0f)
+            : 0.0f;
     const float smooth = (1.0f - cosOuter) * blend;
     const float t = cosTheta - cosOuter;
     if (smooth > 0.0f && t < smooth) {

@@ -75,7 +75,7 @@ struct LightDesc {
   // The renderer's radiometric value (include/ryan/light_units.h): W/sr (point, spot) or
   // W/m² (directional). The file gets it in glTF's photometric units, × 683: candela, lux.
   float intensity = 1.0f;
-  float range = 0.0f;      // 0: infinite
+  float range = 0.0f;  // 0: infinite
   float innerConeAngle = 0.0f;
   float outerConeAngle = 0.7853981634f;
 };

@@ -31,10 +31,8 @@ TEST(LightUnits, PhotometricAsBlendersImporter) {
 TEST(LightUnits, RadiometricIsBlendersWattsAndIrradiance) {
   EXPECT_NEAR(radiometricIntensity(LightType::Point, 100.0, LightUnits::Radiometric),
               100.0 / (4.0 * kPi), 1e-5);
-  EXPECT_NEAR(radiometricIntensity(LightType::Spot, 4.0 * kPi, LightUnits::Radiometric), 1.0,
-              1e-6);
-  EXPECT_FLOAT_EQ(radiometricIntensity(LightType::Directional, 3.0, LightUnits::Radiometric),
-                  3.0f);
+  EXPECT_NEAR(radiometricIntensity(LightType::Spot, 4.0 * kPi, LightUnits::Radiometric), 1.0, 1e-6);
+  EXPECT_FLOAT_EQ(radiometricIntensity(LightType::Directional, 3.0, LightUnits::Radiometric), 3.0f);
 }
 
 TEST(LightUnits, WrittenPhotometricValuesReadBackExactly) {
@@ -54,10 +52,10 @@ TEST(LightUnits, WrittenPhotometricValuesReadBackExactly) {
 fs::path lightsFile(const std::string& name, double cd, double lux) {
   GltfBuilder b;
   b.j["extensionsUsed"] = {"KHR_lights_punctual"};
-  b.j["extensions"] = {
-      {"KHR_lights_punctual",
-       {{"lights",
-         {{{"type", "point"}, {"intensity", cd}}, {{"type", "directional"}, {"intensity", lux}}}}}}};
+  b.j["extensions"] = {{"KHR_lights_punctual",
+                        {{"lights",
+                          {{{"type", "point"}, {"intensity", cd}},
+                           {{"type", "directional"}, {"intensity", lux}}}}}}};
   b.node({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
   b.node({{"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
   return b.writeGltf(testDir(), name);

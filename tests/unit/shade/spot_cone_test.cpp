@@ -47,8 +47,8 @@ TEST(SpotCone, HardBlenderEdgeIsCosineUpToTheOuterCone) {
   const Light l = spot(35, 35, SpotFalloff::Blender);  // blend 0
   EXPECT_FLOAT_EQ(spotCone(l, std::cos(34 * kDeg)), std::cos(34 * kDeg));
   EXPECT_FLOAT_EQ(spotCone(l, std::cos(36 * kDeg)), 0.0f);
-  EXPECT_LT(spotCone(l, std::cos(34 * kDeg)), spotCone(spot(35, 35, SpotFalloff::Gltf),
-                                                       std::cos(30 * kDeg)));
+  EXPECT_LT(spotCone(l, std::cos(34 * kDeg)),
+            spotCone(spot(35, 35, SpotFalloff::Gltf), std::cos(30 * kDeg)));
 }
 
 TEST(SpotCone, SampleLightUsesTheCone) {
