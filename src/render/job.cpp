@@ -298,7 +298,7 @@ void Job::writeFrame() {
   meta.worldToNDC = viewCamera_.worldToClip();
   meta.shot = shot_.name;
   meta.frame = fr.frame;
-  writer_.writeImages(fr.files, frame_.film, shot_.render.aovs, meta);
+  writer_.writeImages(fr.files, frame_.film, shot_.render.aovs, meta, shot_.render.viewTransform);
   if (writer_.exporting()) {
     const Deformation& d = frame_.deformation;
     fr.exported = writer_.exportFile(frame_.base);
@@ -386,6 +386,8 @@ Camera Job::chooseView() const {
 std::vector<Light> Job::frameLights() const {
   std::vector<Light> l = poser_->scene().lights;
   l.insert(l.end(), shot_.lights.begin(), shot_.lights.end());
+  // `lights.spot_falloff` is the job's: the scene's spots and the shot's fade alike.
+  for (Light& light : l) light.spotFalloff = source_.spotFalloff;
   l.insert(l.end(), rig_.begin(), rig_.end());
   return l;
 }
