@@ -6,7 +6,8 @@
 
 The contact sheet tiles the PNG frames in frame order (the number in the file name, so
 shot.2.png comes before shot.10.png), row by row, with OpenImageIO's `oiiotool --mosaic`;
-the MP4 is made by `ffmpeg`, which is optional (`apt-get install ffmpeg`).
+the MP4 (H.264, BT.709) is made by `ffmpeg` (`apt-get install ffmpeg`; tools/install-deps.sh
+installs it, and the DejaVu font --labels uses).
 
 Exit codes as ryanrender's: 0 done, 2 bad input (no frames, a missing tool, bad options),
 1 a tool failed.
@@ -65,22 +66,34 @@ def run(cmd):
     return done.stdout
 
 
-def image_size(oiiotool, path):
-    # "f.png :   64 x   36, 4 channel, uint8 png"
-    m = re.search(r":\s*(\d+)\s*x\s*(\d+)", run([oiiotool, "--info", path]))
-    if not m:
-        raise RuntimeError(f"{path}: cannot read the image size")
-    return int(m.group(1)), int(m.group(2))
+def image_info(oiiotool, paths):
+    """(width, height, channels) of each image, from one `oiiotool --info` call."""
+    # "f.png :   64 x   36, 4 channel, uint8 png", one line per file
+    found = re.findall(r":\s*(\d+)\s*x\s*(\d+),\s*(\d+) channel", run([oiiotool, "--info", *paths]))
+    if len(found) != len(paths):
+        raise RuntimeError(f"cannot read the size of every frame in {os.path.dirname(paths[0])}")
+    return [tuple(int(v) for v in f) for f in found]
+
+
+# OpenImageIO's default font (Droid Sans) is not packaged by Debian: name DejaVu Sans, from
+# fonts-dejavu-core (tools/install-deps.sh installs it); OpenImageIO finds it under
+# /usr/share/fonts by name.
+LABEL_FONT = "DejaVuSans"
 
 
 def contact_sheet(frames, out, columns, width, labels):
     oiiotool = need_tool("oiiotool", "install openimageio-tools (tools/install-deps.sh)")
-    w, h = image_size(oiiotool, frames[0])
+    info = image_info(oiiotool, frames)
+    w, h, _ = info[0]
     tile_w = width or w
     tile_h = max(1, round(tile_w * h / w))
     columns = min(columns, len(frames))
     rows = math.ceil(len(frames) / columns)
-    cmd = [oiiotool, *frames]
+    cmd = [oiiotool]
+    for path, (_, _, channels) in zip(frames, info):
+        # --mosaic needs one channel count: opaque RGB frames (ryanrender's default PNG) get an
+        # alpha of 1 beside the RGBA ones and the transparent filler tiles.
+        cmd += [path] + (["--ch", "R,G,B,A=1.0"] if channels == 3 else [])
     # --mosaic wants exactly columns x rows images: fill the last row with transparent tiles.
     for _ in range(columns * rows - len(frames)):
         cmd += ["--pattern", "constant:color=0,0,0,0", f"{tile_w}x{tile_h}", "4"]
@@ -90,7 +103,8 @@ def contact_sheet(frames, out, columns, width, labels):
         for i, path in enumerate(frames):
             x = (i % columns) * tile_w + 2
             y = (i // columns) * tile_h + size + 1
-            cmd += [f"--text:x={x}:y={y}:size={size}:color=1,1,1,1", str(frame_number(os.path.basename(path)))]
+            cmd += [f"--text:x={x}:y={y}:size={size}:font={LABEL_FONT}:color=1,1,1,1",
+                    str(frame_number(os.path.basename(path)))]
     # Written to a temporary and renamed, as ryanrender writes frames.
     tmp = os.path.join(os.path.dirname(os.path.abspath(out)), f".{os.path.basename(out)}.tmp-{os.getpid()}.png")
     try:
@@ -98,12 +112,24 @@ def contact_sheet(frames, out, columns, width, labels):
         os.replace(tmp, out)
     except RuntimeError as e:
         if labels and "font" in str(e):
-            raise InputError("--labels needs a font OpenImageIO can find (apt-get install fonts-dejavu-core)")
+            raise InputError(f"--labels needs the font {LABEL_FONT} (apt-get install fonts-dejavu-core; "
+                             "tools/install-deps.sh installs it)")
         raise
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
     return columns * tile_w, rows * tile_h
+
+
+# The PNG frames are sRGB (BT.709 primaries). Converted to video with the BT.709 matrix in
+# limited ("tv") range and tagged so: untagged, players guess BT.709 for HD while ffmpeg's
+# default matrix is BT.601, which shifts colours ((204, 51, 26) played back as (217, 64, 22)).
+# yuv420p plays everywhere but needs an even width and height; accurate rounding keeps a flat
+# colour within a code of itself.
+MP4_FILTER = ("scale=trunc(iw/2)*2:trunc(ih/2)*2:out_color_matrix=bt709:out_range=tv"
+              ":flags=accurate_rnd+full_chroma_int,format=yuv420p")
+MP4_COLOUR_TAGS = ["-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc", "bt709",
+                   "-color_range", "tv"]
 
 
 def mp4(frames, out, fps):
@@ -114,8 +140,7 @@ def mp4(frames, out, fps):
         for i, path in enumerate(frames):
             os.symlink(os.path.abspath(path), os.path.join(tmp, f"{i:06d}.png"))
         run([ffmpeg, "-y", "-loglevel", "error", "-framerate", str(fps), "-i", os.path.join(tmp, "%06d.png"),
-             # yuv420p plays everywhere but needs even sizes.
-             "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-pix_fmt", "yuv420p", "-c:v", "libx264", out])
+             "-vf", MP4_FILTER, *MP4_COLOUR_TAGS, "-c:v", "libx264", out])
 
 
 def main(argv):

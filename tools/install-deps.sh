@@ -10,6 +10,9 @@ packages=(
   libglm-dev libtinygltf-dev nlohmann-json3-dev libosd-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev libeigen3-dev
   python3 python3-venv
+  # Previews and packaging (docs/preview.md, README "Install"): the MP4 encoder and its
+  # ffprobe, the font contact_sheet.py --labels draws with, the man page generator.
+  ffmpeg fonts-dejavu-core help2man
 )
 
 missing=()

@@ -5,7 +5,7 @@
 
 CASE is one of: openjd, slurm, contact-sheet, mp4. Exit 0 pass, 1 fail, 77 skip (ctest's
 SKIP_RETURN_CODE): openjd skips when openjd-cli cannot be installed (an offline machine),
-mp4 where ffmpeg is absent.
+mp4 where ffmpeg is absent (tools/install-deps.sh installs it).
 """
 
 import argparse
@@ -186,6 +186,28 @@ def case_slurm(work):
     check(r.returncode != 0 and "sbatch --array" in r.stdout, f"expected a complaint about sbatch:\n{r.stdout}")
 
 
+def image_channels(path):
+    out = run(["oiiotool", "--info", path]).stdout
+    m = re.search(r",\s*(\d+) channel", out)
+    check(m, f"oiiotool --info {path}: {out}")
+    return int(m.group(1))
+
+
+def tile_stat(image, x, y, w, h, stat):
+    out = run(["oiiotool", image, "--cut", f"{w}x{h}+{x}+{y}", "--printstats"]).stdout
+    m = re.search(rf"Stats {stat}: ([-\d. ]+)", out)
+    check(m, f"{image} cell at {x},{y}: no {stat}:\n{out}")
+    return tuple(float(v) for v in m.group(1).split())
+
+
+def tile_mean(image, x, y, w, h):
+    return tile_stat(image, x, y, w, h, "Avg")
+
+
+def tile_max(image, x, y, w, h):
+    return tile_stat(image, x, y, w, h, "Max")
+
+
 def stats_colour(image, x, y, w, h):
     out = run(["oiiotool", image, "--cut", f"{w}x{h}+{x}+{y}", "--printstats"]).stdout
     m = re.search(r"Constant Color: ([-\d. ]+)", out)
@@ -223,12 +245,34 @@ def case_contact_sheet(work):
     check(image_size(sheet) == (8, 4), f"2 columns x 2 rows of 4x2 tiles, got {image_size(sheet)}")
     check(stats_colour(sheet, 4, 2, 4, 2) == (200, 0, 0, 255), "the last tile should be frame 10")
 
-    # On real frames: 3 renders of 64x36 at width 32, 2 columns: 2x2 tiles of 32x18.
+    # On real frames: 3 renders of 64x36 at width 32, 2 columns: 2x2 tiles of 32x18. The
+    # renders are opaque RGB, the filler tile transparent RGBA: the frames keep their pixels
+    # (alpha 1), the filler stays empty.
     shot = write_shot(work)
     direct = direct_render(work, shot)
+    check(image_channels(os.path.join(direct, FRAMES[0])) == 3, "the rendered PNGs should be opaque RGB")
     r = run([sys.executable, tool, direct, sheet, "--columns", "2", "--width", "32"])
     check(r.returncode == 0, r.stdout)
     check(image_size(sheet) == (64, 36), f"expected 64x36, got {image_size(sheet)}")
+    for x, y in ((0, 0), (32, 0), (0, 18)):
+        mean = tile_mean(sheet, x, y, 32, 18)
+        check(mean[3] == 1.0 and sum(mean[:3]) > 0.05, f"tile at {x},{y} should hold a frame, mean {mean}")
+    check(stats_colour(sheet, 32, 18, 32, 18) == (0, 0, 0, 0), "the filler tile should be transparent")
+
+    # --labels: the frame number in white in each tile's top-left corner, with the font
+    # tools/install-deps.sh installs; the rest of the tile untouched.
+    labelled = fresh(os.path.join(work, "sheet-labels"))
+    for n in (7, 12):
+        r = run(["oiiotool", "--pattern", "constant:color=0.2,0,0", "64x36", "3", "-d", "uint8", "-o",
+                 os.path.join(labelled, f"s.{n}.png")])
+        check(r.returncode == 0, r.stdout)
+    r = run([sys.executable, tool, labelled, sheet, "--labels"])
+    check(r.returncode == 0, f"--labels failed:\n{r.stdout}")
+    check(image_size(sheet) == (128, 36), f"2 tiles of 64x36, got {image_size(sheet)}")
+    for x in (0, 64):
+        corner = tile_max(sheet, x, 0, 24, 12)
+        check(min(corner[:3]) > 0.9, f"tile at {x}: no white label in the corner (max {corner})")
+        check(stats_colour(sheet, x, 14, 64, 22) == (51, 0, 0, 255), f"tile at {x}: the label spilled")
 
     # Bad input exits 2 with a message.
     empty = fresh(os.path.join(work, "sheet-empty"))
@@ -241,9 +285,19 @@ def case_contact_sheet(work):
         check(r.returncode == 2 and "apt-get install ffmpeg" in r.stdout, f"expected exit 2:\n{r.stdout}")
 
 
+def decoded_colour(movie, width, height, matrix):
+    """The RGB of the first frame's centre pixel, decoded with `matrix` (accurate rounding)."""
+    r = subprocess.run(["ffmpeg", "-loglevel", "error", "-i", movie, "-frames:v", "1", "-vf",
+                        f"scale=in_color_matrix={matrix}:in_range=tv:flags=accurate_rnd+full_chroma_int,"
+                        "format=rgb24", "-f", "rawvideo", "-"], stdout=subprocess.PIPE, timeout=60)
+    check(r.returncode == 0 and len(r.stdout) == width * height * 3, f"cannot decode {movie}")
+    i = ((height // 2) * width + width // 2) * 3
+    return tuple(r.stdout[i:i + 3])
+
+
 def case_mp4(work):
     if not shutil.which("ffmpeg") or not shutil.which("ffprobe"):
-        raise Skip("ffmpeg is not installed (optional: apt-get install ffmpeg)")
+        raise Skip("ffmpeg is not installed (tools/install-deps.sh installs it; apt-get install ffmpeg)")
     tool = os.path.join(A.source, "tools", "contact_sheet.py")
     shot = write_shot(work)
     direct = direct_render(work, shot)
@@ -256,6 +310,26 @@ def case_mp4(work):
     check(info.get("width") == "64" and info.get("height") == "36", f"size: {info}")
     check(info.get("nb_read_frames") == "3", f"frames: {info}")
     check(info.get("r_frame_rate") == "12/1", f"rate: {info}")
+
+    # BT.709, tagged and encoded so: a player that decodes HD with the BT.709 matrix (as the
+    # tags say) gets the PNG's colour back. Encoded with BT.601 and untagged, (204, 51, 26)
+    # came back as (217, 64, 22).
+    flat = fresh(os.path.join(work, "mp4-flat"))
+    for n in (1, 2):
+        r = run(["oiiotool", "--pattern", f"constant:color={204 / 255},{51 / 255},{26 / 255}", "64x36", "3",
+                 "-d", "uint8", "-o", os.path.join(flat, f"f.{n}.png")])
+        check(r.returncode == 0, r.stdout)
+    r = run([sys.executable, tool, flat, "--mp4", movie])
+    check(r.returncode == 0, f"--mp4 failed:\n{r.stdout}")
+    r = run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries",
+             "stream=pix_fmt,color_space,color_primaries,color_transfer,color_range", "-of",
+             "default=noprint_wrappers=1", movie])
+    tags = dict(line.split("=", 1) for line in r.stdout.split())
+    want = {"pix_fmt": "yuv420p", "color_space": "bt709", "color_primaries": "bt709", "color_transfer": "bt709",
+            "color_range": "tv"}
+    check(tags == want, f"colour tags: {tags}")
+    got = decoded_colour(movie, 64, 36, "bt709")
+    check(all(abs(g - w) <= 2 for g, w in zip(got, (204, 51, 26))), f"decoded as BT.709: {got}")
 
 
 CASES = {"openjd": case_openjd, "slurm": case_slurm, "contact-sheet": case_contact_sheet, "mp4": case_mp4}
