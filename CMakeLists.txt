@@ -54,7 +54,7 @@ ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_t
 
 add_executable(ryanrender src/cli/main.cpp)
 target_link_libraries(ryanrender PRIVATE ryan_render CLI11::CLI11)
-install(TARGETS ryanrender RUNTIME DESTINATION bin)
+include(cmake/Install.cmake)
 
 if(RYAN_BUILD_TESTS)
   enable_testing()

@@ -54,3 +54,5 @@ endforeach()
 
 # Farm templates and preview tools, driven from Python (tests/farm/).
 add_subdirectory(farm)
+# cmake --install into a temporary prefix (tests/install/).
+add_subdirectory(install)
