@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -25,9 +26,13 @@ void printError(const std::string& message) {
 }
 
 // Progress on stderr: a redrawn bar with ETA on a terminal, one line per frame otherwise.
+// With `--progress openjd`, also Open Job Description's progress messages on stdout
+// (`openjd_progress: PERCENT` whenever the whole percentage grows, `openjd_status: ...` per
+// frame), which Deadline Cloud shows as the task's progress (docs/farm.md).
 class Progress {
  public:
-  Progress(bool quiet, bool terminal) : quiet_(quiet), terminal_(terminal) {}
+  Progress(bool quiet, bool terminal, bool openjd)
+      : quiet_(quiet), terminal_(terminal), openjd_(openjd) {}
 
   void frameStarted(int frame, int index, int count) {
     frame_ = frame;
@@ -35,14 +40,17 @@ class Progress {
     count_ = count;
     frameStart_ = Clock::now();
     if (index == 0) jobStart_ = frameStart_;
+    if (openjd_) std::printf("openjd_status: frame %d (%d/%d)\n", frame, index + 1, count);
+    reportOpenJd(double(index) / count);
   }
 
   void tiles(int done, int total) {
+    double frac = (index_ + double(done) / total) / count_;
+    reportOpenJd(frac);
     if (quiet_ || !terminal_) return;
     auto now = Clock::now();
     if (done < total && now - lastDraw_ < std::chrono::milliseconds(100)) return;
     lastDraw_ = now;
-    double frac = (index_ + double(done) / total) / count_;
     double elapsed = std::chrono::duration<double>(now - jobStart_).count();
     double eta = frac > 0 ? elapsed * (1 - frac) / frac : 0;
     constexpr int kWidth = 30;
@@ -54,6 +62,7 @@ class Progress {
   }
 
   void frameFinished(const ryan::FrameReport& f) {
+    reportOpenJd(double(index_ + 1) / count_);
     if (quiet_) return;
     if (terminal_) std::fprintf(stderr, "\r\033[K");
     std::string files;
@@ -69,8 +78,8 @@ class Progress {
         bvh += fmt::format(", deformed BVH {} {:.0f} ms",
                            f.stats.deformedRefits == 0 ? "built" : "refit", f.stats.deformedBvhMs);
       std::fprintf(stderr, "frame %d (%d/%d): %.2f s, %.1f Mrays/s, %s -> %s\n", f.frame,
-                   index_ + 1, count_, f.stats.renderSeconds, f.stats.mraysPerSecond(),
-                   bvh.c_str(), files.c_str());
+                   index_ + 1, count_, f.stats.renderSeconds, f.stats.mraysPerSecond(), bvh.c_str(),
+                   files.c_str());
     }
   }
 
@@ -81,7 +90,17 @@ class Progress {
     if (s < 3600) return fmt::format("{}m{:02}s", int(s) / 60, int(s) % 60);
     return fmt::format("{}h{:02}m", int(s) / 3600, (int(s) % 3600) / 60);
   }
-  bool quiet_, terminal_;
+  // OpenJD reads the task's output line by line: one line per whole percent, at most 101.
+  void reportOpenJd(double frac) {
+    if (!openjd_) return;
+    const int percent = std::clamp(int(frac * 100.0), 0, 100);
+    if (percent <= reportedPercent_) return;
+    reportedPercent_ = percent;
+    std::printf("openjd_progress: %d\n", percent);
+    std::fflush(stdout);
+  }
+  bool quiet_, terminal_, openjd_;
+  int reportedPercent_ = -1;
   int frame_ = 0, index_ = 0, count_ = 1;
   Clock::time_point jobStart_, frameStart_, lastDraw_;
 };
@@ -110,8 +129,8 @@ int main(int argc, char** argv) {
   CLI::App app{"ryanrender: batch ray tracer for non-linear projections (Coleman & Singh, RYAN)",
                "ryanrender"};
   ryan::RunOptions opt;
-  std::string input, outDir, frames, frame, resolution, format, aovs, stats, view = "boss",
-                                                                             exportDir;
+  std::string input, outDir, frames, frame, resolution, format, aovs, stats,
+      view = "boss", exportDir, progressFormat;
   int spp = 0;
   bool quiet = false;
   app.add_option("input", input, "Shot file (.yaml) or glTF scene (.gltf, .glb)")->required();
@@ -134,6 +153,10 @@ int main(int argc, char** argv) {
   app.add_flag("--skip-existing", opt.skipExisting, "Skip frames whose every output file exists");
   app.add_option("--stats", stats, "Write per-frame statistics to FILE.json");
   app.add_flag("-q,--quiet", quiet, "No progress or summary (warnings and errors still shown)");
+  app.add_option("--progress", progressFormat,
+                 "openjd: also print Open Job Description progress (openjd_progress: PERCENT) "
+                 "on stdout")
+      ->check(CLI::IsMember({"openjd"}));
   app.set_version_flag("--version", std::string("ryanrender ") + RYAN_VERSION);
 
   try {
@@ -183,7 +206,7 @@ int main(int argc, char** argv) {
     opt.view = ryan::parseView(view, "--view");
     opt.exportDeformedDir = exportDir;
 
-    Progress progress(quiet, ::isatty(STDERR_FILENO));
+    Progress progress(quiet, ::isatty(STDERR_FILENO), progressFormat == "openjd");
     ryan::RunCallbacks cb;
     cb.frameStarted = [&](int f, int i, int n) { progress.frameStarted(f, i, n); };
     cb.tileProgress = [&](int done, int total) { progress.tiles(done, total); };

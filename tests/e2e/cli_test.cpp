@@ -9,11 +9,13 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -202,6 +204,44 @@ TEST(Cli, FrameRangesAndSkipExisting) {
   RunResult bad = runCli(base + " --frames 5-2");
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_THAT(bad.output, HasSubstr("--frames"));
+}
+
+// --progress openjd (docs/farm.md): Open Job Description's messages on stdout, the rest of
+// the output on stderr as before; -q silences only the latter.
+TEST(Cli, ProgressOpenJdPrintsStatusAndRisingPercentOnStdout) {
+  fs::path out = scratch();
+  const std::string cmd = "( " + quote(RYAN_CLI) + " " + q(demoShot()) + " -o " + q(out) +
+                          " --frames 1-2 --resolution 32x18 --spp 1 -q --progress openjd " +
+                          "2>/dev/null )";
+  RunResult r = ryan::test::runCommand(cmd);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::vector<std::string> status;
+  std::vector<int> percent;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("openjd_status: ", 0) == 0)
+      status.push_back(line.substr(15));
+    else if (line.rfind("openjd_progress: ", 0) == 0)
+      percent.push_back(std::stoi(line.substr(17)));
+    else
+      ADD_FAILURE() << "not an OpenJD message on stdout: " << line;
+  }
+  EXPECT_EQ(status, (std::vector<std::string>{"frame 1 (1/2)", "frame 2 (2/2)"}));
+  ASSERT_FALSE(percent.empty());
+  EXPECT_EQ(percent.front(), 0);
+  EXPECT_EQ(percent.back(), 100);
+  EXPECT_TRUE(std::is_sorted(percent.begin(), percent.end()));
+  EXPECT_EQ(std::adjacent_find(percent.begin(), percent.end()), percent.end()) << "no repeats";
+
+  // Without the option stdout stays empty; an unknown format is a usage error.
+  RunResult plain =
+      ryan::test::runCommand("( " + quote(RYAN_CLI) + " " + q(demoShot()) + " -o " + q(out) +
+                             " --frames 1 --resolution 32x18 --spp 1 " + "2>/dev/null )");
+  EXPECT_EQ(plain.exitCode, 0);
+  EXPECT_EQ(plain.output, "");
+  RunResult bad = runCli(q(demoShot()) + " -o " + q(out) + " --progress bar");
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("--progress"));
 }
 
 TEST(Cli, BareGltfGetsAutoCameraAndDefaultLights) {

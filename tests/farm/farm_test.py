@@ -10,6 +10,7 @@ mp4 where ffmpeg is absent (tools/install-deps.sh installs it).
 
 import argparse
 import filecmp
+import json
 import os
 import re
 import shutil
@@ -115,11 +116,43 @@ def openjd_exe(work):
     return exe
 
 
+def check_openjd_progress(log, frames_per_task):
+    """Each task's output (openjd run's log) has `openjd_status: frame N (i/n)` per frame and
+    `openjd_progress: P` lines rising from 0 to 100, the messages Open Job Description reads
+    on a task's stdout (a value outside 0-100 or not a number fails the task)."""
+    tasks = log.split("--------- Running Task")[1:]
+    check(len(tasks) == len(frames_per_task), f"expected {len(frames_per_task)} tasks:\n{log}")
+    for task, frames in zip(tasks, frames_per_task):
+        values = [float(v) for v in re.findall(r"\topenjd_progress: (\S+)$", task, re.M)]
+        check(values and values[0] == 0 and values[-1] == 100 and values == sorted(set(values)),
+              f"progress should rise from 0 to 100, got {values}")
+        statuses = re.findall(r"\topenjd_status: frame (.+)$", task, re.M)
+        check(statuses == frames, f"status lines {statuses}, expected frames {frames}")
+
+
+def check_openjd_ui(openjd):
+    """Every job parameter carries the userInterface hints Deadline Cloud's submitter shows."""
+    python = os.path.join(os.path.dirname(openjd), "python")
+    script = ("import json, sys, yaml; t = yaml.safe_load(open(sys.argv[1])); "
+              "print(json.dumps({p['name']: p.get('userInterface', {}) for p in t['parameterDefinitions']}))")
+    template = os.path.join(A.source, "tools", "farm", "ryanrender.openjd.yaml")
+    r = run([python, "-c", script, template])
+    check(r.returncode == 0, f"cannot read the template with the venv's PyYAML:\n{r.stdout}")
+    ui = json.loads(r.stdout)
+    want = {"ShotFile": "CHOOSE_INPUT_FILE", "OutputDir": "CHOOSE_DIRECTORY", "Frames": "LINE_EDIT",
+            "ChunkSize": "SPIN_BOX", "ExtraArgs": "LINE_EDIT", "Executable": "LINE_EDIT"}
+    check({name: u.get("control") for name, u in ui.items()} == want, f"controls: {ui}")
+    check(all(u.get("label") and u.get("groupLabel") for u in ui.values()), f"labels: {ui}")
+    patterns = [p for f in ui["ShotFile"].get("fileFilters", []) for p in f["patterns"]]
+    check({"*.yaml", "*.gltf", "*.glb"} <= set(patterns), f"ShotFile's file filters: {patterns}")
+
+
 def case_openjd(work):
     template = os.path.join(A.source, "tools", "farm", "ryanrender.openjd.yaml")
     openjd = openjd_exe(work)
     r = run([openjd, "check", template])
     check(r.returncode == 0 and "passes validation" in r.stdout, f"openjd check failed:\n{r.stdout}")
+    check_openjd_ui(openjd)
 
     shot = write_shot(work)
     direct = direct_render(work, shot)
@@ -134,6 +167,7 @@ def case_openjd(work):
     check(re.findall(r"Frame\(CHUNK\[INT\]\) = (\S+)", r.stdout) == ["1-2", "3-3"], "expected chunks 1-2 and 3-3")
     check("Chunks run: 2" in r.stdout, "expected two chunks run")
     same_frames(direct, farm)
+    check_openjd_progress(r.stdout, [["1 (1/2)", "2 (2/2)"], ["3 (1/1)"]])
 
     # A retried job skips the frames it already wrote: none is rendered again.
     before = mtimes(farm)
@@ -142,6 +176,7 @@ def case_openjd(work):
     check(r.stdout.count("0 frame(s) rendered, 2 skipped") == 1 and r.stdout.count("0 frame(s) rendered, 1 skipped") == 1,
           f"the retry should skip every frame:\n{r.stdout}")
     check(mtimes(farm) == before, "the retry rewrote frames")
+    check_openjd_progress(r.stdout, [["1 (1/2)", "2 (2/2)"], ["3 (1/1)"]])  # skipped frames count too
 
     # Bad input fails the task with ryanrender's exit code 2 and writes nothing.
     bad = os.path.join(work, "openjd-bad")
