@@ -31,7 +31,7 @@ struct CameraSpec {
   SourceLocation nodeWhere;         // of `node`'s value ("no camera node named ..." errors)
 };
 
-// Weights: one channel per lackey, named after it ("weight.NAME"); Displacement: |P' - P|.
+// Weights: one channel per lackey, named after it ("weight_NAME.V"); Displacement: |P' - P|.
 enum class Aov { Depth, Normal, Albedo, ObjectId, Weights, Displacement };
 
 struct RenderSettings {
