@@ -33,7 +33,8 @@ ryan_unit_tests(trace)
 ryan_unit_tests(shade)
 ryan_unit_tests(geometry)
 ryan_unit_tests(io)
-ryan_unit_tests(render)
+ryan_unit_tests(render ryan_cli)  # overview_test parses --view
+ryan_unit_tests(cli)
 
 # Golden images and end-to-end runs of the CLI: the release build runs them; the
 # sanitizer build (RYAN_BUILD_SYSTEM_TESTS=OFF) runs only the unit tests.
@@ -56,3 +57,5 @@ endforeach()
 add_subdirectory(farm)
 # cmake --install into a temporary prefix (tests/install/).
 add_subdirectory(install)
+# The Blender add-on, in a headless Blender and with pytest (tests/blender/).
+add_subdirectory(blender)
