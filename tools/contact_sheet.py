@@ -112,8 +112,8 @@ def contact_sheet(frames, out, columns, width, labels):
         os.replace(tmp, out)
     except RuntimeError as e:
         if labels and "font" in str(e):
-            raise InputError(f"--labels needs the font {LABEL_FONT} (apt-get install fonts-dejavu-core; "
-                             "tools/install-deps.sh installs it)")
+            raise InputError(f"--labels needs the font {LABEL_FONT} (apt-get install "
+                             "fonts-dejavu-core; tools/install-deps.sh installs it)")
         raise
     finally:
         if os.path.exists(tmp):

@@ -134,7 +134,8 @@ def check_openjd_ui(openjd):
     """Every job parameter carries the userInterface hints Deadline Cloud's submitter shows."""
     python = os.path.join(os.path.dirname(openjd), "python")
     script = ("import json, sys, yaml; t = yaml.safe_load(open(sys.argv[1])); "
-              "print(json.dumps({p['name']: p.get('userInterface', {}) for p in t['parameterDefinitions']}))")
+              "print(json.dumps({p['name']: p.get('userInterface', {}) "
+              "for p in t['parameterDefinitions']}))")
     template = os.path.join(A.source, "tools", "farm", "ryanrender.openjd.yaml")
     r = run([python, "-c", script, template])
     check(r.returncode == 0, f"cannot read the template with the venv's PyYAML:\n{r.stdout}")
@@ -176,7 +177,8 @@ def case_openjd(work):
     check(r.stdout.count("0 frame(s) rendered, 2 skipped") == 1 and r.stdout.count("0 frame(s) rendered, 1 skipped") == 1,
           f"the retry should skip every frame:\n{r.stdout}")
     check(mtimes(farm) == before, "the retry rewrote frames")
-    check_openjd_progress(r.stdout, [["1 (1/2)", "2 (2/2)"], ["3 (1/1)"]])  # skipped frames count too
+    # Skipped frames count as done: the retry's tasks report 0 to 100 too.
+    check_openjd_progress(r.stdout, [["1 (1/2)", "2 (2/2)"], ["3 (1/1)"]])
 
     # Bad input fails the task with ryanrender's exit code 2 and writes nothing.
     bad = os.path.join(work, "openjd-bad")
@@ -285,21 +287,24 @@ def case_contact_sheet(work):
     # (alpha 1), the filler stays empty.
     shot = write_shot(work)
     direct = direct_render(work, shot)
-    check(image_channels(os.path.join(direct, FRAMES[0])) == 3, "the rendered PNGs should be opaque RGB")
+    check(image_channels(os.path.join(direct, FRAMES[0])) == 3,
+          "the rendered PNGs should be opaque RGB")
     r = run([sys.executable, tool, direct, sheet, "--columns", "2", "--width", "32"])
     check(r.returncode == 0, r.stdout)
     check(image_size(sheet) == (64, 36), f"expected 64x36, got {image_size(sheet)}")
     for x, y in ((0, 0), (32, 0), (0, 18)):
         mean = tile_mean(sheet, x, y, 32, 18)
-        check(mean[3] == 1.0 and sum(mean[:3]) > 0.05, f"tile at {x},{y} should hold a frame, mean {mean}")
-    check(stats_colour(sheet, 32, 18, 32, 18) == (0, 0, 0, 0), "the filler tile should be transparent")
+        check(mean[3] == 1.0 and sum(mean[:3]) > 0.05,
+              f"tile at {x},{y} should hold a frame, mean {mean}")
+    check(stats_colour(sheet, 32, 18, 32, 18) == (0, 0, 0, 0),
+          "the filler tile should be transparent")
 
     # --labels: the frame number in white in each tile's top-left corner, with the font
     # tools/install-deps.sh installs; the rest of the tile untouched.
     labelled = fresh(os.path.join(work, "sheet-labels"))
     for n in (7, 12):
-        r = run(["oiiotool", "--pattern", "constant:color=0.2,0,0", "64x36", "3", "-d", "uint8", "-o",
-                 os.path.join(labelled, f"s.{n}.png")])
+        r = run(["oiiotool", "--pattern", "constant:color=0.2,0,0", "64x36", "3", "-d", "uint8",
+                 "-o", os.path.join(labelled, f"s.{n}.png")])
         check(r.returncode == 0, r.stdout)
     r = run([sys.executable, tool, labelled, sheet, "--labels"])
     check(r.returncode == 0, f"--labels failed:\n{r.stdout}")
@@ -307,7 +312,8 @@ def case_contact_sheet(work):
     for x in (0, 64):
         corner = tile_max(sheet, x, 0, 24, 12)
         check(min(corner[:3]) > 0.9, f"tile at {x}: no white label in the corner (max {corner})")
-        check(stats_colour(sheet, x, 14, 64, 22) == (51, 0, 0, 255), f"tile at {x}: the label spilled")
+        check(stats_colour(sheet, x, 14, 64, 22) == (51, 0, 0, 255),
+              f"tile at {x}: the label spilled")
 
     # Bad input exits 2 with a message.
     empty = fresh(os.path.join(work, "sheet-empty"))
@@ -322,9 +328,10 @@ def case_contact_sheet(work):
 
 def decoded_colour(movie, width, height, matrix):
     """The RGB of the first frame's centre pixel, decoded with `matrix` (accurate rounding)."""
+    scale = f"scale=in_color_matrix={matrix}:in_range=tv:flags=accurate_rnd+full_chroma_int"
     r = subprocess.run(["ffmpeg", "-loglevel", "error", "-i", movie, "-frames:v", "1", "-vf",
-                        f"scale=in_color_matrix={matrix}:in_range=tv:flags=accurate_rnd+full_chroma_int,"
-                        "format=rgb24", "-f", "rawvideo", "-"], stdout=subprocess.PIPE, timeout=60)
+                        scale + ",format=rgb24", "-f", "rawvideo", "-"],
+                       stdout=subprocess.PIPE, timeout=60)
     check(r.returncode == 0 and len(r.stdout) == width * height * 3, f"cannot decode {movie}")
     i = ((height // 2) * width + width // 2) * 3
     return tuple(r.stdout[i:i + 3])
@@ -332,7 +339,8 @@ def decoded_colour(movie, width, height, matrix):
 
 def case_mp4(work):
     if not shutil.which("ffmpeg") or not shutil.which("ffprobe"):
-        raise Skip("ffmpeg is not installed (tools/install-deps.sh installs it; apt-get install ffmpeg)")
+        raise Skip("ffmpeg is not installed "
+                   "(tools/install-deps.sh installs it; apt-get install ffmpeg)")
     tool = os.path.join(A.source, "tools", "contact_sheet.py")
     shot = write_shot(work)
     direct = direct_render(work, shot)
@@ -351,8 +359,9 @@ def case_mp4(work):
     # came back as (217, 64, 22).
     flat = fresh(os.path.join(work, "mp4-flat"))
     for n in (1, 2):
-        r = run(["oiiotool", "--pattern", f"constant:color={204 / 255},{51 / 255},{26 / 255}", "64x36", "3",
-                 "-d", "uint8", "-o", os.path.join(flat, f"f.{n}.png")])
+        colour = f"constant:color={204 / 255},{51 / 255},{26 / 255}"
+        r = run(["oiiotool", "--pattern", colour, "64x36", "3", "-d", "uint8", "-o",
+                 os.path.join(flat, f"f.{n}.png")])
         check(r.returncode == 0, r.stdout)
     r = run([sys.executable, tool, flat, "--mp4", movie])
     check(r.returncode == 0, f"--mp4 failed:\n{r.stdout}")
@@ -360,8 +369,8 @@ def case_mp4(work):
              "stream=pix_fmt,color_space,color_primaries,color_transfer,color_range", "-of",
              "default=noprint_wrappers=1", movie])
     tags = dict(line.split("=", 1) for line in r.stdout.split())
-    want = {"pix_fmt": "yuv420p", "color_space": "bt709", "color_primaries": "bt709", "color_transfer": "bt709",
-            "color_range": "tv"}
+    want = {"pix_fmt": "yuv420p", "color_space": "bt709", "color_primaries": "bt709",
+            "color_transfer": "bt709", "color_range": "tv"}
     check(tags == want, f"colour tags: {tags}")
     got = decoded_colour(movie, 64, 36, "bt709")
     check(all(abs(g - w) <= 2 for g, w in zip(got, (204, 51, 26))), f"decoded as BT.709: {got}")

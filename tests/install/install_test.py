@@ -23,7 +23,8 @@ def check(cond, what):
 
 def run(cmd):
     print("+", " ".join(cmd), flush=True)
-    return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
+    return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          timeout=120)
 
 
 def main():
@@ -60,13 +61,15 @@ def main():
             check(option in help_text, f"--help lacks {option}")
             check(option.replace("-", "\\-") in page, f"the man page lacks {option}")
         for section in ("EXIT STATUS", "FILES", "SEE ALSO"):
-            check(f".SH \"{section}\"" in page or f".SH {section}" in page, f"the man page lacks {section}")
+            check(f".SH \"{section}\"" in page or f".SH {section}" in page,
+                  f"the man page lacks {section}")
         # FILES names the configured prefix's folders (CMAKE_INSTALL_PREFIX, not --prefix).
         check("/share/doc/ryanrender/docs" in page and "/share/ryanrender/farm" in page,
               "the man page's FILES should name the installed docs and farm templates")
         if shutil.which("man"):
             r = run(["man", "-l", "-P", "cat", man])
-            check(r.returncode == 0 and "RYANRENDER(1)" in r.stdout, f"man cannot show it:\n{r.stdout[-2000:]}")
+            check(r.returncode == 0 and "RYANRENDER(1)" in r.stdout,
+                  f"man cannot show it:\n{r.stdout[-2000:]}")
 
         doc = os.path.join(prefix, "share", "doc", "ryanrender")
         for name in ("README.md", "LICENSE"):
@@ -79,9 +82,11 @@ def main():
 
         farm = os.path.join(prefix, "share", "ryanrender", "farm")
         check(os.path.isfile(os.path.join(farm, "ryanrender.openjd.yaml")), "no OpenJD template")
-        check(os.access(os.path.join(farm, "ryanrender.slurm.sh"), os.X_OK), "the Slurm script is not executable")
+        check(os.access(os.path.join(farm, "ryanrender.slurm.sh"), os.X_OK),
+              "the Slurm script is not executable")
         for name in ("ryanrender.openjd.yaml", "ryanrender.slurm.sh"):
-            with open(os.path.join(farm, name)) as f, open(os.path.join(a.source, "tools", "farm", name)) as g:
+            source = os.path.join(a.source, "tools", "farm", name)
+            with open(os.path.join(farm, name)) as f, open(source) as g:
                 check(f.read() == g.read(), f"{name} differs from tools/farm/{name}")
     except AssertionError as e:
         print(f"FAIL: {e}")
