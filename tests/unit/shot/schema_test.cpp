@@ -2,9 +2,11 @@
 // a list of camera maps with extra keys, read with a few lines.
 #include "shot/schema.h"
 #include "shot/camera_spec.h"
+#include "shot/lackey_keys.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 namespace ryan::shot {
@@ -21,6 +23,13 @@ std::string errorOf(const std::function<void()>& f) {
   return "(no InputError)";
 }
 
+// A camera section read and its values checked, as the shot loader does at the first frame.
+CameraSpec readCamera(const Map& section) {
+  CameraSpec spec = readCameraSpec(section);
+  evaluateCamera(spec.keys, Evaluation{}, spec);
+  return spec;
+}
+
 TEST(Schema, ACameraListWithExtraKeysReusesTheCameraSpec) {
   const Field root = parse(
       "lackeys:\n"
@@ -30,21 +39,32 @@ TEST(Schema, ACameraListWithExtraKeysReusesTheCameraSpec) {
   const std::vector<Field> items = top["lackeys"].asList();
   ASSERT_EQ(items.size(), 2u);
   const Map first = items[0].asMap(keys(cameraKeys(), {"filmbox"}));
-  const CameraSpec a = readCameraSpec(first);
+  const CameraSpec a = readCamera(first);
   EXPECT_TRUE(a.explicitPose);
   EXPECT_EQ(a.eye, glm::vec3(1, 0, 0));
   EXPECT_EQ(first["filmbox"].asNumbers(4, NumberRange::between(0, 1, false, false)),
             (std::vector<double>{0, 0, 0.5, 1}));
   EXPECT_EQ(a.where.str(), "s.yaml:2:5: key 'lackeys[0]'");
-  const CameraSpec b = readCameraSpec(items[1].asMap(keys(cameraKeys(), {"filmbox"})));
+  const CameraSpec b = readCamera(items[1].asMap(keys(cameraKeys(), {"filmbox"})));
   EXPECT_EQ(b.node, "Side");
   EXPECT_EQ(b.fovDegrees, 20.0f);
+}
+
+// A lackey is read as a camera with keys of its own (lackey_keys.cpp lists both).
+TEST(Schema, ALackeyTakesTheCamerasKeysThenItsOwn) {
+  const std::vector<std::string_view>& lackey = lackeyKeys("");
+  const std::vector<std::string_view>& camera = cameraKeys();
+  ASSERT_GT(lackey.size(), camera.size());
+  EXPECT_TRUE(std::equal(camera.begin(), camera.end(), lackey.begin()));
+  EXPECT_EQ(lackeyKeys("weights.facing"),
+            (std::vector<std::string_view>{"low", "high", "relative_to", "falloff"}));
+  EXPECT_TRUE(lackeyKeys("weights.gain").empty());  // a value, not a map
 }
 
 TEST(Schema, CameraErrorsCarryTheListItemPath) {
   const Field root = parse("lackeys:\n  - {eye: [0, 0, 1], target: [0, 0, 1]}\n");
   const Field item = root.asMap({"lackeys"})["lackeys"].asList()[0];
-  EXPECT_EQ(errorOf([&] { readCameraSpec(item.asMap(cameraKeys())); }),
+  EXPECT_EQ(errorOf([&] { readCamera(item.asMap(cameraKeys())); }),
             "s.yaml:2:30: key 'lackeys[0].target': degenerate camera: target equals eye [0, 0, 1]");
   EXPECT_EQ(errorOf([&] { item.asMap({"eye"}); }),
             "s.yaml:2:22: key 'lackeys[0].target': unknown key; expected one of 'eye'");
