@@ -20,6 +20,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -40,7 +41,7 @@ struct Sequence {
   double time[2] = {0.0, 0.0};
   Scene posed[2];    // base meshes at each time (what subdivision reads)
   Scene refined[2];  // the undeformed scene of each frame
-  std::optional<ProjectionFrame> frame[2];
+  std::optional<FrameProjection> frame[2];
   Deformation deformation[2];
   std::size_t vertices = 0;
 
@@ -56,7 +57,7 @@ struct Sequence {
       refined[k] = pass->active() ? pass->apply(posed[k]) : posed[k];
       const Camera boss = resolveBossCamera(shot, refined[k]);
       frame[k].emplace(
-          ProjectionFrame::build(resolveProjection(shot, refined[k], boss), mid + k, false));
+          FrameProjection::build(resolveProjection(shot, refined[k], boss), mid + k, false));
       deformation[k] = deformScene(*frame[k], refined[k]);
     }
     for (const Mesh& m : refined[0].meshes) vertices += m.positions.size();
@@ -98,7 +99,7 @@ void BM_Subdivide(benchmark::State& state) {
 void BM_Weights(benchmark::State& state) {
   threads(state);
   const Sequence& s = sequence();
-  const ProjectionFrame& frame = *s.frame[0];
+  const FrameProjection& frame = *s.frame[0];
   const std::size_t nLackeys = frame.lackeyCount();
   std::vector<glm::vec3> eyes, axes;
   for (std::size_t i = 0; i < nLackeys; ++i) {
@@ -110,24 +111,38 @@ void BM_Weights(benchmark::State& state) {
   for (const Mesh& m : s.refined[0].meshes) weights.emplace_back(m.positions.size() * nLackeys);
   // The scheduling of deformScene: meshes above kSerialDeformVertices one at a time over every
   // thread, the small ones shared out in one region, each on one thread.
+  // Each lackey's weights over a run of vertices at once (lackeyWeights, as deformMesh does
+  // per block), in runs the threads share out.
+  constexpr std::size_t kRun = 256;
   auto weigh = [&](std::size_t g) {
     const Mesh& m = s.refined[0].meshes[g];
     float* w = weights[g].data();
-    const auto n = std::ptrdiff_t(m.positions.size());
-    const bool normals = !m.normals.empty();
+    const std::size_t n = m.positions.size();
+    const bool normals = m.normals.size() == n;
     std::vector<char> sel(nLackeys);
     for (std::size_t i = 0; i < nLackeys; ++i) sel[i] = selected(frame.setup().lackeys[i], m.name);
     const bool normalize = frame.setup().normalize;
-#pragma omp parallel for schedule(static) if (std::size_t(n) > kSerialDeformVertices)
-    for (std::ptrdiff_t v = 0; v < n; ++v) {
-      const auto vi = std::size_t(v);
-      const glm::vec3 nv = normals ? m.normals[vi] : glm::vec3(0.0f);
-      float* wv = w + vi * nLackeys;
-      for (std::size_t i = 0; i < nLackeys; ++i)
-        wv[i] = sel[i] ? lackeyWeight(frame.setup().lackeys[i], eyes[i], axes[i], m.positions[vi],
-                                      nv, 1.0f)
-                       : 0.0f;
-      if (normalize) normalizeWeights(std::span(wv, nLackeys));
+    const auto runs = std::ptrdiff_t((n + kRun - 1) / kRun);
+#pragma omp parallel if (n > kSerialDeformVertices)
+    {
+      std::vector<float> run(kRun);
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t r = 0; r < runs; ++r) {
+        const std::size_t begin = std::size_t(r) * kRun, count = std::min(kRun, n - begin);
+        for (std::size_t i = 0; i < nLackeys; ++i) {
+          if (sel[i])
+            lackeyWeights(
+                frame.setup().lackeys[i], eyes[i], axes[i],
+                std::span(m.positions).subspan(begin, count),
+                normals ? std::span(m.normals).subspan(begin, count) : std::span<const glm::vec3>(),
+                {}, 1, std::span(run).first(count));
+          for (std::size_t v = 0; v < count; ++v)
+            w[(begin + v) * nLackeys + i] = sel[i] ? run[v] : 0.0f;
+        }
+        if (normalize)
+          for (std::size_t v = begin; v < begin + count; ++v)
+            normalizeWeights(std::span(w + v * nLackeys, nLackeys));
+      }
     }
   };
   std::vector<std::size_t> small, large;
@@ -153,6 +168,40 @@ void BM_DeformScene(benchmark::State& state) {
     benchmark::DoNotOptimize(d.positions.data());
   }
   state.counters["vertices"] = double(s.vertices);
+}
+
+// deformScene's work as one pass per mesh: deformMesh writing P', the weights and the virtual
+// eyes (no separate virtualEye pass, no scan of the weights: DeformStats says whether anything
+// weighs), under deformScene's scheduling. What deformScene costs once it calls deformMesh so.
+void BM_DeformMeshesOnePass(benchmark::State& state) {
+  threads(state);
+  const Sequence& s = sequence();
+  const FrameProjection& frame = *s.frame[0];
+  const std::size_t nLackeys = frame.lackeyCount();
+  const std::vector<Mesh>& meshes = s.refined[0].meshes;
+  std::vector<std::vector<glm::vec3>> positions(meshes.size()), eyes(meshes.size());
+  std::vector<std::vector<float>> weights(meshes.size());
+  std::vector<std::size_t> small, large;
+  for (std::size_t g = 0; g < meshes.size(); ++g) {
+    positions[g].resize(meshes[g].positions.size());
+    eyes[g].resize(meshes[g].positions.size());
+    weights[g].resize(meshes[g].positions.size() * nLackeys);
+    (meshes[g].positions.size() > kSerialDeformVertices ? large : small).push_back(g);
+  }
+  auto deformOne = [&](std::size_t g) {
+    const DeformStats st =
+        deformMesh(frame, MeshView::of(meshes[g]), positions[g], weights[g], eyes[g]);
+    benchmark::DoNotOptimize(st.weighs);
+  };
+  const auto nSmall = std::ptrdiff_t(small.size());
+  for (auto _ : state) {
+    for (std::size_t g : large) deformOne(g);
+#pragma omp parallel for schedule(dynamic)
+    for (std::ptrdiff_t i = 0; i < nSmall; ++i) deformOne(small[std::size_t(i)]);
+    benchmark::ClobberMemory();
+  }
+  state.counters["evals"] = benchmark::Counter(double(s.vertices * nLackeys),
+                                               benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // The undeformed BVH of an animated scene: built refittable on the first frame.
@@ -212,6 +261,7 @@ BENCHMARK(BM_PoseScene)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Subdivide)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Weights)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DeformScene)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DeformMeshesOnePass)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildUndeformed)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RefitUndeformed)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildDeformed)->UseRealTime()->Unit(benchmark::kMillisecond);

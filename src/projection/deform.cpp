@@ -1,10 +1,16 @@
-// Per-vertex deformation (paper Eq. 2, 4; §2.1 multiple constraints; §2.3 chains; DESIGN.md
-// §1). Matrices come precomputed from ProjectionFrame; the loop allocates nothing per vertex.
+// Per-vertex deformation (paper Eq. 2, 4; §2.1 multiple constraints; §2.3 chains;
+// docs/projection-model.md). Matrices come precomputed from FrameProjection. The vertices are
+// processed in blocks of detail::kBlock, each pass over a block a loop over plain arrays that
+// the compiler vectorises (weights, the validity rule and P_i, normalisation, the blend), so a
+// block is read once and stays in cache between its passes; nothing is allocated per vertex.
+// Every pass computes what the per-vertex formulas do, in the same order of operations.
 #include <ryan/error.h>
 #include <ryan/projection.h>
 #include <ryan/weights.h>
 
+#include "projection/deform_block.h"
 #include "projection/matrix_util.h"
+#include "projection/point_block.h"
 
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -12,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
 namespace ryan {
 
@@ -27,19 +34,25 @@ MeshView MeshView::of(const Mesh& mesh) {
 
 namespace {
 
-// Beyond this a point is as good as at infinity: skipped, so that a float vertex buffer (and
-// sums of a few such terms) can never overflow.
-constexpr double kMaxCoordinate = 1e30;
+using detail::BlockScratch;
+using detail::BossInfo;
+using detail::kBlock;
+using detail::PathMatrix;
 
-struct BossInfo {
-  glm::dmat4 sInv;  // S_b^-1 (Apost)
-  bool perspective = true;
-  double far = 0.0;
-  glm::dvec3 eye{0.0}, forward{0.0, 0.0, -1.0};
-};
+BossInfo bossInfo(const FrameProjection& projection) {
+  BossInfo boss;
+  boss.s = projection.bossS();
+  boss.sInv = projection.bossSInverse();
+  boss.perspective = projection.boss().type() == CameraType::Perspective;
+  boss.far = projection.boss().far();
+  boss.eye = glm::dvec3(projection.boss().eye());
+  boss.forward = glm::dvec3(projection.boss().forward());
+  return boss;
+}
 
-// DESIGN.md "Where a lackey is valid", given h = A P~ and wS = (S_i P~).w: (S_i P~).w > 0 and
-// 0 < depth_b(P_i) <= far_b with depth_b = wS / h.w (perspective boss). Writes P_i.
+// docs/projection-model.md "Where a lackey is valid", given h = A P~ and wS = (S_i P~).w:
+// (S_i P~).w > 0 and 0 < depth_b(P_i) <= far_b with depth_b = wS / h.w (perspective boss).
+// Writes P_i.
 bool validPoint(const glm::dvec4& h, double wS, const BossInfo& boss, glm::dvec3& out) {
   if (!(wS > 0.0) || !(h.w > 0.0)) return false;
   if (boss.perspective && !(wS <= boss.far * h.w)) return false;
@@ -53,13 +66,7 @@ bool validPoint(const glm::dvec4& h, double wS, const BossInfo& boss, glm::dvec3
     const double depth = glm::dot(out - boss.eye, boss.forward);
     if (!(depth > 0.0) || !(depth <= boss.far)) return false;
   }
-  // Also NaN.
-  return std::abs(out.x) <= kMaxCoordinate && std::abs(out.y) <= kMaxCoordinate &&
-         std::abs(out.z) <= kMaxCoordinate;
-}
-
-double wRow(const glm::dmat4& s, const glm::dvec4& p) {
-  return s[0][3] * p.x + s[1][3] * p.y + s[2][3] * p.z + s[3][3] * p.w;
+  return detail::withinRange(out);
 }
 
 enum class ConstraintMode : std::uint8_t { Single, PerVertex };
@@ -72,193 +79,338 @@ struct TermPlan {
   bool deform = true;
   bool log = false;
   glm::vec3 eye{0.0f}, axis{0.0f, 0.0f, -1.0f};
+  std::vector<glm::dvec3> eyes;    // per path camera (the virtual eye walks them)
   const float* painted = nullptr;  // first component of vertex v at painted[v * stride]
   std::size_t paintedStride = 0;
   ConstraintMode mode = ConstraintMode::Single;
-  std::vector<const glm::dmat4*> a;            // per path camera: A (with its single constraint)
+  std::vector<PathMatrix> a;                   // per path camera: A (with its single constraint)
   std::vector<const glm::dmat4*> logA;         // log blend: log Â
   std::vector<const Constraint*> constraints;  // PerVertex: the blended set
 };
 
+// The painted weight's values on this mesh (§2.2): a COLOR_0 channel or the first component of
+// a custom attribute; null where the mesh does not have it.
+const float* paintedValues(const PaintedWeight& pw, const MeshView& mesh, std::size_t& stride) {
+  const std::size_t count = mesh.positions.size();
+  if (pw.attribute == "COLOR_0") {
+    if (mesh.colors.size() != count || pw.channel < 0 || pw.channel >= 4) return nullptr;
+    stride = 4;
+    return &mesh.colors.data()->x + pw.channel;
+  }
+  if (!mesh.custom) return nullptr;
+  const auto it = mesh.custom->find(pw.attribute);
+  if (it == mesh.custom->end() || it->second.components <= 0 ||
+      it->second.values.size() != count * std::size_t(it->second.components))
+    return nullptr;
+  stride = std::size_t(it->second.components);
+  return it->second.values.data();
+}
+
+// The matrices of the term's path cameras for this mesh (Eq. 3): A with the one constraint
+// that applies, or the constraints to blend per vertex (§2.1 end).
+void planConstraints(const FrameProjection& projection, const MeshView& mesh, std::size_t t,
+                     TermPlan& plan) {
+  const std::vector<int> cons = projection.constraintsFor(static_cast<int>(t), mesh.name);
+  if (cons.size() >= 2) {
+    if (plan.log)
+      throw InputError("lackey '" + plan.lackey->name +
+                       "': log blend with several constraints on '" + std::string(mesh.name) +
+                       "' is not supported; use blend: linear");
+    plan.mode = ConstraintMode::PerVertex;
+    for (int k : cons)
+      plan.constraints.push_back(&projection.constraints()[std::size_t(k)].constraint);
+  }
+  const bool single = cons.size() == 1;
+  for (const PathCamera& pc : plan.term->path) {
+    plan.a.push_back(
+        detail::pathMatrix(single ? pc.constrainedA[std::size_t(cons[0])] : pc.a, pc.s));
+    if (plan.log)
+      plan.logA.push_back(single ? &pc.constrainedLogA[std::size_t(cons[0])] : &pc.logA);
+  }
+}
+
+TermPlan planTerm(const FrameProjection& projection, const MeshView& mesh, std::size_t t) {
+  TermPlan plan;
+  const ProjectionTerm& term = projection.terms()[t];
+  const Lackey& lackey = projection.setup().lackeys[static_cast<std::size_t>(term.lackey)];
+  plan.term = &term;
+  plan.lackey = &lackey;
+  plan.deform = lackey.deform;
+  plan.log = lackey.deform && lackey.blend == BlendMode::Log;
+  plan.eye = term.path.back().camera.eye();
+  plan.axis = term.path.back().camera.forward();
+  for (const PathCamera& pc : term.path) plan.eyes.push_back(glm::dvec3(pc.camera.eye()));
+  plan.active = selected(lackey, mesh.name) && lackey.gain > 0.0f;
+  if (plan.active && lackey.painted) {
+    plan.painted = paintedValues(*lackey.painted, mesh, plan.paintedStride);
+    if (!plan.painted) plan.active = false;  // not painted here: weight 0
+  }
+  if (plan.active && plan.deform) planConstraints(projection, mesh, t, plan);
+  return plan;
+}
+
+// The deformation of one mesh: the plans of every term, then P' block by block.
+class MeshDeformer {
+ public:
+  MeshDeformer(const FrameProjection& projection, const MeshView& mesh)
+      : mesh_(mesh),
+        boss_(bossInfo(projection)),
+        bossEye_(projection.boss().eye()),
+        normalize_(projection.setup().normalize),
+        haveNormals_(mesh.normals.size() == mesh.positions.size()) {
+    for (std::size_t t = 0; t < projection.terms().size(); ++t) {
+      plans_.push_back(planTerm(projection, mesh, t));
+      maxPath_ = std::max(maxPath_, projection.terms()[t].path.size());
+      const TermPlan& plan = plans_.back();
+      anyLog_ = anyLog_ || (plan.active && plan.log);
+      needNormals_ = needNormals_ || (plan.active && plan.lackey->facing);
+    }
+  }
+
+  std::unique_ptr<BlockScratch> scratch() const {
+    // Not zeroed: every value is written before it is read.
+    auto s = std::make_unique_for_overwrite<BlockScratch>();
+    s->w.resize(plans_.size() * kBlock);
+    s->q = std::make_unique_for_overwrite<double[]>(plans_.size() * maxPath_ * 3 * kBlock);
+    s->moves.resize(plans_.size());
+    return s;
+  }
+
+  // P' of vertices [begin, begin + n), n <= kBlock, and each term's effective weight in s.w.
+  void deform(std::size_t begin, std::size_t n, BlockScratch& s, glm::vec3* out,
+              DeformStats& stats) const {
+    s.points.loadPositions(&mesh_.positions[begin], n);
+    if (needNormals_) s.points.loadNormals(haveNormals_ ? &mesh_.normals[begin] : nullptr);
+    detail::loadDouble(s);
+    for (std::size_t t = 0; t < plans_.size(); ++t)
+      stats.skippedInvalid += termWeights(t, begin, s);
+    if (normalize_)
+      detail::normalizeBlock(s.w.data(), plans_.size(), n, s.sum);  // a chain counts once
+    for (std::size_t t = 0; t < plans_.size(); ++t) {
+      if (!plans_[t].active || detail::countPositive(&s.w[t * kBlock], n) == 0) continue;
+      stats.weighs = true;
+      stats.moves = stats.moves || plans_[t].deform;
+    }
+    displacement(s, stats);
+    detail::store(s, out);
+  }
+
+  // The weight-interpolated eye of each vertex of the block (virtualEye, paper §3.3).
+  void virtualEyes(BlockScratch& s, glm::vec3* out) const {
+    const std::size_t n = s.points.size;
+    const glm::dvec3 b = bossEye_;
+    std::fill(s.dx, s.dx + n, b.x);  // d is free again once P' is stored
+    std::fill(s.dy, s.dy + n, b.y);
+    std::fill(s.dz, s.dz + n, b.z);
+    for (std::size_t t = 0; t < plans_.size(); ++t) {
+      const TermPlan& plan = plans_[t];
+      const float* w = &s.w[t * kBlock];
+      if (!plan.active) continue;  // weight 0 everywhere
+      const int m = int(plan.eyes.size());
+      if (m == 1) {
+        detail::addEyeTerm(w, b, plan.eyes[0], n, s.dx, s.dy, s.dz);
+        continue;
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!(w[i] > 0.0f)) continue;
+        const glm::dvec3 d =
+            walkChain(double(w[i]), b, m, [&](int j) { return plan.eyes[std::size_t(j)]; }) - b;
+        s.dx[i] += d.x;
+        s.dy[i] += d.y;
+        s.dz[i] += d.z;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) out[i] = glm::vec3(s.dx[i], s.dy[i], s.dz[i]);
+  }
+
+  // The block's weights into rows of lackeyCount() (0 for path-only lackeys).
+  void writeWeights(const BlockScratch& s, float* rows, std::size_t nLackeys) const {
+    const std::size_t n = s.points.size;
+    if (plans_.size() < nLackeys) std::fill(rows, rows + n * nLackeys, 0.0f);  // path-only: 0
+    for (std::size_t t = 0; t < plans_.size(); ++t) {
+      const std::size_t lackey = static_cast<std::size_t>(plans_[t].term->lackey);
+      const float* w = &s.w[t * kBlock];
+      for (std::size_t i = 0; i < n; ++i) rows[i * nLackeys + lackey] = w[i];
+    }
+  }
+
+ private:
+  double* q(BlockScratch& s, std::size_t t, std::size_t c, std::size_t k) const {
+    return &s.q[((t * maxPath_ + c) * 3 + k) * kBlock];
+  }
+  glm::dvec3 point(const BlockScratch& s, std::size_t t, std::size_t c, std::size_t i) const {
+    const double* base = &s.q[(t * maxPath_ + c) * 3 * kBlock];
+    return {base[i], base[kBlock + i], base[2 * kBlock + i]};
+  }
+
+  // w_t(P, N) (§2.2) over the block, 0 where the validity rule fails at any camera of the path;
+  // the path points P_c into s.q. Returns the number of weights the rule set to 0.
+  std::size_t termWeights(std::size_t t, std::size_t begin, BlockScratch& s) const {
+    const TermPlan& plan = plans_[t];
+    const std::size_t n = s.points.size;
+    float* w = &s.w[t * kBlock];
+    s.moves[t] = 0;
+    if (!plan.active) {
+      std::fill(w, w + n, 0.0f);
+      return 0;
+    }
+    const float* painted = plan.painted ? plan.painted + begin * plan.paintedStride : nullptr;
+    detail::lackeyWeights(*plan.lackey, plan.eye, plan.axis, s.points, painted, plan.paintedStride,
+                          w);
+    if (!plan.deform) return 0;
+    const std::size_t positive = detail::countPositive(w, n);
+    if (positive == 0) return 0;
+    if (plan.mode == ConstraintMode::PerVertex) {
+      pathPointsPerVertex(t, s);
+    } else {
+      for (std::size_t c = 0; c < plan.a.size(); ++c) {
+        detail::projectBlock(plan.a[c], boss_, s, q(s, t, c, 0), q(s, t, c, 1), q(s, t, c, 2), w);
+      }
+    }
+    const std::size_t valid = detail::countPositive(w, n);
+    s.moves[t] = valid > 0;
+    return positive - valid;
+  }
+
+  // Per-vertex Con(P) (Eq. 4, §2.1 end): P_c = dehom(S_b^-1 Con(P) S_c P~), vertex by vertex
+  // (0 where the weight is 0, for the blend's loop to read).
+  void pathPointsPerVertex(std::size_t t, BlockScratch& s) const {
+    const TermPlan& plan = plans_[t];
+    float* w = &s.w[t * kBlock];
+    for (std::size_t i = 0; i < s.points.size; ++i) {
+      if (!(w[i] > 0.0f)) {
+        for (std::size_t c = 0; c < plan.term->path.size(); ++c)
+          for (std::size_t k = 0; k < 3; ++k) q(s, t, c, k)[i] = 0.0;
+        continue;
+      }
+      const glm::dvec3 p(s.px[i], s.py[i], s.pz[i]);
+      CoordinateFrame from, to;
+      blendCoordinateFrames(plan.constraints, p, from, to);
+      const glm::dmat4 fFrom = from.matrix(), fTo = to.matrix();
+      const glm::dvec4 ph(p, 1.0);
+      bool ok = true;
+      for (std::size_t c = 0; c < plan.term->path.size() && ok; ++c) {
+        const PathCamera& pc = plan.term->path[c];
+        glm::dmat4 con;
+        glm::dvec3 pt(0.0);
+        ok = tryConstraintMatrix(boss_.s, pc.s, fTo, fFrom, con);
+        if (ok) {
+          const glm::dvec4 qc = pc.s * ph;
+          ok = validPoint(boss_.sInv * (con * qc), qc.w, boss_, pt);
+        }
+        for (std::size_t k = 0; k < 3; ++k) q(s, t, c, k)[i] = pt[k];
+      }
+      if (!ok) w[i] = 0.0f;
+    }
+  }
+
+  // d = P' - P: the linear terms (Eq. 2, 4; chains §2.3) in term order, then the log-blended
+  // part.
+  void displacement(BlockScratch& s, DeformStats& stats) const {
+    const std::size_t n = s.points.size;
+    for (std::size_t t = 0; t < plans_.size(); ++t) {
+      const TermPlan& plan = plans_[t];
+      if (!plan.deform || plan.log || !s.moves[t]) continue;
+      const float* w = &s.w[t * kBlock];
+      const std::size_t m = plan.term->path.size();
+      if (m == 1) {
+        detail::addLinearTerm(w, q(s, t, 0, 0), q(s, t, 0, 1), q(s, t, 0, 2), s);
+        continue;
+      }
+      // Chain walk (§2.3): P' = lerp(P_ck, P_ck+1, f), P_c0 = P.
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!(w[i] > 0.0f)) continue;
+        const glm::dvec3 p(s.px[i], s.py[i], s.pz[i]);
+        const glm::dvec3 d =
+            walkChain(double(w[i]), p, int(m), [&](int j) { return point(s, t, j, i); }) - p;
+        s.dx[i] += d.x;
+        s.dy[i] += d.y;
+        s.dz[i] += d.z;
+      }
+    }
+    if (anyLog_)
+      for (std::size_t i = 0; i < n; ++i) addLogDisplacement(s, i, stats);
+  }
+
+  // Alexa: d += dehom(exp(sum w log Â) P~) - P over the log terms with w > 0; a blended point
+  // with w <= 0 is treated as invalid (no term).
+  void addLogDisplacement(BlockScratch& s, std::size_t i, DeformStats& stats) const {
+    Eigen::Matrix4d logSum;
+    bool any = false;
+    for (std::size_t t = 0; t < plans_.size(); ++t) {
+      const double w = s.w[t * kBlock + i];
+      if (!(w > 0.0) || !plans_[t].log) continue;  // skipped, never 0 * Inf
+      if (!any) logSum.setZero();
+      any = true;
+      const glm::dmat4& l = *plans_[t].logA[0];
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) logSum(r, c) += w * l[c][r];
+    }
+    if (!any) return;
+    const glm::dvec3 p(s.px[i], s.py[i], s.pz[i]);
+    const Eigen::Matrix4d e = logSum.exp();
+    const Eigen::Vector4d h = e * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+    const glm::dvec3 qp = glm::dvec3(h.x(), h.y(), h.z()) / h.w();
+    if (h.w() > 0.0 && detail::withinRange(qp)) {
+      const glm::dvec3 d = qp - p;
+      s.dx[i] += d.x;
+      s.dy[i] += d.y;
+      s.dz[i] += d.z;
+    } else {
+      ++stats.logRejected;
+    }
+  }
+
+  const MeshView& mesh_;
+  BossInfo boss_;
+  glm::dvec3 bossEye_;
+  bool normalize_ = false;
+  bool haveNormals_ = false;
+  bool anyLog_ = false;
+  bool needNormals_ = false;  // some active term has a facing ratio
+  std::vector<TermPlan> plans_;
+  std::size_t maxPath_ = 1;
+};
+
 }  // namespace
 
-DeformStats deformMesh(const ProjectionFrame& frame, const MeshView& mesh,
-                       std::span<glm::vec3> deformed, std::span<float> weights) {
+DeformStats deformMesh(const FrameProjection& projection, const MeshView& mesh,
+                       std::span<glm::vec3> deformed, std::span<float> weights,
+                       std::span<glm::vec3> virtualEyes) {
   const std::size_t count = mesh.positions.size();
-  const std::size_t nLackeys = frame.lackeyCount();
+  const std::size_t nLackeys = projection.lackeyCount();
   if (deformed.size() != count)
     throw RenderError("deformMesh: output size differs from the vertex count");
   if (!weights.empty() && weights.size() != count * nLackeys)
     throw RenderError("deformMesh: weight output must be vertexCount * lackeyCount");
-  const bool haveNormals = mesh.normals.size() == count;
-
-  const auto& terms = frame.terms();
-  std::vector<TermPlan> plans(terms.size());
-  std::size_t maxPath = 1;
-  for (std::size_t t = 0; t < terms.size(); ++t) {
-    TermPlan& plan = plans[t];
-    const ProjectionTerm& term = terms[t];
-    const Lackey& lackey = frame.setup().lackeys[static_cast<std::size_t>(term.lackey)];
-    plan.term = &term;
-    plan.lackey = &lackey;
-    plan.deform = lackey.deform;
-    plan.log = lackey.deform && lackey.blend == BlendMode::Log;
-    plan.eye = term.path.back().camera.eye();
-    plan.axis = term.path.back().camera.forward();
-    maxPath = std::max(maxPath, term.path.size());
-    plan.active = selected(lackey, mesh.name) && lackey.gain > 0.0f;
-    if (plan.active && lackey.painted) {
-      const PaintedWeight& pw = *lackey.painted;
-      if (pw.attribute == "COLOR_0") {
-        if (mesh.colors.size() == count && pw.channel >= 0 && pw.channel < 4) {
-          plan.painted = &mesh.colors.data()->x + pw.channel;
-          plan.paintedStride = 4;
-        }
-      } else if (mesh.custom) {
-        const auto it = mesh.custom->find(pw.attribute);
-        if (it != mesh.custom->end() && it->second.components > 0 &&
-            it->second.values.size() == count * std::size_t(it->second.components)) {
-          plan.painted = it->second.values.data();
-          plan.paintedStride = std::size_t(it->second.components);
-        }
-      }
-      if (!plan.painted) plan.active = false;  // not painted here: weight 0
-    }
-    if (!plan.active || !plan.deform) continue;
-    const std::vector<int> cons = frame.constraintsFor(static_cast<int>(t), mesh.name);
-    if (cons.size() >= 2) {
-      if (plan.log)
-        throw InputError("lackey '" + lackey.name + "': log blend with several constraints on '" +
-                         std::string(mesh.name) + "' is not supported; use blend: linear");
-      plan.mode = ConstraintMode::PerVertex;
-      for (int k : cons)
-        plan.constraints.push_back(&frame.constraints()[std::size_t(k)].constraint);
-    }
-    for (const PathCamera& pc : term.path) {
-      const bool single = cons.size() == 1;
-      plan.a.push_back(single ? &pc.constrainedA[std::size_t(cons[0])] : &pc.a);
-      if (plan.log)
-        plan.logA.push_back(single ? &pc.constrainedLogA[std::size_t(cons[0])] : &pc.logA);
-    }
-  }
-
-  BossInfo boss;
-  boss.sInv = frame.bossSInverse();
-  boss.perspective = frame.boss().type() == CameraType::Perspective;
-  boss.far = frame.boss().far();
-  boss.eye = glm::dvec3(frame.boss().eye());
-  boss.forward = glm::dvec3(frame.boss().forward());
-  const glm::dmat4& sBoss = frame.bossS();
-  const bool normalize = frame.setup().normalize;
-  const std::size_t nTerms = plans.size();
+  if (!virtualEyes.empty() && virtualEyes.size() != count)
+    throw RenderError("deformMesh: virtual eye output size differs from the vertex count");
+  const MeshDeformer deformer(projection, mesh);
 
   std::size_t skipped = 0, logRejected = 0;
-  const auto n = static_cast<std::ptrdiff_t>(count);
+  bool weighs = false, moves = false;
+  const auto blocks = static_cast<std::ptrdiff_t>((count + kBlock - 1) / kBlock);
   // A small mesh is cheaper on one thread than a parallel region's start and barrier (and a
   // caller may already run meshes in parallel: deformScene).
-#pragma omp parallel reduction(+ : skipped, logRejected) if (count > kSerialDeformVertices)
+#pragma omp parallel reduction(+ : skipped, logRejected) reduction(|| : weighs, moves) \
+    if (count > kSerialDeformVertices)
   {
-    // Per-thread scratch, allocated once: weights and path points of every term.
-    std::vector<float> w(nTerms);
-    std::vector<glm::dvec3> points(nTerms * maxPath);
+    const std::unique_ptr<BlockScratch> scratch = deformer.scratch();
+    DeformStats stats;
 #pragma omp for schedule(static)
-    for (std::ptrdiff_t vi = 0; vi < n; ++vi) {
-      const auto v = static_cast<std::size_t>(vi);
-      const glm::vec3 pf = mesh.positions[v];
-      const glm::vec3 nf = haveNormals ? mesh.normals[v] : glm::vec3(0.0f);
-      const glm::dvec3 p(pf);
-      const glm::dvec4 ph(p, 1.0);
-
-      for (std::size_t t = 0; t < nTerms; ++t) {
-        const TermPlan& plan = plans[t];
-        w[t] = 0.0f;
-        if (!plan.active) continue;
-        const float painted = plan.painted ? plan.painted[v * plan.paintedStride] : 1.0f;
-        float wt = lackeyWeight(*plan.lackey, plan.eye, plan.axis, pf, nf, painted);
-        if (wt > 0.0f && plan.deform) {
-          // The validity rule applies to every camera of the path.
-          const std::size_t m = plan.term->path.size();
-          glm::dvec3* pts = &points[t * maxPath];
-          bool ok = true;
-          if (plan.mode == ConstraintMode::Single) {
-            for (std::size_t c = 0; c < m && ok; ++c)
-              ok = validPoint(*plan.a[c] * ph, wRow(plan.term->path[c].s, ph), boss, pts[c]);
-          } else {
-            ConstraintFrame from, to;
-            blendConstraintFrames(plan.constraints, p, from, to);
-            const glm::dmat4 fFrom = from.matrix(), fTo = to.matrix();
-            // Per-vertex Con(P) (Eq. 4): P_c = dehom(S_b^-1 Con(P) S_c P~).
-            for (std::size_t c = 0; c < m && ok; ++c) {
-              const PathCamera& pc = plan.term->path[c];
-              glm::dmat4 con;
-              ok = tryConstraintMatrix(sBoss, pc.s, fTo, fFrom, con);
-              if (ok) {
-                const glm::dvec4 q = pc.s * ph;
-                ok = validPoint(boss.sInv * (con * q), q.w, boss, pts[c]);
-              }
-            }
-          }
-          if (!ok) {
-            wt = 0.0f;
-            ++skipped;
-          }
-        }
-        w[t] = wt;
-      }
-      if (normalize) normalizeWeights(std::span<float>(w));  // a chain counts once
-
-      glm::dvec3 displacement(0.0);
-      Eigen::Matrix4d logSum;  // zeroed only where a log term needs it
-      bool anyLog = false;
-      for (std::size_t t = 0; t < nTerms; ++t) {
-        const TermPlan& plan = plans[t];
-        if (!(w[t] > 0.0f) || !plan.deform) continue;  // skipped, never 0 * Inf
-        if (plan.log) {
-          const glm::dmat4& l = *plan.logA[0];
-          if (!anyLog) logSum.setZero();
-          for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) logSum(r, c) += double(w[t]) * l[c][r];
-          anyLog = true;
-          continue;
-        }
-        // Chain walk (§2.3): P' = lerp(P_ck, P_ck+1, f), P_c0 = P; one camera: P + w (P_1 - P).
-        const int m = static_cast<int>(plan.term->path.size());
-        const glm::dvec3* pts = &points[t * maxPath];
-        if (m == 1) {
-          displacement += double(w[t]) * (pts[0] - p);
-          continue;
-        }
-        int k;
-        double f;
-        chainSegment(double(w[t]), m, k, f);
-        const glm::dvec3& a = k == 0 ? p : pts[k - 1];
-        const glm::dvec3& b = pts[k];
-        displacement += ((1.0 - f) * a + f * b) - p;
-      }
-      if (anyLog) {
-        // Alexa: P' = dehom(exp(sum w log Â) P~); w <= 0 there is treated as invalid.
-        const Eigen::Matrix4d e = logSum.exp();
-        const Eigen::Vector4d h = e * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
-        const glm::dvec3 q = glm::dvec3(h.x(), h.y(), h.z()) / h.w();
-        if (h.w() > 0.0 && std::abs(q.x) <= kMaxCoordinate && std::abs(q.y) <= kMaxCoordinate &&
-            std::abs(q.z) <= kMaxCoordinate)
-          displacement += q - p;
-        else
-          ++logRejected;
-      }
-      glm::vec3 out = glm::vec3(p + displacement);
-      if (!(std::isfinite(out.x) && std::isfinite(out.y) && std::isfinite(out.z))) out = pf;
-      deformed[v] = out;
-
-      if (!weights.empty()) {
-        float* wo = &weights[v * nLackeys];
-        std::fill(wo, wo + nLackeys, 0.0f);
-        for (std::size_t t = 0; t < nTerms; ++t)
-          wo[static_cast<std::size_t>(plans[t].term->lackey)] = w[t];
-      }
+    for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+      const std::size_t begin = std::size_t(b) * kBlock;
+      const std::size_t n = std::min(kBlock, count - begin);
+      deformer.deform(begin, n, *scratch, &deformed[begin], stats);
+      if (!weights.empty()) deformer.writeWeights(*scratch, &weights[begin * nLackeys], nLackeys);
+      if (!virtualEyes.empty()) deformer.virtualEyes(*scratch, &virtualEyes[begin]);
     }
+    skipped += stats.skippedInvalid;
+    logRejected += stats.logRejected;
+    weighs = weighs || stats.weighs;
+    moves = moves || stats.moves;
   }
-  return {skipped, logRejected};
+  return {skipped, logRejected, weighs, moves};
 }
 
 }  // namespace ryan

@@ -1,5 +1,5 @@
-// The lackey transform and the blend (DESIGN.md §1, paper Eq. 1-4): defining properties, the
-// validity rule, and no NaN/Inf anywhere.
+// The lackey transform and the blend (paper Eq. 1-4; docs/projection-model.md): defining
+// properties, the validity rule, and no NaN/Inf anywhere.
 #include "projection_fixture.h"
 
 #include <ryan/error.h>
@@ -46,7 +46,7 @@ TEST(LackeyTransform, DefiningPropertyWithAndWithoutConstraint) {
   Lackey l = testLackey("side");
   l.constraints.push_back(testConstraint());
   l.constraints.back().objects = {"pinned"};
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l));
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
   ASSERT_EQ(frame.terms().size(), 1u);
   const PathCamera& pc = frame.terms()[0].path[0];
   const glm::dmat4 sb = frame.bossS(), si = test::screenOf(pc.camera);
@@ -69,7 +69,7 @@ TEST(LackeyTransform, DefiningPropertyWithAndWithoutConstraint) {
 TEST(Deform, WeightZeroLeavesPointsExactly) {
   Lackey l = testLackey("side");
   l.centreOfInterest = CentreOfInterest{{0.0f, 1.0f, 0.0f}, 1.0f, 3.0f, Falloff::Smooth};
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l));
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
   const auto pts = test::pointsInView(testBoss(), 2000, 2.0f, 20.0f);
   const auto d = deformPoints(frame, pts);
   int zeros = 0, moved = 0;
@@ -85,7 +85,7 @@ TEST(Deform, WeightZeroLeavesPointsExactly) {
   EXPECT_GT(moved, 100);
 
   l.gain = 0.0f;
-  const auto d0 = deformPoints(ProjectionFrame::build(oneLackey(l)), pts);
+  const auto d0 = deformPoints(FrameProjection::build(oneLackey(l)), pts);
   EXPECT_EQ(d0.points, pts);
 }
 
@@ -94,7 +94,7 @@ TEST(Deform, WeightZeroLeavesPointsExactly) {
 TEST(Deform, WeightOneShowsTheLackeyViewThroughTheBoss) {
   Lackey l = testLackey("side");
   l.depthRange = glm::vec2(0.1f, 0.9f);  // a different slab: depth is mapped, not copied
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l), {}, false);
+  const FrameProjection frame = FrameProjection::build(oneLackey(l), {}, false);
   const Camera lackeyCam = lackeyCamera(l, testBoss());
   const glm::dmat4 si = test::screenOf(lackeyCam), sb = test::screenOf(testBoss());
   const auto pts = test::pointsInView(lackeyCam, 2000, 1.0f, 25.0f);
@@ -116,7 +116,7 @@ TEST(Deform, WeightOneShowsTheLackeyViewThroughTheBoss) {
 TEST(Deform, PointsBehindTheLackeyOrBeyondTheBossFarAreSkipped) {
   // The lackey stands between the boss and the scene, looking the same way.
   Lackey l = testLackey("front", {0.0f, 1.0f, 3.0f}, {0.0f, 1.0f, 0.0f}, 0.8f);
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l));
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
   const std::vector<glm::vec3> pts = {
       {0.1f, 1.1f, 5.0f},     // behind the lackey, in front of the boss
       {0.1f, 1.1f, 3.0f},     // on the lackey's eye plane
@@ -141,7 +141,7 @@ TEST(Deform, DifferentSlabWarnsAndItsSingularPlaneIsSkipped) {
   });
   Lackey l = testLackey("slab", {0.0f, 1.0f, 8.0f}, {0.0f, 1.0f, 0.0f}, 0.8f);
   l.pose.near = 1.0f;  // canonical depth at infinity 100/99 > the boss's 100/99.9
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l), 12);
+  const FrameProjection frame = FrameProjection::build(oneLackey(l), 12);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_THAT(warnings[0], testing::HasSubstr("lackey 'slab' (frame 12)"));
   EXPECT_THAT(warnings[0], testing::HasSubstr("singular plane"));
@@ -166,7 +166,7 @@ TEST(Deform, DifferentSlabWarnsAndItsSingularPlaneIsSkipped) {
   // Equal slabs (the default): no warning.
   warnings.clear();
   setLogSink([&](LogLevel, const std::string& m) { warnings.push_back(m); });
-  ProjectionFrame::build(oneLackey(testLackey("same")));
+  FrameProjection::build(oneLackey(testLackey("same")));
   EXPECT_TRUE(warnings.empty());
   setLogSink(nullptr);
 }
@@ -195,7 +195,7 @@ std::vector<glm::vec3> nastyPoints(const Camera& boss, const Camera& lackey) {
 }
 
 void expectFinite(const ProjectionSetup& setup, const char* what) {
-  const ProjectionFrame frame = ProjectionFrame::build(setup, {}, false);
+  const FrameProjection frame = FrameProjection::build(setup, {}, false);
   const Camera lackeyCam = frame.terms()[0].path.back().camera;
   const auto pts = nastyPoints(setup.boss, lackeyCam);
   const auto d = deformPoints(frame, pts, "object");
@@ -260,44 +260,117 @@ TEST(Deform, NeverNaNOrInf) {
   }
 }
 
+// deformMesh runs in blocks of vertices: a mesh deforms exactly (bit for bit, weights and skip
+// counts too) as its points do one at a time, across block edges and in the last partial
+// block, with chains, several constraints, normalisation, a facing lackey and points it skips.
+TEST(Deform, AMeshDeformsAsItsPointsOneByOne) {
+  ProjectionSetup s = oneLackey(testLackey("a"));
+  s.lackeys[0].centreOfInterest = CentreOfInterest{{0.0f, 1.0f, 0.0f}, 1.0f, 5.0f};
+  s.lackeys.push_back(testLackey("b", {-3.0f, 2.0f, 6.0f}, {0.0f, 0.5f, 0.0f}, 0.5f));
+  s.lackeys.back().parent = "a";
+  s.lackeys.back().inbetweens = 1;
+  s.lackeys.push_back(testLackey("c", {0.0f, 1.0f, -8.0f}, {0.0f, 1.0f, 8.0f}));
+  s.lackeys.back().direction = DirectionCone{0.1f, 0.6f, Falloff::Linear};
+  s.lackeys.push_back(testLackey("d", {1.0f, 0.5f, 7.0f}));
+  s.lackeys.back().facing = FacingRatio{0.0f, 0.8f, Falloff::Smooth, FacingRelativeTo::Eye};
+  Constraint a = testConstraint(), b = testConstraint();
+  b.name = "second";
+  b.from.translation = {-1.0, 0.5, -2.0};
+  s.lackeys[3].constraints = {a, b};
+  s.normalize = true;
+  const FrameProjection frame = FrameProjection::build(s, {}, false);
+  std::vector<glm::vec3> pts = test::pointsInView(testBoss(), 700, 0.5f, 120.0f);
+  const std::vector<glm::vec3> more = nastyPoints(s.boss, frame.terms()[1].path.back().camera);
+  pts.insert(pts.end(), more.begin(), more.end());
+  std::vector<glm::vec3> normals;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    normals.push_back(glm::normalize(glm::vec3(std::sin(float(i)), 0.5f, std::cos(float(i)))));
+  const auto whole = deformPoints(frame, pts, "object", normals);
+  ASSERT_GT(whole.stats.skippedInvalid, 0u);  // some points are skipped by the validity rule
+  std::size_t skipped = 0;
+  const std::size_t n = frame.lackeyCount();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto one = deformPoints(frame, {pts[i]}, "object", {normals[i]});
+    skipped += one.stats.skippedInvalid;
+    ASSERT_EQ(whole.points[i], one.points[0]) << "point " << i;
+    for (std::size_t k = 0; k < n; ++k)
+      ASSERT_EQ(whole.weights[i * n + k], one.weights[k]) << "point " << i << " lackey " << k;
+  }
+  EXPECT_EQ(whole.stats.skippedInvalid, skipped);
+  EXPECT_TRUE(whole.stats.weighs);
+  EXPECT_TRUE(whole.stats.moves);
+
+  // The virtual eye of the same pass is virtualEye of each vertex's weights.
+  MeshView mesh;
+  mesh.name = "object";
+  mesh.positions = pts;
+  mesh.normals = normals;
+  std::vector<glm::vec3> deformed(pts.size()), eyes(pts.size());
+  std::vector<float> weights(pts.size() * n);
+  deformMesh(frame, mesh, deformed, weights, eyes);
+  EXPECT_EQ(deformed, whole.points);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    ASSERT_EQ(eyes[i], virtualEye(frame, std::span<const float>(&weights[i * n], n))) << i;
+}
+
+// The pass reports whether anything weighs and whether anything moves, for the caller to drop
+// buffers that would be P' = P or all-zero weights.
+TEST(Deform, ReportsWhetherAnyWeightIsPositiveAndWhetherItMoves) {
+  Lackey l = testLackey("a");
+  l.centreOfInterest = CentreOfInterest{{0.0f, 1.0f, 0.0f}, 0.5f, 1.0f};
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
+  const auto far = deformPoints(frame, {glm::vec3(30.0f, 1.0f, -20.0f)});
+  EXPECT_FALSE(far.stats.weighs);
+  EXPECT_FALSE(far.stats.moves);
+  const auto near =
+      deformPoints(frame, {glm::vec3(30.0f, 1.0f, -20.0f), glm::vec3(0.0f, 1.0f, 0.0f)});
+  EXPECT_TRUE(near.stats.weighs);
+  EXPECT_TRUE(near.stats.moves);
+  l.deform = false;
+  const auto rim =
+      deformPoints(FrameProjection::build(oneLackey(l)), {glm::vec3(0.0f, 1.0f, 0.0f)});
+  EXPECT_TRUE(rim.stats.weighs);
+  EXPECT_FALSE(rim.stats.moves);
+}
+
 TEST(Deform, ShadeOnlyLackeyReportsWeightsAndKeepsGeometry) {
   Lackey l = testLackey("rim");
   l.deform = false;
-  const ProjectionFrame frame = ProjectionFrame::build(oneLackey(l));
+  const FrameProjection frame = FrameProjection::build(oneLackey(l));
   const auto pts = test::pointsInView(testBoss(), 100, 2.0f, 20.0f);
   const auto d = deformPoints(frame, pts);
   EXPECT_EQ(d.points, pts);
   for (float w : d.weights) EXPECT_EQ(w, 1.0f);
 }
 
-TEST(ProjectionFrame, ErrorsNameTheLackeyAndFrame) {
+TEST(FrameProjection, ErrorsNameTheLackeyAndFrame) {
   ProjectionSetup s = oneLackey(testLackey("a"));
   s.lackeys.push_back(testLackey("b"));
   s.lackeys.back().parent = "nobody";
-  EXPECT_THAT([&] { ProjectionFrame::build(s, 4); },
+  EXPECT_THAT([&] { FrameProjection::build(s, 4); },
               testing::ThrowsMessage<InputError>(testing::AllOf(
                   testing::HasSubstr("lackey 'b' (frame 4)"), testing::HasSubstr("nobody"))));
   s.lackeys[1].parent = "b";
-  EXPECT_THAT([&] { ProjectionFrame::build(s); },
+  EXPECT_THAT([&] { FrameProjection::build(s); },
               testing::ThrowsMessage<InputError>(testing::HasSubstr("cycle")));
   s.lackeys[1].parent.clear();
   s.lackeys[1].name = "a";
-  EXPECT_THAT([&] { ProjectionFrame::build(s); },
+  EXPECT_THAT([&] { FrameProjection::build(s); },
               testing::ThrowsMessage<InputError>(testing::HasSubstr("two lackeys")));
   Lackey cone = testLackey("cone");
   cone.centreOfInterest = CentreOfInterest{{0.0f, 0.0f, 0.0f}, 3.0f, 2.0f, Falloff::Linear};
-  EXPECT_THAT([&] { ProjectionFrame::build(oneLackey(cone)); },
+  EXPECT_THAT([&] { FrameProjection::build(oneLackey(cone)); },
               testing::ThrowsMessage<InputError>(testing::AllOf(
                   testing::HasSubstr("lackey 'cone'"), testing::HasSubstr("inner <= outer"))));
   Lackey nan = testLackey("nan");
   nan.constraints.push_back(testConstraint());
   nan.constraints[0].to.translation.y = std::nan("");
-  EXPECT_THAT([&] { ProjectionFrame::build(oneLackey(nan)); },
+  EXPECT_THAT([&] { FrameProjection::build(oneLackey(nan)); },
               testing::ThrowsMessage<InputError>(testing::AllOf(
                   testing::HasSubstr("constraint 'pin'"), testing::HasSubstr("non-finite"))));
   Lackey bad = testLackey("flat");
   bad.pose.yfov = 0.0f;
-  EXPECT_THAT([&] { ProjectionFrame::build(oneLackey(bad), 9); },
+  EXPECT_THAT([&] { FrameProjection::build(oneLackey(bad), 9); },
               testing::ThrowsMessage<InputError>(testing::AllOf(testing::HasSubstr("lackey 'flat'"),
                                                                 testing::HasSubstr("frame 9"))));
 }
