@@ -9,7 +9,18 @@
 
 namespace ryan {
 
+// One rank of a pixel's Cryptomatte: an id (index into Film::cryptoObjectNames or
+// cryptoMaterialNames) and the share of the pixel it covers.
+struct CryptoRank {
+  int id = 0;
+  float coverage = 0.0f;  // 0: an unused rank
+};
+
 struct Film {
+  // Ranks per pixel of each Cryptomatte layer: six, as Blender and Arnold write by default
+  // (three EXR layers of two id/coverage pairs).
+  static constexpr int kCryptoRanks = 6;
+
   int width = 0;
   int height = 0;
   // Linear RGB, premultiplied by alpha; alpha 0 where only background is seen. Background
@@ -27,6 +38,13 @@ struct Film {
   std::vector<std::string> weightNames;
   std::vector<float> weights;
   std::vector<float> displacement;  // Aov::Displacement: |P' - P| at the hit; 0: none
+  // Aov::Cryptomatte (docs/output.md "Cryptomatte"): per pixel kCryptoRanks ranks of the
+  // objects (cryptoObject[index * kCryptoRanks + r]) and of the materials it sees, most
+  // coverage first. Coverage counts every sample and every BLEND layer (the layer's share of
+  // the sample), so it sums to the pixel's alpha. Names are indexed by id: objects by
+  // Mesh::objectId, materials by Mesh::material + 1 (0: the default material).
+  std::vector<std::string> cryptoObjectNames, cryptoMaterialNames;
+  std::vector<CryptoRank> cryptoObject, cryptoMaterial;
 
   std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }
 };

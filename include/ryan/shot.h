@@ -49,8 +49,9 @@ struct LightKeys {
   std::optional<Keyed<double>> innerCone, outerCone;  // degrees
 };
 
-// Weights: one channel per lackey, named after it ("weight_NAME.V"); Displacement: |P' - P|.
-enum class Aov { Depth, Normal, Albedo, ObjectId, Weights, Displacement };
+// Weights: one channel per lackey, named after it ("weight_NAME.V"); Displacement: |P' - P|;
+// Cryptomatte: the CryptoObject and CryptoMaterial layers with their manifests.
+enum class Aov { Depth, Normal, Albedo, ObjectId, Weights, Displacement, Cryptomatte };
 
 struct RenderSettings {
   int width = 640;

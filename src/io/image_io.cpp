@@ -3,6 +3,7 @@
 #include <ryan/error.h>
 #include <ryan/image_io.h>
 
+#include "io/cryptomatte.h"
 #include "io/srgb.h"
 
 #include <OpenEXR/ImfRational.h>
@@ -25,6 +26,7 @@ namespace ryan {
 namespace {
 
 namespace fs = std::filesystem;
+using io::CryptoLayer;
 using OIIO::TypeDesc;
 
 // Reserves a unique temporary name beside `file` by creating it (O_EXCL), so a folder we
@@ -83,6 +85,16 @@ std::string sanitizeChannel(const std::string& name) {
   return out;
 }
 
+// The Cryptomatte layers of the film, when asked for: objects, then materials.
+std::vector<CryptoLayer> cryptoLayers(const Film& film, const std::vector<Aov>& aovs) {
+  if (std::find(aovs.begin(), aovs.end(), Aov::Cryptomatte) == aovs.end()) return {};
+  const std::size_t ranks = film.color.size() * Film::kCryptoRanks;
+  if (film.cryptoObject.size() != ranks || film.cryptoMaterial.size() != ranks)
+    throw std::runtime_error("the cryptomatte AOV was asked for but the film has none");
+  return {{"CryptoObject", &film.cryptoObjectNames, &film.cryptoObject},
+          {"CryptoMaterial", &film.cryptoMaterialNames, &film.cryptoMaterial}};
+}
+
 // One channel of the file: its name and type, and where its value for pixel i sits in the
 // film (base[i * stride]).
 struct Channel {
@@ -97,7 +109,9 @@ struct Channel {
 // accepts only one letter (or R/G/B/A-style names) there, so a single-token name such as
 // `id` would be dropped ("unknown channel token"); single-value passes use `.V`. `Z` alone
 // is the depth channel every reader knows (Blender's Depth pass, Nuke's depth.Z).
-std::vector<Channel> exrChannels(const Film& film, const std::vector<Aov>& aovs) {
+// `crypto`: the Cryptomatte layers' pixels, which the channels point into.
+std::vector<Channel> exrChannels(const Film& film, const std::vector<Aov>& aovs,
+                                 const std::vector<std::vector<float>>& crypto) {
   auto wants = [&](Aov a) { return std::find(aovs.begin(), aovs.end(), a) != aovs.end(); };
   std::vector<Channel> out;
   auto add = [&](std::string name, TypeDesc type, const float* base, std::size_t stride) {
@@ -142,7 +156,25 @@ std::vector<Channel> exrChannels(const Film& film, const std::vector<Aov>& aovs)
     checkAov(film, film.displacement, "displacement");
     add("displacement.V", TypeDesc::FLOAT, film.displacement.data(), 1);
   }
+  // Cryptomatte: NAME00, NAME01, NAME02, each R, G, B, A = id, coverage, id, coverage.
+  const std::vector<CryptoLayer> layers = cryptoLayers(film, aovs);
+  for (std::size_t l = 0; l < layers.size(); ++l)
+    for (int part = 0; part < Film::kCryptoRanks / 2; ++part)
+      for (int c = 0; c < 4; ++c)
+        add(fmt::format("{}{:02}.{}", layers[l].name, part, "RGBA"[c]), TypeDesc::FLOAT,
+            crypto[l].data() + part * 4 + c, 2 * Film::kCryptoRanks);
   return out;
+}
+
+// The header of each layer, as the Cryptomatte specification names it.
+void setCryptoAttributes(OIIO::ImageSpec& spec, const std::vector<CryptoLayer>& layers) {
+  for (const CryptoLayer& layer : layers) {
+    const std::string prefix = "cryptomatte/" + layer.key() + "/";
+    spec.attribute(prefix + "name", layer.name);
+    spec.attribute(prefix + "hash", "MurmurHash3_32");
+    spec.attribute(prefix + "conversion", "uint32_to_float32");
+    spec.attribute(prefix + "manifest", layer.manifest());
+  }
 }
 
 // OpenEXR's camera conventions (ImfStandardAttributes.h): camera space is left-handed, +z
@@ -210,7 +242,10 @@ void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& ao
               const FrameMetadata& meta) {
   writeAtomically(file, [&](const fs::path& temp) {
     checkFilm(film);
-    const std::vector<Channel> channels = exrChannels(film, aovs);
+    const std::vector<CryptoLayer> layers = cryptoLayers(film, aovs);
+    std::vector<std::vector<float>> crypto;
+    for (const CryptoLayer& layer : layers) crypto.push_back(layer.pixels());
+    const std::vector<Channel> channels = exrChannels(film, aovs, crypto);
     const int nc = int(channels.size());
     OIIO::ImageSpec spec(film.width, film.height, nc, TypeDesc::HALF);
     spec.channelnames.clear();
@@ -221,6 +256,7 @@ void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& ao
     spec.alpha_channel = 3;
     spec.z_channel = spec.channelindex("Z");
     setExrAttributes(spec, meta);
+    setCryptoAttributes(spec, layers);
 
     std::vector<float> pixels(film.color.size() * nc);
     for (std::size_t i = 0; i < film.color.size(); ++i)

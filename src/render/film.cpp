@@ -4,6 +4,7 @@
 
 #include <ryan/render.h>
 
+#include <fmt/format.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -21,7 +22,42 @@ AovSet AovSet::of(const RenderSettings& rs) {
   s.objectId = wants(Aov::ObjectId);
   s.weights = wants(Aov::Weights);
   s.displacement = wants(Aov::Displacement);
+  s.cryptomatte = wants(Aov::Cryptomatte);
   return s;
+}
+
+void storeCrypto(std::vector<CryptoRank>& out, std::size_t i, const CryptoAccum& a,
+                 float invSamples) {
+  // Selection of the most covering ids, ties by id, so that a pixel's ranks do not depend on
+  // the order its samples met them (at most 8 slots: cheaper than sorting).
+  bool taken[CryptoAccum::kSlots] = {};
+  CryptoRank* ranks = &out[i * Film::kCryptoRanks];
+  for (int r = 0; r < std::min(a.count, Film::kCryptoRanks); ++r) {
+    int best = -1;
+    for (int k = 0; k < a.count; ++k) {
+      if (taken[k]) continue;
+      if (best < 0 || a.coverage[k] > a.coverage[best] ||
+          (a.coverage[k] == a.coverage[best] && a.id[k] < a.id[best]))
+        best = k;
+    }
+    taken[best] = true;
+    ranks[r] = {a.id[best], a.coverage[best] * invSamples};
+  }
+}
+
+void setCryptoNames(Film& film, const Scene& scene) {
+  int objects = 0;
+  for (const Mesh& m : scene.meshes) objects = std::max(objects, m.objectId + 1);
+  film.cryptoObjectNames.assign(std::size_t(objects), std::string());
+  for (const Mesh& m : scene.meshes)
+    if (m.objectId >= 0 && film.cryptoObjectNames[m.objectId].empty())
+      film.cryptoObjectNames[m.objectId] =
+          m.name.empty() ? fmt::format("object_{}", m.objectId) : m.name;
+  film.cryptoMaterialNames = {"default"};
+  for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+    const std::string& name = scene.materials[i].name;
+    film.cryptoMaterialNames.push_back(name.empty() ? fmt::format("material_{}", i) : name);
+  }
 }
 
 Film makeFilm(const RenderSettings& rs, const AovSet& aovs,
@@ -36,6 +72,10 @@ Film makeFilm(const RenderSettings& rs, const AovSet& aovs,
   if (aovs.albedo) film.albedo.assign(pixels, glm::vec3(0.0f));
   if (aovs.objectId) film.objectId.assign(pixels, 0.0f);
   if (aovs.displacement) film.displacement.assign(pixels, 0.0f);
+  if (aovs.cryptomatte) {
+    film.cryptoObject.assign(pixels * Film::kCryptoRanks, CryptoRank{});
+    film.cryptoMaterial.assign(pixels * Film::kCryptoRanks, CryptoRank{});
+  }
   if (aovs.weights) {
     film.weightNames = weightNames;
     film.weights.assign(pixels * film.weightNames.size(), 0.0f);
@@ -66,6 +106,9 @@ std::size_t estimateFrameBytes(const RenderSettings& settings) {
         break;
       case Aov::Displacement:
         perPixel += sizeof(float);
+        break;
+      case Aov::Cryptomatte:  // the ranks of objects and of materials
+        perPixel += 2 * Film::kCryptoRanks * sizeof(CryptoRank);
         break;
     }
   }

@@ -176,6 +176,7 @@ Film Renderer::render(const FrameInput& frame, RenderStats& stats) const {
   const render::AovSet aovs = render::AovSet::of(rs);
   Film film =
       render::makeFilm(rs, aovs, deformation ? deformation->lackeys : std::vector<std::string>{});
+  if (aovs.cryptomatte) render::setCryptoNames(film, im.scene);
   const bool deformedShadows =
       deformation && accels.moved() && options.shadows == ShadowSource::Deformed;
 

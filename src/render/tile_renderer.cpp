@@ -166,6 +166,11 @@ void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
       const float w = (1.0f - coverage[k]) * l.alpha;
       color[k] += w * l.radiance;
       coverage[k] += w;
+      if (in_.aovs.cryptomatte) {
+        const Mesh& mesh = in_.scene->meshes[l.mesh];
+        acc[k].object.add(mesh.objectId, w);
+        acc[k].material.add(mesh.material + 1, w);
+      }
       if (!aovDone[k] && l.alpha > 0.0f) {
         aovDone[k] = true;
         firstHitAovs(l, sample, film_.index(px[k], py[k]), acc[k]);

@@ -117,11 +117,11 @@ void readRender(const Field& f, const Shot& s, RenderSettings& r) {
     if (!r.writeExr && !r.writePng) v.fail("expected at least one of 'exr', 'png', got none");
   }
   if (const Field v = m["aovs"]) {
-    static const Aov aovs[] = {Aov::Depth,    Aov::Normal,  Aov::Albedo,
-                               Aov::ObjectId, Aov::Weights, Aov::Displacement};
+    static const Aov aovs[] = {Aov::Depth,   Aov::Normal,       Aov::Albedo,     Aov::ObjectId,
+                               Aov::Weights, Aov::Displacement, Aov::Cryptomatte};
     r.aovs.clear();
-    for (std::size_t c :
-         readChoiceSet(v, {"depth", "normal", "albedo", "object_id", "weights", "displacement"}))
+    for (std::size_t c : readChoiceSet(v, {"depth", "normal", "albedo", "object_id", "weights",
+                                           "displacement", "cryptomatte"}))
       r.aovs.push_back(aovs[c]);
   }
   if (const Field v = m["background"]) r.background = v.asVec3OrSplat(NumberRange::atLeast(0));

@@ -1,19 +1,25 @@
 // The rendered EXR as a compositor reads it (docs/output.md): the standard camera
 // attributes agree with where the scene renders, every AOV is a pass Blender's EXR reader
-// takes (when Blender is installed), two renders differ only in capDate, and the PNG
-// preview is opaque unless asked otherwise.
+// takes (when Blender is installed), the Cryptomatte layers name the objects and materials
+// seen (and Blender's Cryptomatte node picks them), two renders differ only in capDate, and
+// the PNG preview is opaque unless asked otherwise.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <ryan/scene.h>
+
 #include <OpenImageIO/imagebuf.h>
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -209,6 +215,142 @@ TEST(ExrCompositor, BlenderReadsEveryAovAsAPass) {
         if (!(a == b || std::abs(a - b) <= 1e-6f * std::abs(a))) ++differ;
       }
     EXPECT_EQ(differ, 0) << name << ": values differ from the file's " << sources[0] << "...";
+  }
+}
+
+// The manifests of a frame's Cryptomatte layers: layer name -> (object name -> id).
+std::map<std::string, std::map<std::string, std::uint32_t>> cryptoManifests(const Frame& f) {
+  std::map<std::string, std::map<std::string, std::uint32_t>> out;
+  for (const auto& p : f.spec.extra_attribs) {
+    const std::string name = p.name().string();
+    if (name.rfind("cryptomatte/", 0) != 0 || name.size() < 12 + 7 + 5 ||
+        name.substr(12 + 7) != "/name")
+      continue;
+    const std::string prefix = name.substr(0, 12 + 7 + 1);
+    EXPECT_EQ(f.spec.get_string_attribute(prefix + "hash"), "MurmurHash3_32");
+    EXPECT_EQ(f.spec.get_string_attribute(prefix + "conversion"), "uint32_to_float32");
+    const auto manifest =
+        nlohmann::json::parse(f.spec.get_string_attribute(prefix + "manifest"), nullptr, false);
+    EXPECT_TRUE(manifest.is_object()) << prefix;
+    auto& layer = out[f.spec.get_string_attribute(name)];
+    if (manifest.is_object())
+      for (const auto& [key, hex] : manifest.items())
+        layer[key] = std::uint32_t(std::stoul(hex.get<std::string>(), nullptr, 16));
+  }
+  return out;
+}
+
+// The coverage pixel `i` of `layer` gives the id `id` (as Blender's matte sums it).
+float cryptoCoverage(const Frame& f, const std::string& layer, std::uint32_t id, std::size_t i) {
+  float sum = 0.0f;
+  for (int part = 0; part < 3; ++part)
+    for (const char* pair : {"RG", "BA"}) {
+      const std::string base = layer + "0" + std::to_string(part) + ".";
+      if (std::bit_cast<std::uint32_t>(f[base + pair[0]][i]) == id) sum += f[base + pair[1]][i];
+    }
+  return sum;
+}
+
+struct CryptoRender {
+  fs::path exr;
+  Frame frame;
+  std::map<std::string, std::map<std::string, std::uint32_t>> manifests;
+  std::map<int, std::string> objectName, materialName;  // by object id (id.V)
+};
+
+// The demo shot with the object id and Cryptomatte AOVs, and the scene's names per object id.
+CryptoRender renderCryptomatte(const fs::path& dir) {
+  CryptoRender c;
+  const fs::path demo = fs::path(RYAN_SOURCE_DIR) / "scenes/demo";
+  RunResult r = runCli(q(demo / "shot.yaml") + " -o " + q(dir) +
+                       " --resolution 96x54 --spp 4 --format exr -q --aov object_id,cryptomatte");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  c.exr = dir / "demo.0001.exr";
+  c.frame = readFrame(c.exr);
+  c.manifests = cryptoManifests(c.frame);
+  const ryan::Scene scene = ryan::loadScene(demo / "demo.glb");
+  for (const ryan::Mesh& m : scene.meshes) {
+    c.objectName[m.objectId] = m.name;
+    c.materialName[m.objectId] = scene.materials.at(std::size_t(m.material)).name;
+  }
+  return c;
+}
+
+// Where one object covers a pixel and its neighbours (by id.V), rank 0 of CryptoObject is the
+// hash of that object's name with coverage 1, and of CryptoMaterial its material's; every
+// pixel's coverage sums to its alpha; the manifests list the names the ids hash.
+TEST(ExrCryptomatte, RankZeroIsTheObjectAndMaterialSeen) {
+  const CryptoRender c = renderCryptomatte(scratch());
+  const Frame& f = c.frame;
+  ASSERT_EQ(c.manifests.size(), 2u);
+  const auto& objects = c.manifests.at("CryptoObject");
+  const auto& materials = c.manifests.at("CryptoMaterial");
+  EXPECT_EQ(objects.count("GoldSphere"), 1u);
+  EXPECT_EQ(materials.count("Gold"), 1u);
+  int interior = 0;
+  std::set<std::string> seen;
+  for (int y = 1; y + 1 < f.h; ++y)
+    for (int x = 1; x + 1 < f.w; ++x) {
+      const std::size_t i = std::size_t(y) * f.w + x;
+      const std::string at = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+      float objectSum = 0.0f, materialSum = 0.0f;
+      for (int part = 0; part < 3; ++part) {
+        const std::string p = std::to_string(part);
+        objectSum += f["CryptoObject0" + p + ".G"][i] + f["CryptoObject0" + p + ".A"][i];
+        materialSum += f["CryptoMaterial0" + p + ".G"][i] + f["CryptoMaterial0" + p + ".A"][i];
+      }
+      EXPECT_NEAR(objectSum, f["A"][i], 1e-3f) << at;
+      EXPECT_NEAR(materialSum, f["A"][i], 1e-3f) << at;
+      const float id = f["id.V"][i];
+      bool same = id > 0.0f;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) same = same && f["id.V"][i + dy * f.w + dx] == id;
+      if (!same) continue;
+      ++interior;
+      const std::string object = c.objectName.at(int(id)), material = c.materialName.at(int(id));
+      seen.insert(object);
+      ASSERT_EQ(objects.count(object), 1u) << object;
+      ASSERT_EQ(materials.count(material), 1u) << material;
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(f["CryptoObject00.R"][i]), objects.at(object)) << at;
+      EXPECT_NEAR(f["CryptoObject00.G"][i], 1.0f, 1e-6f) << at << " " << object;
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(f["CryptoMaterial00.R"][i]), materials.at(material))
+          << at;
+      EXPECT_NEAR(f["CryptoMaterial00.G"][i], 1.0f, 1e-6f) << at << " " << material;
+    }
+  EXPECT_GT(interior, 1500);
+  EXPECT_GT(seen.size(), 5u) << "the demo's BossCam sees the room's objects";
+}
+
+// Blender's Cryptomatte node (source: Image) finds both layers in the file's metadata and,
+// given an object's or material's name (which it hashes itself), mattes exactly the coverage
+// the file holds for that id.
+TEST(ExrCryptomatte, BlenderPicksObjectsAndMaterialsByName) {
+  if (runCommand("command -v blender").exitCode != 0)
+    GTEST_SKIP() << "blender is not installed: the Cryptomatte is checked with OpenImageIO only";
+  const fs::path dir = scratch();
+  const CryptoRender c = renderCryptomatte(dir);
+  const std::vector<std::pair<std::string, std::string>> mattes = {
+      {"CryptoObject", "GoldSphere"}, {"CryptoObject", "Table"}, {"CryptoMaterial", "Wall"}};
+  std::string args;
+  for (const auto& [layer, name] : mattes) args += " " + layer + ":" + name;
+  const fs::path script = fs::path(RYAN_SOURCE_DIR) / "tests/e2e/blender_cryptomatte.py";
+  RunResult r = runCommand("blender -b --factory-startup --python-exit-code 1 --python " +
+                           q(script) + " -- " + q(c.exr) + " 96 54 " + q(dir) + args);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_THAT(r.output, ::testing::HasSubstr("LAYERS CryptoObject CryptoMaterial"));
+  EXPECT_THAT(r.output, ::testing::HasSubstr("DONE"));
+  for (const auto& [layer, name] : mattes) {
+    const Frame matte = readFrame(dir / (layer + "_" + name + ".exr"));
+    ASSERT_EQ(matte.w, c.frame.w) << name;
+    const std::uint32_t id = c.manifests.at(layer).at(name);
+    int differ = 0, covered = 0;
+    for (std::size_t i = 0; i < std::size_t(matte.w) * matte.h; ++i) {
+      const float want = cryptoCoverage(c.frame, layer, id, i);
+      covered += want > 0.5f;
+      if (std::abs(matte["R"][i] - want) > 1e-4f) ++differ;
+    }
+    EXPECT_GT(covered, 3) << name << " is in view";  // the sphere: 7 pixels at 96x54
+    EXPECT_EQ(differ, 0) << layer << " " << name << ": Blender's matte differs from the file's";
   }
 }
 
