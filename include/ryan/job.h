@@ -6,6 +6,7 @@
 #include <ryan/render.h>
 #include <ryan/shot.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -20,6 +21,20 @@ struct FrameRange {
   int step = 1;
 };
 
+// The frames of a job, ascending and each once: a range, or a list of ranges (`--frames
+// 1,5,10-20:2`, as Deadline and Flamenco write frame lists).
+struct FrameList {
+  static constexpr std::int64_t kMaxFrames = 1000000;  // frames in one job
+  std::vector<int> numbers;
+
+  FrameList() = default;
+  // Every frame of the range. A range is a list: the conversion is implicit.
+  FrameList(const FrameRange& range);  // NOLINT(google-explicit-constructor)
+  // The frames of every range, sorted, duplicates removed. Throws InputError when they are
+  // more than kMaxFrames.
+  explicit FrameList(const std::vector<FrameRange>& ranges);
+};
+
 // What the job renders (docs/views.md): the non-linear projection through the boss (default),
 // the boss camera with the projection off, one lackey's camera alone, over the whole image, or
 // the overview: a third-person camera on the undeformed scene with every camera drawn.
@@ -30,9 +45,9 @@ struct ViewSpec {
 };
 
 struct RunOptions {
-  std::filesystem::path input;       // SHOT.yaml or SCENE.gltf/.glb
-  std::filesystem::path outputDir;   // created if missing
-  std::optional<FrameRange> frames;  // default: the shot's
+  std::filesystem::path input;      // SHOT.yaml or SCENE.gltf/.glb
+  std::filesystem::path outputDir;  // created if missing
+  std::optional<FrameList> frames;  // default: the shot's range
   std::optional<int> width, height;
   std::optional<int> samples;
   int threads = 0;                         // 0: all cores

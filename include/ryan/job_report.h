@@ -1,4 +1,4 @@
-// What a render job reports (docs/cli.md "Statistics file"): per frame its cameras' matrices,
+// What a render job reports (docs/output.md "Statistics file"): per frame its cameras' matrices,
 // ray counts, BVH work and the seconds of each step; the `--stats` JSON is written from it.
 #pragma once
 

@@ -48,6 +48,22 @@ FrameRange parseFrameRange(const std::string& text, const std::string& what) {
   return r;
 }
 
+FrameList parseFrameList(const std::string& text, const std::string& what) {
+  if (text.find(',') == std::string::npos) return FrameList(parseFrameRange(text, what));
+  const std::string inList = fmt::format("{}: in the list '{}'", what, text);
+  std::vector<FrameRange> ranges;
+  for (std::size_t start = 0; start <= text.size();) {
+    std::size_t end = std::min(text.find(',', start), text.size());
+    ranges.push_back(parseFrameRange(text.substr(start, end - start), inList));
+    start = end + 1;
+  }
+  try {
+    return FrameList(ranges);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: '{}' is {}", what, text, e.what()));
+  }
+}
+
 std::vector<Aov> parseAovList(const std::string& text, const std::string& what) {
   std::vector<Aov> aovs;
   std::size_t start = 0;
@@ -68,10 +84,12 @@ std::vector<Aov> parseAovList(const std::string& text, const std::string& what) 
       a = Aov::Weights;
     else if (name == "displacement")
       a = Aov::Displacement;
+    else if (name == "cryptomatte")
+      a = Aov::Cryptomatte;
     else
       throw InputError(
           fmt::format("{}: unknown AOV '{}' (known: depth, normal, albedo, object_id, "
-                      "weights, displacement)",
+                      "weights, displacement, cryptomatte)",
                       what, name));
     if (std::find(aovs.begin(), aovs.end(), a) == aovs.end()) aovs.push_back(a);
     start = end + 1;

@@ -13,6 +13,10 @@ namespace ryan {
 // "12", "1-24", "1-240:4" (a leading '-' is a negative frame number).
 FrameRange parseFrameRange(const std::string& text, const std::string& what);
 
+// Comma-separated items of parseFrameRange: "1,5,10-20:2" is 1, 5, 10, 12, ..., 20; sorted,
+// each frame once. A bad item is refused by parseFrameRange, naming the item (and the list).
+FrameList parseFrameList(const std::string& text, const std::string& what);
+
 // "depth,normal,albedo,object_id,weights,displacement" (also "Z", "N", "id"), each once, in the
 // order given.
 std::vector<Aov> parseAovList(const std::string& text, const std::string& what);

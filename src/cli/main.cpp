@@ -138,7 +138,9 @@ struct Arguments {
   void addTo(CLI::App& app) {
     app.add_option("input", input, "Shot file (.yaml) or glTF scene (.gltf, .glb)")->required();
     app.add_option("-o,--output", outDir, "Output folder (created if missing)")->required();
-    auto* framesOpt = app.add_option("--frames", frames, "Frame range: A-B or A-B:STEP");
+    auto* framesOpt =
+        app.add_option("--frames", frames,
+                       "Frames: N, A-B, A-B:STEP or a comma-separated list of them (1,5,10-20:2)");
     app.add_option("--frame", frame, "A single frame")->excludes(framesOpt);
     app.add_option("--resolution", resolution, "Image size WxH, e.g. 1280x720");
     app.add_option("--spp", spp, "Samples per pixel")->check(CLI::Range(1, 65536));
@@ -147,7 +149,8 @@ struct Arguments {
     app.add_option("--format", format, "Output format")
         ->check(CLI::IsMember({"exr", "png", "both"}));
     app.add_option("--aov", aovs,
-                   "AOVs for the EXR: depth,normal,albedo,object_id,weights,displacement");
+                   "AOVs for the EXR: depth,normal,albedo,object_id,weights,displacement,"
+                   "cryptomatte");
     app.add_option("--view", view,
                    "boss (the non-linear projection), linear (projection off), lackey:NAME "
                    "(that lackey's camera alone) or overview (a third-person view of every "
@@ -171,11 +174,12 @@ struct Arguments {
     opt.outputDir = outDir;
     opt.threads = threads;
     opt.skipExisting = skipExisting;
-    if (!frames.empty()) opt.frames = ryan::parseFrameRange(frames, "--frames");
+    if (!frames.empty()) opt.frames = ryan::parseFrameList(frames, "--frames");
     if (!frame.empty()) {
-      opt.frames = ryan::parseFrameRange(frame, "--frame");
-      if (opt.frames->first != opt.frames->last)
+      const ryan::FrameRange one = ryan::parseFrameRange(frame, "--frame");
+      if (one.first != one.last)
         throw ryan::InputError("--frame: expected one frame number; use --frames for a range");
+      opt.frames = one;
     }
     if (!resolution.empty()) {
       const ryan::Resolution r = ryan::parseResolution(resolution, "--resolution");

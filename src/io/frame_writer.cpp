@@ -1,5 +1,5 @@
 // The job's files (frame_writer.h): images through image_io (OpenImageIO), the exported
-// .glb as bytes, the statistics as JSON (docs/cli.md "Statistics file").
+// .glb as bytes, the statistics as JSON (docs/output.md "Statistics file").
 #include "io/frame_writer.h"
 
 #include <ryan/error.h>
@@ -62,7 +62,9 @@ nlohmann::json frameJson(const FrameReport& f) {
   jf["deformed_refits"] = f.stats.deformedRefits;
   jf["primary_rays"] = f.stats.primaryRays;
   jf["shadow_rays"] = f.stats.shadowRays;
-  jf["rays"] = f.stats.primaryRays + f.stats.shadowRays;
+  jf["reflection_rays"] = f.stats.reflectionRays;
+  // Every ray traced: what mrays_per_second counts.
+  jf["rays"] = f.stats.primaryRays + f.stats.shadowRays + f.stats.reflectionRays;
   jf["mrays_per_second"] = f.stats.mraysPerSecond();
   jf["render_seconds"] = f.stats.renderSeconds;
   jf["write_seconds"] = f.writeSeconds;
@@ -133,6 +135,9 @@ void FrameWriter::writeExported(const fs::path& file, const std::vector<std::uin
 void FrameWriter::writeStats(const RunReport& report) const {
   if (statsFile_.empty()) return;
   nlohmann::json j;
+  // The file's layout (docs/output.md "Statistics file"): raised when a key changes meaning
+  // or goes; a key that is added leaves it.
+  j["schema"] = kStatsSchema;
   j["shot"] = report.shot;
   j["triangles"] = report.triangles;
   j["load_seconds"] = report.loadSeconds;

@@ -16,6 +16,9 @@
 
 namespace ryan {
 
+// The version of the statistics file's layout: its "schema" key (docs/output.md).
+inline constexpr int kStatsSchema = 1;
+
 class FrameWriter {
  public:
   // `exportDir`, `statsFile`: empty for none.

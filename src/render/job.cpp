@@ -52,6 +52,15 @@ std::string lackeyNames(const Shot& shot) {
   return names.empty() ? "the shot has none" : names;
 }
 
+// The shot's own range: every frame of `frames:`.
+FrameList shotFrames(const Shot& shot) {
+  try {
+    return FrameRange{shot.frameStart, shot.frameEnd, 1};
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: key 'frames': {}", shot.file.string(), e.what()));
+  }
+}
+
 // Command-line overrides of the shot's render settings.
 void applyOverrides(const RunOptions& options, RenderSettings& rs) {
   if (options.width) rs.width = *options.width;
@@ -63,6 +72,24 @@ void applyOverrides(const RunOptions& options, RenderSettings& rs) {
 }
 
 }  // namespace
+
+FrameList::FrameList(const FrameRange& range) : FrameList(std::vector<FrameRange>{range}) {}
+
+FrameList::FrameList(const std::vector<FrameRange>& ranges) {
+  std::int64_t count = 0;
+  for (const FrameRange& r : ranges)
+    if (r.last >= r.first && r.step >= 1)
+      count += (std::int64_t(r.last) - r.first) / r.step + 1;  // 64-bit: INT_MIN-INT_MAX
+  if (count > kMaxFrames)
+    throw InputError(
+        fmt::format("{} frames in one job; at most {} are allowed", count, kMaxFrames));
+  numbers.reserve(std::size_t(count));
+  for (const FrameRange& r : ranges)
+    for (std::int64_t f = r.first; f <= r.last && r.step >= 1; f += r.step)
+      numbers.push_back(int(f));
+  std::sort(numbers.begin(), numbers.end());
+  numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
+}
 
 RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
   const auto t0 = Clock::now();
@@ -81,7 +108,7 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
 Job::Job(Shot shot, const RunOptions& options, const RunCallbacks& callbacks)
     : options_(options),
       callbacks_(callbacks),
-      frames_(options.frames.value_or(FrameRange{shot.frameStart, shot.frameEnd, 1})),
+      frames_(options.frames ? *options.frames : shotFrames(shot)),
       writer_(options.outputDir, options.exportDeformedDir, options.statsFile),
       source_(std::move(shot)) {
   applyOverrides(options_, source_.render);
@@ -92,16 +119,20 @@ Job::Job(Shot shot, const RunOptions& options, const RunCallbacks& callbacks)
 Job::~Job() = default;
 
 RunReport Job::run() {
-  const auto t0 = Clock::now();
   preflight();
-  loadScene();
-  checkKeyedFrames();
-  report_.loadSeconds = secondsSince(t0);
   for (int index = 0; index < frameCount(); ++index) runFrame(index);
   return std::move(report_);
 }
 
-int Job::frameCount() const { return (frames_.last - frames_.first) / frames_.step + 1; }
+void Job::ensureScene() {
+  if (poser_) return;
+  const auto t0 = Clock::now();
+  loadScene();
+  checkKeyedFrames();
+  report_.loadSeconds = secondsSince(t0);
+}
+
+int Job::frameCount() const { return int(frames_.numbers.size()); }
 
 void Job::preflight() {
   const RenderSettings& rs = source_.render;
@@ -116,12 +147,12 @@ void Job::preflight() {
   }
   writer_.checkOutputFolder();
   // The name pattern, once, before rendering: frames must not overwrite each other.
-  if (frames_.last > frames_.first &&
-      outputName(source_, frames_.first) == outputName(source_, frames_.first + frames_.step))
+  const std::vector<int>& f = frames_.numbers;
+  if (f.size() > 1 && outputName(source_, f[0]) == outputName(source_, f[1]))
     throw InputError(
         fmt::format("{}: key 'render.output': pattern '{}' has no {{frame}}, so the "
                     "frames of {}-{} would overwrite each other",
-                    source_.file.string(), rs.output, frames_.first, frames_.last));
+                    source_.file.string(), rs.output, f.front(), f.back()));
   writer_.checkExportFolder();
 }
 
@@ -177,10 +208,12 @@ void Job::checkKeyedFrames() {
 
 void Job::runFrame(int index) {
   if (callbacks_.frameStarted) callbacks_.frameStarted(frameAt(index), index, frameCount());
-  setupFrame(index);
-  if (outputsExist(frame_.report.files)) {
+  startFrame(index);
+  if (outputsExist()) {
     frame_.report.skipped = true;
   } else {
+    ensureScene();
+    setupFrame();
     deformFrame();
     buildFrameGhosts();
     renderFrame();
@@ -189,17 +222,20 @@ void Job::runFrame(int index) {
   finishFrame();
 }
 
-void Job::setupFrame(int index) {
+void Job::startFrame(int index) {
   frame_ = Frame{};
   frame_.index = index;
   FrameReport& fr = frame_.report;
   fr.frame = frameAt(index);
   frame_.base = outputName(source_, fr.frame);
   fr.files = writer_.imageFiles(frame_.base, source_.render);
-
-  // Frame f is time offset + scale * (f - frameStart) / fps. Cameras, lackeys and lights on
-  // animated nodes follow the pose.
+  // Frame f is time offset + scale * (f - frameStart) / fps.
   fr.time = frameTime(source_, fr.frame);
+}
+
+void Job::setupFrame() {
+  // Cameras, lackeys and lights on animated nodes follow the pose.
+  FrameReport& fr = frame_.report;
   const auto ts = Clock::now();
   if (source_.keyed) shot_ = source_.at(fr.frame);
   if (poser_->animated()) {
@@ -210,8 +246,10 @@ void Job::setupFrame(int index) {
   if (poser_->animated() || source_.keyed) resolveCameras();
 
   // A static shot has the same setup every frame; built per frame all the same (cheap), so
-  // animated cameras and keyed gains need no special case. Warnings once, on the first frame.
-  frame_.projection = FrameProjection::build(setup_, fr.frame, index == 0);
+  // animated cameras and keyed gains need no special case. Warnings once, on the first frame set
+  // up.
+  frame_.projection = FrameProjection::build(setup_, fr.frame, !warned_);
+  warned_ = true;
   fr.stages.shot = secondsSince(ts) - fr.stages.animate - fr.stages.subdivide;
   reportCameras();
 }
@@ -231,9 +269,15 @@ void Job::reportCameras() {
   }
 }
 
-bool Job::outputsExist(const std::vector<fs::path>& files) const {
-  return options_.skipExisting &&
-         std::all_of(files.begin(), files.end(), [](const fs::path& p) { return fs::exists(p); });
+bool Job::outputsExist() const {
+  if (!options_.skipExisting) return false;
+  const auto exists = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::exists(p, ec);
+  };
+  const std::vector<fs::path>& files = frame_.report.files;
+  return std::all_of(files.begin(), files.end(), exists) &&
+         (!writer_.exporting() || exists(writer_.exportFile(frame_.base)));
 }
 
 void Job::deformFrame() {
@@ -286,7 +330,7 @@ void Job::renderFrame() {
   if (overview)
     drawLines(frame_.film, viewCamera_, overviewLines(frame_.projection, poser_->scene().bounds));
   fr.stats.triangles = report_.triangles;
-  fr.stats.bvhBuildMs = frame_.index == 0 ? report_.bvhBuildMs : 0.0;
+  fr.stats.bvhBuildMs = fr.bvhBuilt ? report_.bvhBuildMs : 0.0;
   fr.stages.render = fr.stats.renderSeconds;
 }
 

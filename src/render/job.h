@@ -32,7 +32,9 @@ class Job {
   Job(const Job&) = delete;
   Job& operator=(const Job&) = delete;
 
-  // Every step in order: preflight, loadScene, checkKeyedFrames, then each frame.
+  // Every step in order: preflight, then each frame; the scene is loaded (loadScene,
+  // checkKeyedFrames) before the first frame that is not skipped, so a job whose every frame
+  // exists (--skip-existing) never reads it.
   RunReport run();
 
   // Checks that need no scene: memory for the frame buffers, the output folders, an output
@@ -46,7 +48,7 @@ class Job {
   void checkKeyedFrames();
 
   int frameCount() const;
-  int frameAt(int index) const { return frames_.first + index * frames_.step; }
+  int frameAt(int index) const { return frames_.numbers[std::size_t(index)]; }
   // The index-th frame, rendered and written (or skipped), then reported.
   void runFrame(int index);
 
@@ -62,12 +64,17 @@ class Job {
     Film film;
   };
 
+  // The frame's number, time and files: all a skipped frame needs (no scene).
+  void startFrame(int index);
+  // loadScene and checkKeyedFrames, once: before the first frame that renders.
+  void ensureScene();
   // The shot's values, the pose, the cameras and the projection at the frame.
-  void setupFrame(int index);
+  void setupFrame();
   // The frame's S of the boss and every lackey, and A of each contributing lackey.
   void reportCameras();
-  // --skip-existing with every one of `files` on disk (needs no scene).
-  bool outputsExist(const std::vector<std::filesystem::path>& files) const;
+  // --skip-existing with every file of the frame on disk: its images and, with
+  // --export-deformed, its .glb (needs no scene).
+  bool outputsExist() const;
   void deformFrame();
   void buildFrameGhosts();
   void renderFrame();
@@ -91,7 +98,7 @@ class Job {
 
   RunOptions options_;
   RunCallbacks callbacks_;
-  FrameRange frames_;
+  FrameList frames_;
   FrameWriter writer_;
   RunReport report_;
 
@@ -108,6 +115,7 @@ class Job {
   bool deformView_ = false;    // ... and the view is the boss's
 
   std::unique_ptr<Renderer> renderer_;  // built on the first frame that is not skipped
+  bool warned_ = false;                 // the projection's warnings: on the first frame set up
   Frame frame_;
 };
 

@@ -206,6 +206,61 @@ TEST(Cli, FrameRangesAndSkipExisting) {
   EXPECT_THAT(bad.output, HasSubstr("--frames"));
 }
 
+// --frames takes a list (docs/cli.md "Frame lists"): its frames render in ascending order,
+// each once; a bad item is exit 2 naming it.
+TEST(Cli, FrameListsRenderEachFrameOnceInOrder) {
+  fs::path out = scratch();
+  const std::string base =
+      q(demoShot()) + " -o " + q(out) + " --resolution 16x9 --spp 1 " + "--format png --frames ";
+  RunResult r = runCli(base + "7,1-5:2,3,2");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::vector<int> order;
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("frame ", 0) == 0) order.push_back(std::stoi(line.substr(6)));
+  EXPECT_EQ(order, (std::vector<int>{1, 2, 3, 5, 7})) << r.output;
+  EXPECT_EQ(filesIn(out).size(), 5u);
+  RunResult bad = runCli(base + "1,4-2");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--frames: in the list '1,4-2'"));
+  EXPECT_THAT(bad.output, HasSubstr("got '4-2'"));
+}
+
+// --skip-existing checks every frame's files before the scene is read: a job whose frames all
+// exist never opens it. Shown with a scene file broken after the first run, which any job
+// that reads it fails on (exit 2, as the runs without --skip-existing and with a frame left
+// to render show).
+TEST(Cli, SkipExistingNeverReadsTheSceneOfADoneJob) {
+  const fs::path dir = scratch();
+  fs::copy_file(sourceDir() / "scenes/demo/demo.glb", dir / "scene.glb");
+  std::ofstream(dir / "shot.yaml")
+      << "scene: scene.glb\nshot: done\nframes: {start: 1, end: 2}\ncamera: {node: BossCam}\n"
+      << "render: {resolution: [16, 9], samples: 1, formats: [png]}\n";
+  const std::string base = q(dir / "shot.yaml") + " -o " + q(dir / "out");
+  RunResult r = runCli(base);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(filesIn(dir / "out").size(), 2u);
+  std::ofstream(dir / "scene.glb", std::ios::trunc) << "not a glTF file";
+
+  RunResult skip = runCli(base + " --skip-existing --stats " + q(dir / "stats.json"));
+  EXPECT_EQ(skip.exitCode, 0) << skip.output;
+  EXPECT_THAT(skip.output, HasSubstr("frame 1 (1/2): skipped"));
+  EXPECT_THAT(skip.output, HasSubstr("frame 2 (2/2): skipped"));
+  EXPECT_THAT(skip.output, Not(HasSubstr("scene.glb")));
+  const auto stats = nlohmann::json::parse(std::ifstream(dir / "stats.json"));
+  ASSERT_EQ(stats["frames"].size(), 2u);
+  for (const auto& f : stats["frames"]) EXPECT_TRUE(f["skipped"].get<bool>());
+  EXPECT_EQ(stats["triangles"], 0) << "the scene was not loaded";
+
+  RunResult all = runCli(base);
+  EXPECT_EQ(all.exitCode, 2) << all.output;
+  EXPECT_THAT(all.output, HasSubstr("scene.glb"));
+  fs::remove(dir / "out" / "done.0002.png");
+  RunResult rest = runCli(base + " --skip-existing");
+  EXPECT_EQ(rest.exitCode, 2) << rest.output;
+  EXPECT_THAT(rest.output, HasSubstr("scene.glb"));
+}
+
 // --progress openjd (docs/farm.md): Open Job Description's messages on stdout, the rest of
 // the output on stderr as before; -q silences only the latter.
 TEST(Cli, ProgressOpenJdPrintsStatusAndRisingPercentOnStdout) {

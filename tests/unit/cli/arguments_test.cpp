@@ -4,6 +4,7 @@
 
 #include <ryan/error.h>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -41,13 +42,39 @@ TEST(Arguments, FrameRanges) {
   }
 }
 
+TEST(Arguments, FrameLists) {
+  using V = std::vector<int>;
+  EXPECT_EQ(parseFrameList("1,5,10-20:2", "--frames").numbers, (V{1, 5, 10, 12, 14, 16, 18, 20}));
+  // Sorted, each frame once, negative frames and a single range as before.
+  EXPECT_EQ(parseFrameList("9,3-5,4,1-9:4,3", "--frames").numbers, (V{1, 3, 4, 5, 9}));
+  EXPECT_EQ(parseFrameList("-3--1,-5", "--frames").numbers, (V{-5, -3, -2, -1}));
+  EXPECT_EQ(parseFrameList("1-7:3", "--frames").numbers, (V{1, 4, 7}));
+  EXPECT_EQ(parseFrameList("12", "--frames").numbers, (V{12}));
+  // A bad item is named, with the list it is in.
+  for (const std::string list : {"1,5-2,9", "1,,3", "1,", ",1", "1,x", "1,2-4:0"}) {
+    const std::string m = refusal([&] { parseFrameList(list, "--frames"); });
+    EXPECT_THAT(m, ::testing::StartsWith("--frames: in the list '" + list +
+                                         "': expected N, A-B or A-B:STEP"));
+  }
+  EXPECT_THAT(refusal([] { parseFrameList("1,5-2,9", "--frames"); }),
+              ::testing::EndsWith("got '5-2'"));
+  // The same refusal as for a range alone when there is no comma.
+  EXPECT_EQ(refusal([] { parseFrameList("5-2", "--frames"); }),
+            refusal([] { parseFrameRange("5-2", "--frames"); }));
+  // A list of more frames than a job renders is refused before it is expanded (counted with
+  // its overlaps).
+  EXPECT_EQ(refusal([] { parseFrameList("1,-2000000000-2000000000", "--frames"); }),
+            "--frames: '1,-2000000000-2000000000' is 4000000002 frames in one job; at most "
+            "1000000 are allowed");
+}
+
 TEST(Arguments, AovLists) {
   const std::vector<Aov> aovs = parseAovList("Z,normal,id,albedo,N,weights,displacement", "--aov");
   EXPECT_EQ(aovs, (std::vector<Aov>{Aov::Depth, Aov::Normal, Aov::ObjectId, Aov::Albedo,
                                     Aov::Weights, Aov::Displacement}));
   EXPECT_EQ(refusal([] { parseAovList("depth,dpeth", "--aov"); }),
             "--aov: unknown AOV 'dpeth' (known: depth, normal, albedo, object_id, weights, "
-            "displacement)");
+            "displacement, cryptomatte)");
 }
 
 TEST(Arguments, Views) {

@@ -1,5 +1,5 @@
 // The job's files (src/io/frame_writer.h): names, folder checks, the exported bytes and the
-// --stats JSON (docs/cli.md "Statistics file").
+// --stats JSON (docs/output.md "Statistics file": its keys against that table).
 #include "io/frame_writer.h"
 
 #include <ryan/error.h>
@@ -9,6 +9,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <set>
+#include <string>
 
 namespace ryan {
 namespace {
@@ -115,6 +119,64 @@ TEST(FrameWriter, StatisticsHoldEveryFrameSoFar) {
   EXPECT_EQ(j["frames"][1]["skipped"], true);
   EXPECT_EQ(j["frames"][1]["bvh"], "built");
   EXPECT_FALSE(j["frames"][1].contains("exported"));
+}
+
+// Every key path of `j` ("frames[].cameras[].S"): an object's keys below `prefix`, an array
+// of objects as `prefix[]`; an array of numbers or strings is one key.
+void keyPaths(const nlohmann::json& j, const std::string& prefix, std::set<std::string>& out) {
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      const std::string path = prefix.empty() ? key : prefix + "." + key;
+      out.insert(path);
+      keyPaths(value, path, out);
+    }
+  } else if (j.is_array()) {
+    for (const auto& e : j) keyPaths(e, prefix + "[]", out);
+  }
+}
+
+// The first column of docs/output.md's "Statistics file" table.
+std::set<std::string> documentedKeys() {
+  std::ifstream in(fs::path(RYAN_SOURCE_DIR) / "docs/output.md");
+  std::set<std::string> keys;
+  bool inSection = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("## ", 0) == 0) inSection = line == "## Statistics file";
+    if (!inSection || line.rfind("| `", 0) != 0) continue;
+    keys.insert(line.substr(3, line.find('`', 3) - 3));
+  }
+  return keys;
+}
+
+// The file of a job with every optional part (an exported frame, a lackey's A, a skipped
+// frame) has exactly the keys docs/output.md lists, and says its schema.
+TEST(FrameWriter, StatisticsKeysAreTheDocumentedOnes) {
+  ScratchDir dir;
+  const FrameWriter writer(dir.path(), dir / "export", dir / "stats.json");
+  RunReport report;
+  report.shot = "demo";
+  FrameReport f;
+  f.files = {dir / "demo.0001.exr"};
+  f.exported = dir / "export" / "demo.0001.glb";
+  f.cameras.push_back({"boss", glm::mat4(1.0f), std::nullopt});
+  f.cameras.push_back({"side", glm::mat4(1.0f), glm::dmat4(1.0)});
+  report.frames.push_back(f);
+  FrameReport skipped;
+  skipped.skipped = true;
+  report.frames.push_back(skipped);
+  writer.writeStats(report);
+  const auto j = nlohmann::json::parse(readText(dir / "stats.json"));
+  EXPECT_EQ(j["schema"], kStatsSchema);
+  EXPECT_EQ(kStatsSchema, 1);
+
+  std::set<std::string> written;
+  keyPaths(j, "", written);
+  const std::set<std::string> documented = documentedKeys();
+  ASSERT_GT(documented.size(), 30u) << "the table was found";
+  for (const std::string& key : written)
+    EXPECT_EQ(documented.count(key), 1u) << key << " is written but not documented";
+  for (const std::string& key : documented)
+    EXPECT_EQ(written.count(key), 1u) << key << " is documented but not written";
 }
 
 }  // namespace
