@@ -325,10 +325,11 @@ TEST_F(ShotErrors, FormatsAndAovs) {
             at(3, 18, "key 'render.formats[1]': expected one of 'exr', 'png', got \"jpg\""));
   EXPECT_EQ(errorOf("scene: model.glb\nrender:\n  formats: [png, png]\n"),
             at(3, 18, "key 'render.formats[1]': 'png' is listed twice"));
-  EXPECT_EQ(errorOf("scene: model.glb\nrender:\n  aovs: [depth, normals]\n"),
-            at(3, 17,
-               "key 'render.aovs[1]': expected one of 'depth', 'normal', 'albedo', 'object_id', "
-               "'weights', 'displacement', got \"normals\"; did you mean 'normal'?"));
+  EXPECT_EQ(
+      errorOf("scene: model.glb\nrender:\n  aovs: [depth, normals]\n"),
+      at(3, 17,
+         "key 'render.aovs[1]': expected one of 'depth', 'normal', 'albedo', 'object_id', "
+         "'weights', 'displacement', 'cryptomatte', got \"normals\"; did you mean 'normal'?"));
 }
 
 TEST_F(ShotErrors, DefaultLightsChoice) {

@@ -336,10 +336,11 @@ TEST_F(ProjectionErrors, IlluminationNormalizeAndDeform) {
             at(2, 12, "key 'normalize': expected true or false, got \"yes\""));
   EXPECT_EQ(errorOf(lackey("    deform: 1\n")),
             at(6, 13, "key 'lackeys[0].deform': expected true or false, got 1"));
-  EXPECT_EQ(errorOf("scene: model.glb\nrender:\n  aovs: [weight]\n"),
-            at(3, 10,
-               "key 'render.aovs[0]': expected one of 'depth', 'normal', 'albedo', 'object_id', "
-               "'weights', 'displacement', got \"weight\"; did you mean 'weights'?"));
+  EXPECT_EQ(
+      errorOf("scene: model.glb\nrender:\n  aovs: [weight]\n"),
+      at(3, 10,
+         "key 'render.aovs[0]': expected one of 'depth', 'normal', 'albedo', 'object_id', "
+         "'weights', 'displacement', 'cryptomatte', got \"weight\"; did you mean 'weights'?"));
 }
 
 }  // namespace
