@@ -2,9 +2,9 @@
 // standard camera attributes, sRGB PNG previews, both written atomically.
 #include <ryan/error.h>
 #include <ryan/image_io.h>
+#include <ryan/srgb.h>
 
 #include "io/cryptomatte.h"
-#include "io/srgb.h"
 
 #include <OpenEXR/ImfRational.h>
 #include <OpenImageIO/imageio.h>
@@ -275,8 +275,8 @@ void writePng(const fs::path& file, const Film& film, bool keepAlpha) {
       // Opaque: RGB as it is (the background is in it). With alpha: straight alpha, as PNG
       // wants; where alpha is 0 the background colour is kept as is.
       const float unpremultiply = keepAlpha && c.w > 0.0f ? 1.0f / c.w : 1.0f;
-      for (int k = 0; k < 3; ++k) pixels[i * nc + k] = io::encodeSrgb8(c[k] * unpremultiply);
-      if (keepAlpha) pixels[i * nc + 3] = io::encodeLinear8(c.w);
+      for (int k = 0; k < 3; ++k) pixels[i * nc + k] = encodeSrgb8(c[k] * unpremultiply);
+      if (keepAlpha) pixels[i * nc + 3] = encodeLinear8(c.w);
     }
     OIIO::ImageSpec spec(film.width, film.height, nc, TypeDesc::UINT8);
     spec.alpha_channel = keepAlpha ? 3 : -1;
