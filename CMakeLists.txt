@@ -64,7 +64,7 @@ target_include_directories(ryan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ryan_cli PUBLIC ryan_render)
 add_executable(ryanrender src/cli/main.cpp)
 target_link_libraries(ryanrender PRIVATE ryan_cli CLI11::CLI11)
-install(TARGETS ryanrender RUNTIME DESTINATION bin)
+include(cmake/Install.cmake)
 
 if(RYAN_BUILD_TESTS)
   enable_testing()

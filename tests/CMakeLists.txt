@@ -55,5 +55,7 @@ endforeach()
 
 # Farm templates and preview tools, driven from Python (tests/farm/).
 add_subdirectory(farm)
+# cmake --install into a temporary prefix (tests/install/).
+add_subdirectory(install)
 # The Blender add-on, in a headless Blender and with pytest (tests/blender/).
 add_subdirectory(blender)

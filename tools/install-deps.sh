@@ -13,6 +13,9 @@ packages=(
   # The Blender add-on's tests (tests/blender/): Blender, numpy for its glTF exporter,
   # pytest for the add-on's plain-Python parts.
   blender python3-numpy python3-pytest
+  # Previews and packaging (docs/preview.md, README "Install"): the MP4 encoder and its
+  # ffprobe, the font contact_sheet.py --labels draws with, the man page generator.
+  ffmpeg fonts-dejavu-core help2man
 )
 
 missing=()

@@ -49,8 +49,9 @@ struct LightKeys {
   std::optional<Keyed<double>> innerCone, outerCone;  // degrees
 };
 
-// Weights: one channel per lackey, named after it ("weight.NAME"); Displacement: |P' - P|.
-enum class Aov { Depth, Normal, Albedo, ObjectId, Weights, Displacement };
+// Weights: one channel per lackey, named after it ("weight_NAME.V"); Displacement: |P' - P|;
+// Cryptomatte: the CryptoObject and CryptoMaterial layers with their manifests.
+enum class Aov { Depth, Normal, Albedo, ObjectId, Weights, Displacement, Cryptomatte };
 
 // PNG previews (docs/output.md "View transforms"): Standard, the sRGB transfer function of
 // the linear values clamped to [0, 1]; Filmic, a log encoding and an S-shaped look that
@@ -71,6 +72,8 @@ struct RenderSettings {
   // Mirror bounces of metallic smooth surfaces (`render.max_bounces`, 0 turns reflections
   // off; at most RenderOptions::kMaxBounces).
   int maxBounces = 1;
+  // `render.png_alpha`: the PNG keeps alpha (straight); default opaque, background in.
+  bool pngAlpha = false;
   // `render.exposure`, in stops: the film's colour is scaled by 2^exposure (EXR and PNG
   // alike). Keyable: this is its value at the shot's frame (Shot::renderKeys).
   float exposure = 0.0f;

@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -27,9 +28,13 @@ void printError(const std::string& message) {
 }
 
 // Progress on stderr: a redrawn bar with ETA on a terminal, one line per frame otherwise.
+// With `--progress openjd`, also Open Job Description's progress messages on stdout
+// (`openjd_progress: PERCENT` whenever the whole percentage grows, `openjd_status: ...` per
+// frame), which Deadline Cloud shows as the task's progress (docs/farm.md).
 class Progress {
  public:
-  Progress(bool quiet, bool terminal) : quiet_(quiet), terminal_(terminal) {}
+  Progress(bool quiet, bool terminal, bool openjd)
+      : quiet_(quiet), terminal_(terminal), openjd_(openjd) {}
 
   void frameStarted(int frame, int index, int count) {
     frame_ = frame;
@@ -37,14 +42,17 @@ class Progress {
     count_ = count;
     frameStart_ = Clock::now();
     if (index == 0) jobStart_ = frameStart_;
+    if (openjd_) std::printf("openjd_status: frame %d (%d/%d)\n", frame, index + 1, count);
+    reportOpenJd(double(index) / count);
   }
 
   void tiles(int done, int total) {
+    double frac = (index_ + double(done) / total) / count_;
+    reportOpenJd(frac);
     if (quiet_ || !terminal_) return;
     auto now = Clock::now();
     if (done < total && now - lastDraw_ < std::chrono::milliseconds(100)) return;
     lastDraw_ = now;
-    double frac = (index_ + double(done) / total) / count_;
     double elapsed = std::chrono::duration<double>(now - jobStart_).count();
     double eta = frac > 0 ? elapsed * (1 - frac) / frac : 0;
     constexpr int kWidth = 30;
@@ -56,6 +64,7 @@ class Progress {
   }
 
   void frameFinished(const ryan::FrameReport& f) {
+    reportOpenJd(double(index_ + 1) / count_);
     if (quiet_) return;
     if (terminal_) std::fprintf(stderr, "\r\033[K");
     std::string files;
@@ -83,7 +92,17 @@ class Progress {
     if (s < 3600) return fmt::format("{}m{:02}s", int(s) / 60, int(s) % 60);
     return fmt::format("{}h{:02}m", int(s) / 3600, (int(s) % 3600) / 60);
   }
-  bool quiet_, terminal_;
+  // OpenJD reads the task's output line by line: one line per whole percent, at most 101.
+  void reportOpenJd(double frac) {
+    if (!openjd_) return;
+    const int percent = std::clamp(int(frac * 100.0), 0, 100);
+    if (percent <= reportedPercent_) return;
+    reportedPercent_ = percent;
+    std::printf("openjd_progress: %d\n", percent);
+    std::fflush(stdout);
+  }
+  bool quiet_, terminal_, openjd_;
+  int reportedPercent_ = -1;
   int frame_ = 0, index_ = 0, count_ = 1;
   Clock::time_point jobStart_, frameStart_, lastDraw_;
 };
@@ -110,6 +129,7 @@ void printSummary(const ryan::RunReport& r) {
 struct Arguments {
   std::string input, outDir, frames, frame, resolution, format, aovs, stats, view = "boss",
                                                                              exportDir;
+  std::string progress;  // --progress: "openjd" or empty
   int spp = 0;
   int threads = 0;
   bool skipExisting = false;
@@ -118,7 +138,9 @@ struct Arguments {
   void addTo(CLI::App& app) {
     app.add_option("input", input, "Shot file (.yaml) or glTF scene (.gltf, .glb)")->required();
     app.add_option("-o,--output", outDir, "Output folder (created if missing)")->required();
-    auto* framesOpt = app.add_option("--frames", frames, "Frame range: A-B or A-B:STEP");
+    auto* framesOpt =
+        app.add_option("--frames", frames,
+                       "Frames: N, A-B, A-B:STEP or a comma-separated list of them (1,5,10-20:2)");
     app.add_option("--frame", frame, "A single frame")->excludes(framesOpt);
     app.add_option("--resolution", resolution, "Image size WxH, e.g. 1280x720");
     app.add_option("--spp", spp, "Samples per pixel")->check(CLI::Range(1, 65536));
@@ -127,7 +149,8 @@ struct Arguments {
     app.add_option("--format", format, "Output format")
         ->check(CLI::IsMember({"exr", "png", "both"}));
     app.add_option("--aov", aovs,
-                   "AOVs for the EXR: depth,normal,albedo,object_id,weights,displacement");
+                   "AOVs for the EXR: depth,normal,albedo,object_id,weights,displacement,"
+                   "cryptomatte");
     app.add_option("--view", view,
                    "boss (the non-linear projection), linear (projection off), lackey:NAME "
                    "(that lackey's camera alone) or overview (a third-person view of every "
@@ -137,6 +160,10 @@ struct Arguments {
     app.add_flag("--skip-existing", skipExisting, "Skip frames whose every output file exists");
     app.add_option("--stats", stats, "Write per-frame statistics to FILE.json");
     app.add_flag("-q,--quiet", quiet, "No progress or summary (warnings and errors still shown)");
+    app.add_option("--progress", progress,
+                   "openjd: also print Open Job Description progress (openjd_progress: PERCENT) "
+                   "on stdout")
+        ->check(CLI::IsMember({"openjd"}));
     app.set_version_flag("--version", std::string("ryanrender ") + RYAN_VERSION);
   }
 
@@ -147,11 +174,12 @@ struct Arguments {
     opt.outputDir = outDir;
     opt.threads = threads;
     opt.skipExisting = skipExisting;
-    if (!frames.empty()) opt.frames = ryan::parseFrameRange(frames, "--frames");
+    if (!frames.empty()) opt.frames = ryan::parseFrameList(frames, "--frames");
     if (!frame.empty()) {
-      opt.frames = ryan::parseFrameRange(frame, "--frame");
-      if (opt.frames->first != opt.frames->last)
+      const ryan::FrameRange one = ryan::parseFrameRange(frame, "--frame");
+      if (one.first != one.last)
         throw ryan::InputError("--frame: expected one frame number; use --frames for a range");
+      opt.frames = one;
     }
     if (!resolution.empty()) {
       const ryan::Resolution r = ryan::parseResolution(resolution, "--resolution");
@@ -184,7 +212,7 @@ void setLogSink(bool quiet) {
 int render(const Arguments& args) {
   try {
     const ryan::RunOptions opt = args.options();
-    Progress progress(args.quiet, ::isatty(STDERR_FILENO));
+    Progress progress(args.quiet, ::isatty(STDERR_FILENO), args.progress == "openjd");
     ryan::RunCallbacks cb;
     cb.frameStarted = [&](int f, int i, int n) { progress.frameStarted(f, i, n); };
     cb.tileProgress = [&](int done, int total) { progress.tiles(done, total); };

@@ -90,8 +90,9 @@ std::vector<std::size_t> readChoiceSet(const Field& f,
 }
 
 void readRender(const Field& f, Shot& s, RenderSettings& r) {
-  const Map m = f.asMap({"resolution", "samples", "tile_size", "output", "formats", "aovs",
-                         "background", "ambient", "max_bounces", "exposure", "view_transform"});
+  const Map m =
+      f.asMap({"resolution", "samples", "tile_size", "output", "formats", "aovs", "background",
+               "ambient", "max_bounces", "exposure", "view_transform", "png_alpha"});
   // The one keyable render value: exposure may follow the light through a shot.
   if (const Field v = m["exposure"].animatable())
     s.renderKeys.exposure = v.asKeyed<float>(shot::kExposureStops);
@@ -99,6 +100,7 @@ void readRender(const Field& f, Shot& s, RenderSettings& r) {
     r.viewTransform =
         v.asChoice({"standard", "filmic"}) == 0 ? ViewTransform::Standard : ViewTransform::Filmic;
   if (const Field v = m["max_bounces"]) r.maxBounces = v.asInt(IntRange{0, 2});
+  if (const Field v = m["png_alpha"]) r.pngAlpha = v.asBool();
   if (const Field res = m["resolution"]) {
     const std::vector<int> wh = res.asInts(2, IntRange{1, 16384});
     r.width = wh[0];
@@ -122,11 +124,11 @@ void readRender(const Field& f, Shot& s, RenderSettings& r) {
     if (!r.writeExr && !r.writePng) v.fail("expected at least one of 'exr', 'png', got none");
   }
   if (const Field v = m["aovs"]) {
-    static const Aov aovs[] = {Aov::Depth,    Aov::Normal,  Aov::Albedo,
-                               Aov::ObjectId, Aov::Weights, Aov::Displacement};
+    static const Aov aovs[] = {Aov::Depth,   Aov::Normal,       Aov::Albedo,     Aov::ObjectId,
+                               Aov::Weights, Aov::Displacement, Aov::Cryptomatte};
     r.aovs.clear();
-    for (std::size_t c :
-         readChoiceSet(v, {"depth", "normal", "albedo", "object_id", "weights", "displacement"}))
+    for (std::size_t c : readChoiceSet(v, {"depth", "normal", "albedo", "object_id", "weights",
+                                           "displacement", "cryptomatte"}))
       r.aovs.push_back(aovs[c]);
   }
   if (const Field v = m["background"]) r.background = v.asVec3OrSplat(NumberRange::atLeast(0));

@@ -347,7 +347,7 @@ def case_render() -> None:
     r = run(["oiiotool", "--info", "-v", files[0]])
     check(re.search(rf"\b{RESOLUTION[0]} x +{RESOLUTION[1]}\b", r.stdout) is not None,
           f"EXR size:\n{r.stdout}")
-    for channel in ("Z", "weight.Side", "weight.Top_Cam"):
+    for channel in ("Z", "weight_Side.V", "weight_Top_Cam.V"):
         check(channel in r.stdout, f"EXR lacks channel {channel}:\n{r.stdout}")
 
     # The operator (blocking when run from a script) renders the overview into an image.

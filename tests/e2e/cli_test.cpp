@@ -9,11 +9,13 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -145,17 +147,18 @@ TEST(Cli, RendersDemoShotWithStats) {
   ImageStats ps = imageStats(png);
   EXPECT_EQ(ps.width, 160);
   EXPECT_EQ(ps.height, 90);
-  EXPECT_GT(ps.coverage, 0.5f) << "the demo room fills most of the frame";
+  EXPECT_EQ(ps.channels, 3) << "the PNG preview is opaque by default";
   EXPECT_GT(ps.meanLuma, 0.05f) << "not black";
   EXPECT_GT(ps.stddevLuma, 0.02f) << "not a flat colour";
 
   ImageStats es = imageStats(exr, "Z");
+  EXPECT_GT(es.coverage, 0.5f) << "the demo room fills most of the frame (EXR alpha)";
   EXPECT_TRUE(es.finite) << "no NaN or Inf in the beauty or AOVs";
   EXPECT_FALSE(es.depthNaN) << "depth is a distance or +inf (nothing hit), never NaN";
   OIIO::ImageBuf exrBuf(exr.string());
   ASSERT_TRUE(exrBuf.init_spec(exr.string(), 0, 0));
   std::vector<std::string> names = exrBuf.spec().channelnames;
-  for (const char* ch : {"R", "G", "B", "A", "Z", "N.x", "N.y", "N.z", "albedo.R", "id"})
+  for (const char* ch : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "id.V"})
     EXPECT_NE(std::find(names.begin(), names.end(), ch), names.end()) << "channel " << ch;
   EXPECT_NE(exrBuf.spec().find_attribute("worldToCamera"), nullptr);
   EXPECT_NE(exrBuf.spec().find_attribute("worldToNDC"), nullptr);
@@ -203,6 +206,99 @@ TEST(Cli, FrameRangesAndSkipExisting) {
   EXPECT_THAT(bad.output, HasSubstr("--frames"));
 }
 
+// --frames takes a list (docs/cli.md "Frame lists"): its frames render in ascending order,
+// each once; a bad item is exit 2 naming it.
+TEST(Cli, FrameListsRenderEachFrameOnceInOrder) {
+  fs::path out = scratch();
+  const std::string base =
+      q(demoShot()) + " -o " + q(out) + " --resolution 16x9 --spp 1 " + "--format png --frames ";
+  RunResult r = runCli(base + "7,1-5:2,3,2");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::vector<int> order;
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("frame ", 0) == 0) order.push_back(std::stoi(line.substr(6)));
+  EXPECT_EQ(order, (std::vector<int>{1, 2, 3, 5, 7})) << r.output;
+  EXPECT_EQ(filesIn(out).size(), 5u);
+  RunResult bad = runCli(base + "1,4-2");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--frames: in the list '1,4-2'"));
+  EXPECT_THAT(bad.output, HasSubstr("got '4-2'"));
+}
+
+// --skip-existing checks every frame's files before the scene is read: a job whose frames all
+// exist never opens it. Shown with a scene file broken after the first run, which any job
+// that reads it fails on (exit 2, as the runs without --skip-existing and with a frame left
+// to render show).
+TEST(Cli, SkipExistingNeverReadsTheSceneOfADoneJob) {
+  const fs::path dir = scratch();
+  fs::copy_file(sourceDir() / "scenes/demo/demo.glb", dir / "scene.glb");
+  std::ofstream(dir / "shot.yaml")
+      << "scene: scene.glb\nshot: done\nframes: {start: 1, end: 2}\ncamera: {node: BossCam}\n"
+      << "render: {resolution: [16, 9], samples: 1, formats: [png]}\n";
+  const std::string base = q(dir / "shot.yaml") + " -o " + q(dir / "out");
+  RunResult r = runCli(base);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_EQ(filesIn(dir / "out").size(), 2u);
+  std::ofstream(dir / "scene.glb", std::ios::trunc) << "not a glTF file";
+
+  RunResult skip = runCli(base + " --skip-existing --stats " + q(dir / "stats.json"));
+  EXPECT_EQ(skip.exitCode, 0) << skip.output;
+  EXPECT_THAT(skip.output, HasSubstr("frame 1 (1/2): skipped"));
+  EXPECT_THAT(skip.output, HasSubstr("frame 2 (2/2): skipped"));
+  EXPECT_THAT(skip.output, Not(HasSubstr("scene.glb")));
+  const auto stats = nlohmann::json::parse(std::ifstream(dir / "stats.json"));
+  ASSERT_EQ(stats["frames"].size(), 2u);
+  for (const auto& f : stats["frames"]) EXPECT_TRUE(f["skipped"].get<bool>());
+  EXPECT_EQ(stats["triangles"], 0) << "the scene was not loaded";
+
+  RunResult all = runCli(base);
+  EXPECT_EQ(all.exitCode, 2) << all.output;
+  EXPECT_THAT(all.output, HasSubstr("scene.glb"));
+  fs::remove(dir / "out" / "done.0002.png");
+  RunResult rest = runCli(base + " --skip-existing");
+  EXPECT_EQ(rest.exitCode, 2) << rest.output;
+  EXPECT_THAT(rest.output, HasSubstr("scene.glb"));
+}
+
+// --progress openjd (docs/farm.md): Open Job Description's messages on stdout, the rest of
+// the output on stderr as before; -q silences only the latter.
+TEST(Cli, ProgressOpenJdPrintsStatusAndRisingPercentOnStdout) {
+  fs::path out = scratch();
+  const std::string cmd = "( " + quote(RYAN_CLI) + " " + q(demoShot()) + " -o " + q(out) +
+                          " --frames 1-2 --resolution 32x18 --spp 1 -q --progress openjd " +
+                          "2>/dev/null )";
+  RunResult r = ryan::test::runCommand(cmd);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::vector<std::string> status;
+  std::vector<int> percent;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("openjd_status: ", 0) == 0)
+      status.push_back(line.substr(15));
+    else if (line.rfind("openjd_progress: ", 0) == 0)
+      percent.push_back(std::stoi(line.substr(17)));
+    else
+      ADD_FAILURE() << "not an OpenJD message on stdout: " << line;
+  }
+  EXPECT_EQ(status, (std::vector<std::string>{"frame 1 (1/2)", "frame 2 (2/2)"}));
+  ASSERT_FALSE(percent.empty());
+  EXPECT_EQ(percent.front(), 0);
+  EXPECT_EQ(percent.back(), 100);
+  EXPECT_TRUE(std::is_sorted(percent.begin(), percent.end()));
+  EXPECT_EQ(std::adjacent_find(percent.begin(), percent.end()), percent.end()) << "no repeats";
+
+  // Without the option stdout stays empty; an unknown format is a usage error.
+  RunResult plain =
+      ryan::test::runCommand("( " + quote(RYAN_CLI) + " " + q(demoShot()) + " -o " + q(out) +
+                             " --frames 1 --resolution 32x18 --spp 1 " + "2>/dev/null )");
+  EXPECT_EQ(plain.exitCode, 0);
+  EXPECT_EQ(plain.output, "");
+  RunResult bad = runCli(q(demoShot()) + " -o " + q(out) + " --progress bar");
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("--progress"));
+}
+
 TEST(Cli, BareGltfGetsAutoCameraAndDefaultLights) {
   fs::path out = scratch();
   writeFile(out / "tri.gltf", triangleGltf());
@@ -211,11 +307,13 @@ TEST(Cli, BareGltfGetsAutoCameraAndDefaultLights) {
   std::vector<fs::path> files = filesIn(out / "f");
   ASSERT_EQ(files.size(), 2u);
   for (const auto& f : files) {
-    if (f.extension() != ".png") continue;
+    if (f.extension() == ".exr") {
+      EXPECT_EQ(f.filename().string(), "tri.0001.exr");
+      EXPECT_GT(imageStats(f).coverage, 0.05f) << "the framed triangle is in view";
+      continue;
+    }
     EXPECT_EQ(f.filename().string(), "tri.0001.png");
-    ImageStats s = imageStats(f);
-    EXPECT_GT(s.coverage, 0.05f) << "the framed triangle is in view";
-    EXPECT_GT(s.meanLuma, 0.005f) << "the default rig lights it";
+    EXPECT_GT(imageStats(f).meanLuma, 0.005f) << "the default rig lights it";
   }
 }
 
@@ -355,13 +453,13 @@ TEST_P(CliSample, Renders) {
   fs::path model = samples / GetParam();
   ASSERT_TRUE(fs::exists(model)) << model;
   fs::path out = scratch();
-  RunResult r = runCli(q(model) + " -o " + q(out) + " --resolution 96x54 --spp 1 --format png");
+  RunResult r = runCli(q(model) + " -o " + q(out) + " --resolution 96x54 --spp 1 --format exr");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::vector<fs::path> files = filesIn(out);
   ASSERT_EQ(files.size(), 1u);
   ImageStats s = imageStats(files[0]);
   EXPECT_TRUE(s.finite);
-  EXPECT_GT(s.coverage, 0.01f) << "the model is in view";
+  EXPECT_GT(s.coverage, 0.01f) << "the model is in view (EXR alpha)";
 }
 
 INSTANTIATE_TEST_SUITE_P(Shared, CliSample,
