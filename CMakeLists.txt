@@ -42,7 +42,7 @@ function(ryan_stage name)
   target_link_libraries(ryan_${name} PUBLIC ryan_headers ${ARG_DEPS})
 endfunction()
 
-ryan_stage(scene DEPS TinyGLTF::TinyGLTF)
+ryan_stage(scene DEPS TinyGLTF::TinyGLTF PkgConfig::STB)
 ryan_stage(projection DEPS ryan_scene Eigen3::Eigen OpenMP::OpenMP_CXX)
 ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
 ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp)

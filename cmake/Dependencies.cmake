@@ -5,6 +5,10 @@ find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 find_package(OpenEXR 3.1 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
+# stb_image, the decoder inside Debian's tinygltf: the loader reads image headers with it
+# before anything is decoded (a texture memory budget).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(OpenSubdiv 3.5 REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -104,7 +104,7 @@ struct AnimatedScene {
 
 // loadScene plus what posing needs. A file without animations gives exactly loadScene's
 // scene. A skinned mesh is skinned even without animations. Throws InputError naming the file.
-AnimatedScene loadAnimatedScene(const std::filesystem::path& file);
+AnimatedScene loadAnimatedScene(const std::filesystem::path& file, const LoadOptions& options = {});
 
 // Keeps only the animations `names` lists (glTF animation names, or indices "0", "1", ...
 // for unnamed ones), in the file's order, and poses anim.scene at t = 0 with them. Throws

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <ryan/read_policy.h>
+
 namespace ryan {
 
 struct Bounds {
@@ -166,8 +168,24 @@ struct Scene {
   }
 };
 
+// The decoded images of one glTF may take this much (width x height x 4 bytes each) unless
+// LoadOptions says otherwise: 512 MiB, two 8k textures (docs/cli.md, --texture-memory).
+inline constexpr std::uint64_t kDefaultTextureBytes = std::uint64_t(512) << 20;
+
+// JSON nested deeper than this (arrays and objects) is refused before it is parsed: a glTF's
+// own structure needs about 8 levels, and a parser's recursion must not run out of stack.
+inline constexpr int kMaxJsonDepth = 128;
+
+// What a glTF file may make the loader read and hold. The file is untrusted (a farm renders
+// what others submit): its external buffers and images are read only from its own folder and
+// `read.allowRead` (ryan/read_policy.h), and its decoded images take at most `textureBytes`.
+struct LoadOptions {
+  ReadPolicy read;
+  std::uint64_t textureBytes = kDefaultTextureBytes;
+};
+
 // Loads a .gltf or .glb file (default scene, else scenes[0]). Throws InputError naming the
 // file for anything the loader cannot take; warns (ryan::warn) once per skipped feature.
-Scene loadScene(const std::filesystem::path& file);
+Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = {});
 
 }  // namespace ryan

@@ -192,6 +192,13 @@ Sparse sparseEntries(const GltfFile& file, const tinygltf::Accessor& acc, const 
   return out;
 }
 
+// The count we would allocate for: bounded, and tighter without a buffer view (all zeros and
+// sparse values: a few bytes of JSON would otherwise claim gigabytes).
+void checkCount(const GltfFile& file, const tinygltf::Accessor& acc, const std::string& who) {
+  if (acc.count > kMaxCount || (acc.bufferView < 0 && acc.count > kMaxZeroCount))
+    file.fail(fmt::format("{}: count {} is too large", who, acc.count));
+}
+
 // The type checks of a float accessor; returns its component count.
 int floatComponents(const GltfFile& file, const tinygltf::Accessor& acc, const std::string& who,
                     unsigned allowedComponents) {
@@ -205,8 +212,7 @@ int floatComponents(const GltfFile& file, const tinygltf::Accessor& acc, const s
   if (acc.normalized && acc.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
     file.fail(fmt::format("{}: normalized FLOAT is not allowed", who));
   if (acc.count == 0) file.fail(fmt::format("{}: count is 0", who));
-  if (acc.count > kMaxCount || (acc.bufferView < 0 && acc.count > kMaxZeroCount))
-    file.fail(fmt::format("{}: count {} is too large", who, acc.count));
+  checkCount(file, acc, who);
   return comps;
 }
 
@@ -278,7 +284,7 @@ std::vector<std::uint32_t> readIndices(const GltfFile& file, int index, const st
     file.fail(
         fmt::format("{}: componentType {} is not allowed for indices", who, acc.componentType));
   // Not through readFloats: u32 index values do not all fit a float exactly.
-  if (acc.count > kMaxCount) file.fail(fmt::format("{}: count {} is too large", who, acc.count));
+  checkCount(file, acc, who);
   std::vector<std::uint32_t> out(acc.count, 0u);
   const std::size_t csize = componentSize(acc.componentType);
   if (acc.bufferView >= 0) {

@@ -18,17 +18,24 @@
 
 namespace ryan::scene_detail {
 
-// What the image loader callback saw while tinygltf parsed the file.
+// What the image decoding saw while tinygltf parsed the file, and what is left of the texture
+// memory budget (LoadOptions::textureBytes).
 struct ImageLog {
   std::set<int> attempted;
   std::map<int, std::string> failures;
+  std::uint64_t budget = 0;  // bytes
+  std::uint64_t used = 0;
 };
 
 // The glTF file being loaded: tinygltf's model of it, and the name every message starts with.
 class GltfFile {
  public:
   // Reads and parses `path` (gltf_read.cpp: the one place that reads files and URIs).
-  explicit GltfFile(const std::filesystem::path& path);
+  GltfFile(const std::filesystem::path& path, const LoadOptions& options);
+  // A file already in memory, named `name` in messages; its external URIs are resolved in
+  // `folder` (the fuzz targets).
+  GltfFile(std::string name, const std::vector<unsigned char>& bytes,
+           const std::filesystem::path& folder, const LoadOptions& options);
 
   std::filesystem::path path;
   std::string name;  // as the user named the file
@@ -40,9 +47,13 @@ class GltfFile {
   void warnOnce(const std::string& key, const std::string& what);
 
  private:
-  void parse();
+  void parse(const std::vector<unsigned char>& bytes, const std::filesystem::path& folder,
+             const ReadPolicy& policy);
   std::set<std::string> warned_;
 };
+
+// loadAnimatedScene of a file already read (gltf_loader.cpp).
+AnimatedScene loadAnimatedGltf(GltfFile&& file);
 
 // double -> float without the undefined behaviour of an out-of-range conversion: values
 // beyond float's range become +-inf, which the finiteness checks then report.
@@ -73,6 +84,10 @@ std::vector<std::uint32_t> readIndices(const GltfFile& file, int index, const st
 
 // ---- gltf_materials.cpp: images, textures, samplers, materials ---------------------------
 
+// Decodes PNG or JPEG `bytes` into `image` when its size fits what is left of the budget in
+// `log`; else returns why not (and decodes nothing).
+std::string decodeImageBytes(tinygltf::Image& image, int index, const unsigned char* bytes,
+                             std::size_t size, ImageLog& log);
 std::vector<Image> readImages(GltfFile& file);
 std::vector<Material> readMaterials(GltfFile& file);
 

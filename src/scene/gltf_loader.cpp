@@ -34,7 +34,7 @@ bool posable(const tinygltf::Model& model) {
 
 class Loader {
  public:
-  Loader(const std::filesystem::path& file, AnimatedScene* keep) : file_(file), keep_(keep) {}
+  Loader(GltfFile&& file, AnimatedScene* keep) : file_(std::move(file)), keep_(keep) {}
 
   Scene load() {
     checkExtensions();
@@ -142,13 +142,19 @@ class Loader {
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file) { return Loader(file, nullptr).load(); }
+Scene loadScene(const std::filesystem::path& file, const LoadOptions& options) {
+  return Loader(GltfFile(file, options), nullptr).load();
+}
 
-AnimatedScene loadAnimatedScene(const std::filesystem::path& file) {
+AnimatedScene scene_detail::loadAnimatedGltf(GltfFile&& file) {
   AnimatedScene anim;
-  anim.scene = Loader(file, &anim).load();
+  anim.scene = Loader(std::move(file), &anim).load();
   finishAnimatedScene(anim);
   return anim;
+}
+
+AnimatedScene loadAnimatedScene(const std::filesystem::path& file, const LoadOptions& options) {
+  return loadAnimatedGltf(GltfFile(file, options));
 }
 
 }  // namespace ryan

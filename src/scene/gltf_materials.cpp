@@ -1,6 +1,7 @@
 // Images (PNG/JPEG, expanded to 8-bit RGBA), textures with their samplers and
 // KHR_texture_transform, and metallic-roughness materials (+ KHR_materials_emissive_strength).
 #include <fmt/format.h>
+#include <stb_image.h>
 
 #include <cmath>
 #include <cstring>
@@ -20,6 +21,16 @@ std::string imageLabel(const tinygltf::Image& img, std::size_t i) {
   return label.empty() ? fmt::format("image {}", i) : fmt::format("image {} ('{}')", i, label);
 }
 
+bool pngOrJpeg(const unsigned char* p, std::size_t n) {
+  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return (n >= 8 && std::memcmp(p, png, 8) == 0) ||
+         (n >= 3 && p[0] == 0xff && p[1] == 0xd8 && p[2] == 0xff);
+}
+
+std::string mib(std::uint64_t bytes) {
+  return fmt::format("{:.0f} MiB", double(bytes) / 1048576.0);
+}
+
 // Decodes the images tinygltf left to us (those in buffer views) and reports the ones that
 // could not be read or decoded.
 void decodeImage(GltfFile& file, std::size_t i, const std::string& label) {
@@ -28,10 +39,8 @@ void decodeImage(GltfFile& file, std::size_t i, const std::string& label) {
     file.fail(fmt::format("{}: {}", label, f->second));
   if (img.bufferView >= 0) {
     const Bytes b = viewBytes(file, img.bufferView, label);
-    std::string err, w;
-    if (b.size == 0 || b.size > std::size_t(std::numeric_limits<int>::max()) ||
-        !tinygltf::LoadImageData(&img, int(i), &err, &w, 0, 0, b.data, int(b.size), nullptr))
-      file.fail(fmt::format("{}: {}", label, kCannotDecode));
+    const std::string failure = decodeImageBytes(img, int(i), b.data, b.size, file.images);
+    if (!failure.empty()) file.fail(fmt::format("{}: {}", label, failure));
   } else if (img.image.empty()) {
     const bool attempted = file.images.attempted.count(int(i)) > 0;
     if (img.uri.empty()) file.fail(fmt::format("{}: has neither a uri nor a bufferView", label));
@@ -41,6 +50,34 @@ void decodeImage(GltfFile& file, std::size_t i, const std::string& label) {
                   : fmt::format("cannot read '{}'", (file.path.parent_path() / img.uri).string())));
   }
 }
+
+}  // namespace
+
+// stb_image (inside tinygltf) decodes whatever it recognises, in memory proportional to the
+// pixel count: a 261 KB PNG can claim 16384 x 16384 pixels, 1 GiB decoded. So the header is
+// read first (stbi_info reads no pixels), and only PNG and JPEG, the two formats glTF 2.0
+// allows, reach the decoder.
+std::string decodeImageBytes(tinygltf::Image& image, int index, const unsigned char* bytes,
+                             std::size_t size, ImageLog& log) {
+  int w = 0, h = 0, comps = 0;
+  if (!bytes || size == 0 || size > std::size_t(std::numeric_limits<int>::max()) ||
+      !pngOrJpeg(bytes, size) || !stbi_info_from_memory(bytes, int(size), &w, &h, &comps) ||
+      w <= 0 || h <= 0)
+    return kCannotDecode;
+  const std::uint64_t need = std::uint64_t(w) * std::uint64_t(h) * 4u;
+  if (need > log.budget || log.used > log.budget - need)
+    return fmt::format(
+        "{} x {} pixels take {} decoded, over the texture memory budget ({} for the file's "
+        "images, {} used by the ones before; --texture-memory MIB raises it)",
+        w, h, mib(need), mib(log.budget), mib(log.used));
+  std::string err, warn;
+  if (!tinygltf::LoadImageData(&image, index, &err, &warn, 0, 0, bytes, int(size), nullptr))
+    return kCannotDecode;
+  log.used += need;
+  return {};
+}
+
+namespace {
 
 Image toImage(const GltfFile& file, const tinygltf::Image& img, const std::string& label) {
   Image out;
