@@ -47,6 +47,7 @@ struct RunOptions {
   std::filesystem::path statsFile;          // --stats; empty: none
   ViewSpec view;                            // --view
   std::filesystem::path exportDeformedDir;  // --export-deformed: a .glb per frame; empty: none
+  LoadOptions load;                         // --allow-read, --texture-memory
 };
 
 // Parses "depth,normal,albedo,object_id,weights,displacement" (also "Z", "N", "id"). Throws

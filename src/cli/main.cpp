@@ -112,7 +112,9 @@ int main(int argc, char** argv) {
   ryan::RunOptions opt;
   std::string input, outDir, frames, frame, resolution, format, aovs, stats, view = "boss",
                                                                              exportDir;
+  std::vector<std::string> allowRead;
   int spp = 0;
+  std::uint64_t textureMiB = ryan::kDefaultTextureBytes >> 20;
   bool quiet = false;
   app.add_option("input", input, "Shot file (.yaml) or glTF scene (.gltf, .glb)")->required();
   app.add_option("-o,--output", outDir, "Output folder (created if missing)")->required();
@@ -133,6 +135,12 @@ int main(int argc, char** argv) {
                  "Write each frame's deformed scene as DIR/NAME.glb (positions, weights)");
   app.add_flag("--skip-existing", opt.skipExisting, "Skip frames whose every output file exists");
   app.add_option("--stats", stats, "Write per-frame statistics to FILE.json");
+  app.add_option("--allow-read", allowRead,
+                 "Also read files the shot or glTF names under DIR (repeatable; by default only "
+                 "files beside them are read)");
+  app.add_option("--texture-memory", textureMiB,
+                 "Decoded texture memory a glTF may use, in MiB (default 512)")
+      ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 24));
   app.add_flag("-q,--quiet", quiet, "No progress or summary (warnings and errors still shown)");
   app.set_version_flag("--version", std::string("ryanrender ") + RYAN_VERSION);
 
@@ -182,6 +190,13 @@ int main(int argc, char** argv) {
     opt.statsFile = stats;
     opt.view = ryan::parseView(view, "--view");
     opt.exportDeformedDir = exportDir;
+    for (const std::string& dir : allowRead) {
+      std::error_code ec;
+      if (!std::filesystem::is_directory(dir, ec))
+        throw ryan::InputError(fmt::format("--allow-read: '{}' is not a folder", dir));
+      opt.load.read.allowRead.push_back(dir);
+    }
+    opt.load.textureBytes = textureMiB << 20;
 
     Progress progress(quiet, ::isatty(STDERR_FILENO));
     ryan::RunCallbacks cb;

@@ -10,6 +10,7 @@
 #include <ryan/gltf_export.h>
 #include <ryan/image_io.h>
 #include <ryan/log.h>
+#include <ryan/read_policy.h>
 #include <ryan/session.h>
 
 #include <fmt/format.h>
@@ -311,6 +312,8 @@ RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
   const fs::path& input = options.input;
   std::error_code ec;
   if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
+  if (const std::string kind = nonRegularKind(input); !kind.empty())  // a FIFO would block
+    throw InputError(fmt::format("{}: is {}, not a regular file", input.string(), kind));
   Shot shot;
   if (hasExtension(input, {".gltf", ".glb"})) {
     shot = shotForScene(input);
@@ -363,7 +366,7 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
   if (!options.exportDeformedDir.empty()) checkOutputFolder(options.exportDeformedDir);
 
   // An animated file is posed per frame (docs/animation.md); a static one is loadScene's.
-  AnimatedScene anim = loadAnimatedScene(shot.scene);
+  AnimatedScene anim = loadAnimatedScene(shot.scene, options.load);
   if (!shot.animations.empty()) selectAnimations(anim, shot.animations, shot.animationsWhere);
   const bool animated = anim.animated();
   report.animated = animated;

@@ -63,7 +63,7 @@ struct Layout {
   }
 };
 
-TEST(Hostile, BufferUriLeadingOutsideTheFolderIsRefused) {
+TEST(HostileGltf, BufferUriLeadingOutsideTheFolderIsRefused) {
   const fs::path root = testDir();
   int n = 0;
   // As written, and the URI tinygltf hands us (percent escapes decoded).
@@ -81,7 +81,7 @@ TEST(Hostile, BufferUriLeadingOutsideTheFolderIsRefused) {
   }
 }
 
-TEST(Hostile, AbsoluteUriIsRefusedWithoutFactsAboutTheFile) {
+TEST(HostileGltf, AbsoluteUriIsRefusedWithoutFactsAboutTheFile) {
   // /etc/passwd exists and has a size; the message must say neither.
   const fs::path root = testDir();
   Layout l(root, "abs", "/etc/passwd");
@@ -101,7 +101,7 @@ TEST(Hostile, AbsoluteUriIsRefusedWithoutFactsAboutTheFile) {
   EXPECT_EQ(errorOf(in.gltf), "");
 }
 
-TEST(Hostile, AllowReadLetsAFolderBeRead) {
+TEST(HostileGltf, AllowReadLetsAFolderBeRead) {
   Layout l(testDir(), "a", "../outside/x.bin");
   LoadOptions o;
   o.read.allowRead = {l.outside};
@@ -116,7 +116,7 @@ TEST(Hostile, AllowReadLetsAFolderBeRead) {
   EXPECT_THAT(errorOf(l.gltf, o), HasSubstr("URI '../outside2/x.bin' is outside"));
 }
 
-TEST(Hostile, MissingUriIsNotLookedUpInTheWorkingFolder) {
+TEST(HostileGltf, MissingUriIsNotLookedUpInTheWorkingFolder) {
   Layout l(testDir(), "a", "x.bin");
   const fs::path cwd = fs::current_path();
   fs::current_path(l.outside);  // holds an x.bin that tinygltf's own callbacks would find
@@ -128,7 +128,7 @@ TEST(Hostile, MissingUriIsNotLookedUpInTheWorkingFolder) {
   EXPECT_THAT(watch.events(), IsEmpty());
 }
 
-TEST(Hostile, DotAndDotDotAsBufferAreRefused) {
+TEST(HostileGltf, DotAndDotDotAsBufferAreRefused) {
   const fs::path root = testDir();
   Layout dot(root, "dot", ".");
   EXPECT_EQ(errorOf(dot.gltf), dot.gltf.string() + ": URI '.' is a folder, not a regular file");
@@ -139,7 +139,7 @@ TEST(Hostile, DotAndDotDotAsBufferAreRefused) {
   EXPECT_THAT(errorOf(empty.gltf), HasSubstr(": URI 'sub/' is a folder, not a regular file"));
 }
 
-TEST(Hostile, SymlinkInsideLeadingOutIsRefused) {
+TEST(HostileGltf, SymlinkInsideLeadingOutIsRefused) {
   const fs::path root = testDir();
   Layout l(root, "file", "link.bin");
   fs::create_symlink(l.outside / "x.bin", l.scene / "link.bin");
@@ -172,7 +172,7 @@ std::string withinSeconds(double seconds, F f) {
   return result.get();
 }
 
-TEST(Hostile, FifoOrDeviceIsNeverOpenedForReading) {
+TEST(HostileGltf, FifoOrDeviceIsNeverOpenedForReading) {
   const fs::path root = testDir();
   Layout l(root, "pipe", "pipe.bin");
   ASSERT_EQ(::mkfifo((l.scene / "pipe.bin").c_str(), 0600), 0);
@@ -203,7 +203,7 @@ TEST(Hostile, FifoOrDeviceIsNeverOpenedForReading) {
               HasSubstr("URI '/dev/zero' is a character device, not a regular file"));
 }
 
-TEST(Hostile, ReadRegularFileRefusesWhatIsNotOne) {
+TEST(HostileGltf, ReadRegularFileRefusesWhatIsNotOne) {
   std::vector<unsigned char> out;
   std::string why;
   EXPECT_FALSE(readRegularFile("/dev/zero", out, why));
@@ -220,7 +220,7 @@ std::string nested(int depth) {
   return std::string(std::size_t(depth), '[') + std::string(std::size_t(depth), ']');
 }
 
-TEST(Hostile, DeeplyNestedJsonIsRefusedBeforeParsing) {
+TEST(HostileGltf, DeeplyNestedJsonIsRefusedBeforeParsing) {
   // ~15,000 levels in a 32 KB file crashed tinygltf's recursive JSON value parser.
   GltfBuilder b = triangle();
   const std::string text = b.text();
@@ -257,7 +257,7 @@ std::vector<std::uint8_t> pngHeader(std::uint32_t w, std::uint32_t h) {
   return png;
 }
 
-TEST(Hostile, TextureOverTheMemoryBudgetIsRefusedFromItsHeader) {
+TEST(HostileGltf, TextureOverTheMemoryBudgetIsRefusedFromItsHeader) {
   // 16384 x 16384 RGBA is 1 GiB decoded: over the default 512 MiB, refused at once.
   for (bool inBufferView : {false, true}) {
     SCOPED_TRACE(inBufferView);
@@ -276,7 +276,7 @@ TEST(Hostile, TextureOverTheMemoryBudgetIsRefusedFromItsHeader) {
   }
 }
 
-TEST(Hostile, TextureBudgetCountsEveryImageAndIsSettable) {
+TEST(HostileGltf, TextureBudgetCountsEveryImageAndIsSettable) {
   GltfBuilder b = triangle();
   const auto png = makePng(64, 64, 2, 8, std::vector<int>(64 * 64 * 3, 7));  // 16 KiB decoded
   b.add("images", {{"uri", "a.png"}});
@@ -294,7 +294,7 @@ TEST(Hostile, TextureBudgetCountsEveryImageAndIsSettable) {
                         "memory budget"));
 }
 
-TEST(Hostile, OnlyPngAndJpegAreDecoded) {
+TEST(HostileGltf, OnlyPngAndJpegAreDecoded) {
   // A BMP (stb_image would decode it; glTF allows PNG and JPEG only).
   std::vector<std::uint8_t> bmp = {'B', 'M', 58, 0, 0, 0, 0, 0, 0, 0,   54, 0, 0, 0,  40,
                                    0,   0,   0,  1, 0, 0, 0, 1, 0, 0,   0,  1, 0, 24, 0,
@@ -308,7 +308,7 @@ TEST(Hostile, OnlyPngAndJpegAreDecoded) {
               HasSubstr("image 0: cannot decode it (PNG and JPEG are supported)"));
 }
 
-TEST(Hostile, IndexAccessorWithoutABufferViewIsBounded) {
+TEST(HostileGltf, IndexAccessorWithoutABufferViewIsBounded) {
   // tinygltf 2.7 refuses a primitive's index accessor without a buffer view; the loader does
   // not rely on it (a later tinygltf accepts sparse-only ones), so its own bound is tested on
   // the model directly.
@@ -331,7 +331,7 @@ TEST(Hostile, IndexAccessorWithoutABufferViewIsBounded) {
   EXPECT_EQ(scene_detail::readIndices(file, 1, "indices", 3), std::vector<std::uint32_t>(6, 0u));
 }
 
-TEST(Hostile, InMemoryFileReadsNothingElsewhere) {
+TEST(HostileGltf, InMemoryFileReadsNothingElsewhere) {
   // The fuzz targets' way in: bytes in memory, URIs resolved in a folder of our choosing.
   Layout l(testDir(), "a", "../outside/x.bin");
   const std::string text = triangle().text("../outside/x.bin");
