@@ -10,6 +10,7 @@ packages=(
   libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libosd-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev libeigen3-dev
   python3 python3-venv clang-format
+  clang-14 libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()
