@@ -88,6 +88,9 @@ std::vector<std::uint32_t> readIndices(const GltfFile& file, int index, const st
 // `log`; else returns why not (and decodes nothing).
 std::string decodeImageBytes(tinygltf::Image& image, int index, const unsigned char* bytes,
                              std::size_t size, ImageLog& log);
+// Why the PNG or JPEG `bytes` (already known to be one, size > 0) must not reach stb_image even
+// though its header fits the budget (image_check.cpp), or empty.
+std::string imageStructureRefusal(const unsigned char* bytes, std::size_t size);
 std::vector<Image> readImages(GltfFile& file);
 std::vector<Material> readMaterials(GltfFile& file);
 

@@ -70,6 +70,7 @@ std::string decodeImageBytes(tinygltf::Image& image, int index, const unsigned c
         "{} x {} pixels take {} decoded, over the texture memory budget ({} for the file's "
         "images, {} used by the ones before; --texture-memory MIB raises it)",
         w, h, mib(need), mib(log.budget), mib(log.used));
+  if (std::string why = imageStructureRefusal(bytes, size); !why.empty()) return why;
   std::string err, warn;
   if (!tinygltf::LoadImageData(&image, index, &err, &warn, 0, 0, bytes, int(size), nullptr))
     return kCannotDecode;

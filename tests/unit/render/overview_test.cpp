@@ -2,12 +2,13 @@
 // projects it, the scene hides what is behind it, frustums are the cameras' own, and the CLI
 // draws the boss's frustum over coi.yaml.
 #include "render/overview.h"
+#include "cli/arguments.h"
 
 #include "scenes.h"
 #include "support/image_compare.h"
 
 #include <ryan/error.h>
-#include <ryan/session.h>
+#include <ryan/job.h>
 
 #include <gtest/gtest.h>
 #include <unistd.h>

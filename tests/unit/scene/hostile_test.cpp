@@ -294,6 +294,43 @@ TEST(HostileGltf, TextureBudgetCountsEveryImageAndIsSettable) {
                         "memory budget"));
 }
 
+// The error of a glTF whose only image is `bytes` as a data URI.
+std::string imageError(const std::vector<std::uint8_t>& bytes, const std::string& mime) {
+  GltfBuilder b = triangle();
+  b.add("images", {{"uri", "data:" + mime + ";base64," + base64(bytes)}});
+  const fs::path dir = testDir();
+  writeFile(dir / "image.gltf", b.text());
+  return withinSeconds(10, [&] { return errorOf(dir / "image.gltf"); });
+}
+
+TEST(HostileGltf, PngStructureIsCheckedBeforeDecoding) {
+  // A chunk claiming 2 GiB: stb_image would reallocate its buffer to it before reading.
+  std::vector<std::uint8_t> png = makePng(2, 2, 6, 8, std::vector<int>(16, 1));
+  const std::size_t idat = 8 + 25;  // signature + IHDR chunk
+  png[idat] = 0x7f;
+  EXPECT_THAT(imageError(png, "image/png"),
+              HasSubstr("image 0: a PNG chunk runs past the end of the image"));
+  // 1 x 1 pixels whose image data inflates to a megabyte: stb_image would inflate all of it.
+  std::vector<int> samples(512 * 512 * 4, 0);
+  std::vector<std::uint8_t> big = makePng(512, 512, 6, 8, samples);
+  for (int k = 0; k < 4; ++k) big[16 + std::size_t(k)] = big[20 + std::size_t(k)] = k == 3;
+  EXPECT_THAT(imageError(big, "image/png"),
+              HasSubstr("image 0: the PNG's image data is corrupt or inflates to more than its "
+                        "pixels need"));
+  // The same pixels, honest: decoded.
+  EXPECT_EQ(imageError(makePng(1, 1, 6, 8, {1, 2, 3, 4}), "image/png"), "");
+  EXPECT_EQ(imageError(makePng(3, 5, 0, 16, std::vector<int>(15, 999)), "image/png"), "");
+}
+
+TEST(HostileGltf, JpegScansAreBounded) {
+  std::vector<std::uint8_t> jpeg = {0xff, 0xd8,  // SOI, then SOF0: 1 x 1, one component
+                                    0xff, 0xc0, 0, 11, 8, 0, 1, 0, 1, 1, 1, 0x11, 0};
+  for (int k = 0; k < 101; ++k)  // SOS headers, each followed by one byte of scan data
+    jpeg.insert(jpeg.end(), {0xff, 0xda, 0, 8, 1, 1, 0, 0, 0x3f, 0, 0x00});
+  jpeg.insert(jpeg.end(), {0xff, 0xd9});
+  EXPECT_THAT(imageError(jpeg, "image/jpeg"), HasSubstr("image 0: the JPEG has more than 100 scans"));
+}
+
 TEST(HostileGltf, OnlyPngAndJpegAreDecoded) {
   // A BMP (stb_image would decode it; glTF allows PNG and JPEG only).
   std::vector<std::uint8_t> bmp = {'B', 'M', 58, 0, 0, 0, 0, 0, 0, 0,   54, 0, 0, 0,  40,
