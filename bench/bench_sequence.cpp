@@ -3,7 +3,8 @@
 // the program says so and exits 0). One posed frame, as src/render/job.cpp runs it:
 // poseScene, the subdivision pass, the lackey weights alone (weights.h over every vertex),
 // deformScene (weights + deformation, one fused pass), the undeformed BVH built (Renderer
-// constructor) against refitted (updateScene), and the deformed BVH built against refitted.
+// constructor) against refitted (updateBvh of a posed frame), and the deformed BVH built
+// against refitted.
 // bench/run_sequence.py splits the CLI's `deform` share by BM_Weights / BM_DeformScene.
 #include <ryan/animation.h>
 #include <ryan/boss_camera.h>
@@ -19,6 +20,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -109,24 +111,38 @@ void BM_Weights(benchmark::State& state) {
   for (const Mesh& m : s.refined[0].meshes) weights.emplace_back(m.positions.size() * nLackeys);
   // The scheduling of deformScene: meshes above kSerialDeformVertices one at a time over every
   // thread, the small ones shared out in one region, each on one thread.
+  // Each lackey's weights over a run of vertices at once (lackeyWeights, as deformMesh does
+  // per block), in runs the threads share out.
+  constexpr std::size_t kRun = 256;
   auto weigh = [&](std::size_t g) {
     const Mesh& m = s.refined[0].meshes[g];
     float* w = weights[g].data();
-    const auto n = std::ptrdiff_t(m.positions.size());
-    const bool normals = !m.normals.empty();
+    const std::size_t n = m.positions.size();
+    const bool normals = m.normals.size() == n;
     std::vector<char> sel(nLackeys);
     for (std::size_t i = 0; i < nLackeys; ++i) sel[i] = selected(frame.setup().lackeys[i], m.name);
     const bool normalize = frame.setup().normalize;
-#pragma omp parallel for schedule(static) if (std::size_t(n) > kSerialDeformVertices)
-    for (std::ptrdiff_t v = 0; v < n; ++v) {
-      const auto vi = std::size_t(v);
-      const glm::vec3 nv = normals ? m.normals[vi] : glm::vec3(0.0f);
-      float* wv = w + vi * nLackeys;
-      for (std::size_t i = 0; i < nLackeys; ++i)
-        wv[i] = sel[i] ? lackeyWeight(frame.setup().lackeys[i], eyes[i], axes[i], m.positions[vi],
-                                      nv, 1.0f)
-                       : 0.0f;
-      if (normalize) normalizeWeights(std::span(wv, nLackeys));
+    const auto runs = std::ptrdiff_t((n + kRun - 1) / kRun);
+#pragma omp parallel if (n > kSerialDeformVertices)
+    {
+      std::vector<float> run(kRun);
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t r = 0; r < runs; ++r) {
+        const std::size_t begin = std::size_t(r) * kRun, count = std::min(kRun, n - begin);
+        for (std::size_t i = 0; i < nLackeys; ++i) {
+          if (sel[i])
+            lackeyWeights(
+                frame.setup().lackeys[i], eyes[i], axes[i],
+                std::span(m.positions).subspan(begin, count),
+                normals ? std::span(m.normals).subspan(begin, count) : std::span<const glm::vec3>(),
+                {}, 1, std::span(run).first(count));
+          for (std::size_t v = 0; v < count; ++v)
+            w[(begin + v) * nLackeys + i] = sel[i] ? run[v] : 0.0f;
+        }
+        if (normalize)
+          for (std::size_t v = begin; v < begin + count; ++v)
+            normalizeWeights(std::span(w + v * nLackeys, nLackeys));
+      }
     }
   };
   std::vector<std::size_t> small, large;
@@ -154,21 +170,57 @@ void BM_DeformScene(benchmark::State& state) {
   state.counters["vertices"] = double(s.vertices);
 }
 
+// deformScene's work as one pass per mesh: deformMesh writing P', the weights and the virtual
+// eyes (no separate virtualEye pass, no scan of the weights: DeformStats says whether anything
+// weighs), under deformScene's scheduling. What deformScene costs once it calls deformMesh so.
+void BM_DeformMeshesOnePass(benchmark::State& state) {
+  threads(state);
+  const Sequence& s = sequence();
+  const ProjectionFrame& frame = *s.frame[0];
+  const std::size_t nLackeys = frame.lackeyCount();
+  const std::vector<Mesh>& meshes = s.refined[0].meshes;
+  std::vector<std::vector<glm::vec3>> positions(meshes.size()), eyes(meshes.size());
+  std::vector<std::vector<float>> weights(meshes.size());
+  std::vector<std::size_t> small, large;
+  for (std::size_t g = 0; g < meshes.size(); ++g) {
+    positions[g].resize(meshes[g].positions.size());
+    eyes[g].resize(meshes[g].positions.size());
+    weights[g].resize(meshes[g].positions.size() * nLackeys);
+    (meshes[g].positions.size() > kSerialDeformVertices ? large : small).push_back(g);
+  }
+  auto deformOne = [&](std::size_t g) {
+    const DeformStats st =
+        deformMesh(frame, MeshView::of(meshes[g]), positions[g], weights[g], eyes[g]);
+    benchmark::DoNotOptimize(st.weighs);
+  };
+  const auto nSmall = std::ptrdiff_t(small.size());
+  for (auto _ : state) {
+    for (std::size_t g : large) deformOne(g);
+#pragma omp parallel for schedule(dynamic)
+    for (std::ptrdiff_t i = 0; i < nSmall; ++i) deformOne(small[std::size_t(i)]);
+    benchmark::ClobberMemory();
+  }
+  state.counters["evals"] = benchmark::Counter(double(s.vertices * nLackeys),
+                                               benchmark::Counter::kIsIterationInvariantRate);
+}
+
 // The undeformed BVH of an animated scene: built refittable on the first frame.
 void BM_BuildUndeformed(benchmark::State& state) {
   const Sequence& s = sequence();
   for (auto _ : state) {
-    Renderer r(s.refined[0], s.refined[0].lights, true);
+    Renderer r(s.refined[0], true);
     benchmark::DoNotOptimize(r.bvhBuildMs());
   }
 }
 
-// Each later frame: the scene moved in place, updateScene refits. Timed by the milliseconds
-// updateScene reports (what --stats says), not the copy of the next pose into the scene.
+// Each later frame: the scene moved in place, updateBvh refits. Timed by the milliseconds
+// updateBvh reports (what --stats says), not the copy of the next pose into the scene.
 void BM_RefitUndeformed(benchmark::State& state) {
   const Sequence& s = sequence();
   Scene scene = s.refined[0];
-  Renderer r(scene, scene.lights, true);
+  Renderer r(scene, true);
+  FrameInput posed;
+  posed.posed = true;
   int k = 0;
   for (auto _ : state) {
     k ^= 1;
@@ -176,7 +228,7 @@ void BM_RefitUndeformed(benchmark::State& state) {
       scene.meshes[g].positions = s.refined[k].meshes[g].positions;
       scene.meshes[g].normals = s.refined[k].meshes[g].normals;
     }
-    state.SetIterationTime(r.updateScene(scene.lights) * 1e-3);
+    state.SetIterationTime(r.updateBvh(posed).sceneRefitMs * 1e-3);
   }
 }
 
@@ -193,12 +245,15 @@ void BM_BuildDeformed(benchmark::State& state) {
 
 void BM_RefitDeformed(benchmark::State& state) {
   const Sequence& s = sequence();
-  Renderer r(s.refined[0], s.refined[0].lights, true);
-  r.setDeformation(&s.deformation[0]);  // the build
+  Renderer r(s.refined[0], true);
+  FrameInput in;
+  in.deformation = &s.deformation[0];
+  r.updateBvh(in);  // the build
   int k = 0;
   for (auto _ : state) {
     k ^= 1;
-    state.SetIterationTime(r.setDeformation(&s.deformation[k]) * 1e-3);
+    in.deformation = &s.deformation[k];
+    state.SetIterationTime(r.updateBvh(in).deformedMs * 1e-3);
   }
 }
 
@@ -206,6 +261,7 @@ BENCHMARK(BM_PoseScene)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Subdivide)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Weights)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DeformScene)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DeformMeshesOnePass)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildUndeformed)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RefitUndeformed)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildDeformed)->UseRealTime()->Unit(benchmark::kMillisecond);

@@ -75,9 +75,9 @@ class Job {
   void finishFrame();
 
   // The renderer's side of a frame: built on the first frame rendered (returns the seconds of
-  // posing that needed), given the frame's lights, deformation and ghosts.
+  // posing that needed), then the frame's BVH step (Renderer::updateBvh).
   double buildRenderer();
-  void updateRenderer();
+  void updateRenderer(const FrameInput& in);
 
   // Poses the scene at `t` seconds, adding the seconds to `stages` when given.
   const Scene& poseAt(double t, StageSeconds* stages = nullptr);
