@@ -68,6 +68,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (v.size() != dims) failed("wrong value size", f, double(v.size()));
     for (std::size_t d = 0; d < dims; ++d) {
       if (!std::isfinite(v[d])) failed("not finite", f, v[d]);
+      const double one = ryan::shot::evaluateCurve(keys, interp, f, d);
+      if (!(one == v[d])) failed("one component differs from the whole value", f, one);
       const double slack = 1e-9 * std::max(1.0, std::max(std::fabs(lo[d]), std::fabs(hi[d])));
       if (interp != Interp::Bezier && (v[d] < lo[d] - slack || v[d] > hi[d] + slack))
         failed("outside the keys' range", f, v[d]);

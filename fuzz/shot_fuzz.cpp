@@ -1,5 +1,5 @@
 // libFuzzer target: the input is a shot file (YAML). It is parsed as the CLI parses it, then
-// its keyed values are evaluated at a few frames, its output pattern expanded and its ghosts
+// its keyed values are evaluated at a few frames (Shot::at), its output pattern expanded and its ghosts
 // built. The scene it names must exist, so the target's folder has a small glTF under the
 // names the seeds use. docs/testing.md, "Fuzzing".
 #include <ryan/error.h>
@@ -31,12 +31,12 @@ const fs::path& folder() {
 void exercise(const ryan::Shot& shot) {
   const double first = shot.frameStart, last = shot.frameEnd;
   for (const double f : {first, last, 0.5 * (first + last), first + 0.25}) {
-    const ryan::Shot at = ryan::shotAtFrame(shot, f);
+    const ryan::Shot at = shot.at(f);
     (void)ryan::frameTime(at, f);
   }
   (void)ryan::outputName(shot, shot.frameStart);
   (void)ryan::outputName(shot, shot.frameEnd);
-  for (const ryan::GhostSpec& g : shot.ghosts) (void)ryan::ghostShot(shot, g, shot.frameStart);
+  for (const ryan::GhostSpec& g : shot.ghosts) (void)shot.ghostAt(g, shot.frameStart);
 }
 
 }  // namespace
