@@ -62,7 +62,7 @@ ryan_stage(projection DEPS ryan_scene Eigen3::Eigen OpenMP::OpenMP_CXX)
 # Neither changes a value (no reassociation, no contraction, no finite-math assumption).
 target_compile_options(ryan_projection PRIVATE -fno-math-errno -fno-trapping-math)
 ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
-ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp)
+ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp PkgConfig::LIBYAML)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
 ryan_stage(shade DEPS ryan_scene ryan_trace)
 ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR nlohmann_json::nlohmann_json)

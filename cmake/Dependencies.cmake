@@ -9,6 +9,8 @@ find_package(TinyGLTF CONFIG REQUIRED)
 # before anything is decoded (a texture memory budget).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# libyaml: the shot parser's strict second reading of the YAML (src/shot/yaml_syntax.h).
+pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET yaml-0.1)
 find_package(OpenSubdiv 3.5 REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -31,8 +31,8 @@ double finiteIn(FuzzedDataProvider& in, double range) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  const Interp interp = in.PickValueInArray({Interp::Step, Interp::Linear, Interp::Smooth,
-                                             Interp::Bezier});
+  const Interp interp =
+      in.PickValueInArray({Interp::Step, Interp::Linear, Interp::Smooth, Interp::Bezier});
   const std::size_t dims = in.ConsumeIntegralInRange<std::size_t>(1, 4);
   const std::size_t count = in.ConsumeIntegralInRange<std::size_t>(1, 12);
   // Frames and values span what a shot uses and far beyond (1e12), not float overflow.

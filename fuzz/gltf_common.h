@@ -34,8 +34,8 @@ inline void loadAndPose(const std::vector<unsigned char>& bytes, const std::stri
   LoadOptions options;
   options.textureBytes = std::uint64_t(64) << 20;  // the fuzzer's memory limit is 2 GiB
   try {
-    AnimatedScene anim = scene_detail::loadAnimatedGltf(
-        scene_detail::GltfFile(name, bytes, emptyFolder(), options));
+    AnimatedScene anim =
+        scene_detail::loadAnimatedGltf(scene_detail::GltfFile(name, bytes, emptyFolder(), options));
     if (!anim.animated()) return;
     Scene posed = anim.scene;
     for (const double t : {0.0, 0.37, anim.duration * 0.5, anim.duration, anim.duration + 1.0})

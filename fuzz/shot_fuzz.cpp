@@ -1,6 +1,6 @@
 // libFuzzer target: the input is a shot file (YAML). It is parsed as the CLI parses it, then
-// its keyed values are evaluated at a few frames (Shot::at), its output pattern expanded and its ghosts
-// built. The scene it names must exist, so the target's folder has a small glTF under the
+// its keyed values are evaluated at a few frames (Shot::at), its output pattern expanded and its
+// ghosts built. The scene it names must exist, so the target's folder has a small glTF under the
 // names the seeds use. docs/testing.md, "Fuzzing".
 #include <ryan/error.h>
 #include <ryan/log.h>

@@ -7,7 +7,7 @@ packages=(
   g++ cmake ninja-build
   libembree-dev libtbb-dev
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
-  libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libosd-dev libyaml-cpp-dev
+  libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libosd-dev libyaml-cpp-dev libyaml-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev libeigen3-dev
   python3 python3-venv clang-format
   # The Blender add-on's tests (tests/blender/): Blender, numpy for its glTF exporter,

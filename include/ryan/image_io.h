@@ -30,9 +30,14 @@ void writeExr(const std::filesystem::path& file, const Film& film, const std::ve
 // 8-bit sRGB RGBA (alpha straight, not premultiplied). Throws RenderError on failure.
 void writePng(const std::filesystem::path& file, const Film& film);
 
-// Writes `write(tempPath)` then renames the temporary file onto `file`. Removes the temporary
-// on failure. Shared by every writer.
+// Writes `write(tempPath)` then renames the temporary file onto `file`, holding an flock on the
+// temporary meanwhile. Removes the temporary on failure. Shared by every writer.
 void writeAtomically(const std::filesystem::path& file,
                      const std::function<void(const std::filesystem::path&)>& write);
+
+// `temp` (a `.NAME.tmp-PID-RANDOM` file) is a temporary no live process is writing: its
+// writer locks it until the rename (writeAtomically), so an unlocked one older than a few
+// seconds was left by a process killed mid-write.
+bool isStaleTemporary(const std::filesystem::path& temp);
 
 }  // namespace ryan

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,19 @@ struct RunCallbacks {
   std::function<void(int frame, int index, int count)> frameStarted;
   ProgressFn tileProgress;
   std::function<void(const FrameReport&)> frameFinished;
+  // Polled between the job's steps and between tiles: nonzero (the number of the signal that
+  // asked, SIGTERM or SIGINT) stops the job (JobStopped). Must be safe to call from any thread.
+  std::function<int()> stopRequested;
+};
+
+// The job stopped because stopRequested() said so: the frame being rendered was abandoned
+// (nothing of it written); every frame before it is complete on disk (docs/cli.md "Signals").
+class JobStopped : public std::runtime_error {
+ public:
+  JobStopped(int signal, int framesDone)
+      : std::runtime_error("stopped"), signal(signal), framesDone(framesDone) {}
+  int signal;
+  int framesDone;  // frames finished (rendered or skipped) before the stop
 };
 
 // Loads, validates everything (output folder writable, memory estimate) before the first

@@ -54,6 +54,9 @@ struct RenderOptions {
   int maxBounces = 1;
   static constexpr int kMaxBounces = 2;
   ProgressFn progress;
+  // Polled by the rendering threads before each tile: true skips the remaining tiles (the job
+  // is stopping and throws the film away). Must be thread-safe.
+  std::function<bool()> cancelled;
 };
 
 // One frame's deformed geometry: per Scene mesh, in the mesh's vertex order (the topology is

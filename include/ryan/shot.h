@@ -6,6 +6,7 @@
 #include <ryan/error.h>
 #include <ryan/keyed.h>
 #include <ryan/lackey.h>
+#include <ryan/read_policy.h>
 #include <ryan/scene.h>
 #include <ryan/subdivision.h>
 
@@ -177,6 +178,11 @@ struct GhostSpec {
   GhostKeys keys;
 };
 
+// Frame numbers a shot and --frames may use: wide enough for any sequence, narrow enough that
+// no frame arithmetic (a range's length, a frame plus its step) overflows an int.
+inline constexpr int kMinFrame = -1'000'000'000;
+inline constexpr int kMaxFrame = 1'000'000'000;
+
 struct Shot {
   std::filesystem::path file;   // the shot file ("" for a bare glTF)
   std::filesystem::path scene;  // resolved: relative to the shot file's folder
@@ -238,8 +244,10 @@ LackeyPose lackeyPoseFromNode(const LackeySpec& spec, const SceneCamera& camera)
 
 // Parses a shot file. Throws InputError "shot.yaml:LINE:COL: key 'a.b': message" for a YAML
 // syntax error, an unknown key (with "did you mean"), a wrong type, a value out of range or a
-// missing scene file.
-Shot loadShot(const std::filesystem::path& file);
+// missing scene file. The scene must be under the shot file's folder or one of
+// `policy.allowRead` (docs/cli.md "Security"): a shot others wrote must not make us read, or
+// tell anything about, files elsewhere.
+Shot loadShot(const std::filesystem::path& file, const ReadPolicy& policy = {});
 
 // The shot for a bare glTF on the command line: every default, name from the file's stem.
 Shot shotForScene(const std::filesystem::path& gltf);
@@ -247,6 +255,9 @@ Shot shotForScene(const std::filesystem::path& gltf);
 // render.output expanded for one frame, without extension: "{shot}.{frame:04}" with shot
 // "hallway" and frame 7 gives "hallway.0007". Throws InputError for a malformed pattern.
 std::string outputName(const Shot& shot, int frame);
+
+// `base` is outputName(shot, f) for a frame f of first..last, every step-th (a job's frames).
+bool isOutputName(const Shot& shot, const std::string& base, int first, int last, int step);
 
 // The glTF animation time of `frame` (seconds): timeOffset + timeScale * (frame - start) / fps.
 // Fractional frames (a ghost's f + offset) are not rounded.

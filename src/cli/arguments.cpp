@@ -45,6 +45,11 @@ FrameRange parseFrameRange(const std::string& text, const std::string& what) {
     if (!parseInt(s.substr(0, dash), r.first) || !parseInt(s.substr(dash + 1), r.last)) throw bad();
   }
   if (r.last < r.first) throw bad();
+  if (r.first < kMinFrame || r.last > kMaxFrame || r.step > kMaxFrame)
+    throw InputError(
+        fmt::format("{}: frame numbers are between {} and {} and a step at most {}, "
+                    "got '{}'",
+                    what, kMinFrame, kMaxFrame, kMaxFrame, text));
   return r;
 }
 

@@ -7,9 +7,11 @@
 #include <ryan/log.h>
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -195,8 +197,26 @@ void setLogSink(bool quiet) {
   });
 }
 
+// SIGTERM (a farm's scheduler) and SIGINT (Ctrl-C) ask the job to stop: it abandons the frame
+// it is rendering, writes nothing of it, and exits 128 + the signal's number. The handler only
+// records the signal; a second one gets the default action (SA_RESETHAND), for a user who
+// does not want to wait for the current step.
+std::atomic<int> stopSignal{0};
+
+void onStopSignal(int signal) { stopSignal.store(signal); }
+
+void installStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = &onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  ::sigaction(SIGTERM, &sa, nullptr);
+  ::sigaction(SIGINT, &sa, nullptr);
+}
+
 // Runs the job; errors become exit codes (docs/cli.md "Exit codes").
 int render(const Arguments& args) {
+  installStopHandlers();
   try {
     const ryan::RunOptions opt = args.options();
     Progress progress(args.quiet, ::isatty(STDERR_FILENO));
@@ -204,9 +224,17 @@ int render(const Arguments& args) {
     cb.frameStarted = [&](int f, int i, int n) { progress.frameStarted(f, i, n); };
     cb.tileProgress = [&](int done, int total) { progress.tiles(done, total); };
     cb.frameFinished = [&](const ryan::FrameReport& f) { progress.frameFinished(f); };
+    cb.stopRequested = [] { return stopSignal.load(); };
     ryan::RunReport report = ryan::runJob(opt, cb);
     if (!args.quiet) printSummary(report);
     return kExitOk;
+  } catch (const ryan::JobStopped& e) {
+    if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\r\033[K");
+    printError(
+        fmt::format("stopped by {} after {} frame(s); those are complete, the frame being "
+                    "rendered was abandoned",
+                    e.signal == SIGINT ? "SIGINT" : "SIGTERM", e.framesDone));
+    return 128 + e.signal;
   } catch (const ryan::InputError& e) {
     printError(e.what());
     return kExitBadInput;

@@ -4,12 +4,15 @@
 
 #include <ryan/error.h>
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
+#include <cstring>
 #include <fstream>
+#include <regex>
 #include <system_error>
 
 namespace ryan {
@@ -18,20 +21,20 @@ namespace fs = std::filesystem;
 namespace {
 
 // Created if missing, then probed with a file: a folder we cannot write to fails before the
-// first frame renders, not after it.
-void checkWritableFolder(const fs::path& dir) {
+// first frame renders, not after it. `what` names it in messages ("output").
+void checkWritableFolder(const fs::path& dir, const std::string& what = "output") {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec)
     throw InputError(
-        fmt::format("{}: cannot create output folder: {}", dir.string(), ec.message()));
+        fmt::format("{}: cannot create {} folder: {}", dir.string(), what, ec.message()));
   if (!fs::is_directory(dir, ec))
-    throw InputError(fmt::format("{}: output path is not a folder", dir.string()));
+    throw InputError(fmt::format("{}: {} path is not a folder", dir.string(), what));
   fs::path probe = dir / fmt::format(".ryanrender-probe-{}", ::getpid());
   {
     std::ofstream out(probe);
     if (!out)
-      throw InputError(fmt::format("{}: output folder is not writable: {}", dir.string(),
+      throw InputError(fmt::format("{}: {} folder is not writable: {}", dir.string(), what,
                                    std::generic_category().message(errno)));
   }
   fs::remove(probe, ec);
@@ -86,6 +89,46 @@ nlohmann::json frameJson(const FrameReport& f) {
   return jf;
 }
 
+// One frame's entry as it sits in the file's frame list.
+std::string indented(const nlohmann::json& frame) {
+  std::string text = "    " + frame.dump(2);
+  for (std::size_t at = 0; (at = text.find('\n', at)) != std::string::npos; at += 5)
+    text.replace(at, 1, "\n    ");
+  return text;
+}
+
+// The end of the statistics file: the close of the frame list, then the job's totals.
+std::string statsTail(const RunReport& report) {
+  const nlohmann::json totals = {{"shot", report.shot},
+                                 {"triangles", report.triangles},
+                                 {"load_seconds", report.loadSeconds},
+                                 {"bvh_build_ms", report.bvhBuildMs},
+                                 {"animated", report.animated}};
+  std::string text = "\n  ]";
+  for (const auto& [key, value] : totals.items())
+    text += fmt::format(",\n  {}: {}", nlohmann::json(key).dump(), value.dump());
+  return text + "\n}\n";
+}
+
+// Writes `bytes` at `offset` of the existing `file`, in one write where the system allows.
+void writeAt(const fs::path& file, std::uint64_t offset, const std::string& bytes) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw RenderError(fmt::format("cannot write {}: {}", file.string(), std::strerror(errno)));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::pwrite(fd, bytes.data() + done, bytes.size() - done, off_t(offset + done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = errno;
+      ::close(fd);
+      throw RenderError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
+    }
+    done += std::size_t(n);
+  }
+  ::close(fd);
+}
+
 }  // namespace
 
 FrameWriter::FrameWriter(fs::path outputDir, fs::path exportDir, fs::path statsFile)
@@ -130,22 +173,64 @@ void FrameWriter::writeExported(const fs::path& file, const std::vector<std::uin
   });
 }
 
-void FrameWriter::writeStats(const RunReport& report) const {
+int FrameWriter::removeStaleTemporaries(const std::string& base,
+                                        const std::function<bool(const fs::path&)>& ours) const {
+  std::vector<fs::path> folders{(outputDir_ / base).parent_path()};
+  if (exporting()) folders.push_back(exportFile(base).parent_path());
+  if (!statsFile_.empty())
+    folders.push_back(statsFile_.has_parent_path() ? statsFile_.parent_path() : fs::path("."));
+  static const std::regex temporary(R"(\.(.+)\.tmp-[0-9]+-[0-9a-f]{8})");
+  int removed = 0;
+  std::error_code ec;
+  for (const fs::path& dir : folders) {
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      std::smatch m;
+      if (!std::regex_match(name, m, temporary) || !ours(dir / m[1].str()) ||
+          !isStaleTemporary(it->path()))
+        continue;
+      std::error_code ignored;
+      if (fs::remove(it->path(), ignored)) ++removed;
+    }
+  }
+  return removed;
+}
+
+void FrameWriter::checkStatsFile() const {
   if (statsFile_.empty()) return;
-  nlohmann::json j;
-  j["shot"] = report.shot;
-  j["triangles"] = report.triangles;
-  j["load_seconds"] = report.loadSeconds;
-  j["bvh_build_ms"] = report.bvhBuildMs;
-  j["animated"] = report.animated;
-  j["frames"] = nlohmann::json::array();
-  for (const FrameReport& f : report.frames) j["frames"].push_back(frameJson(f));
-  writeAtomically(statsFile_, [&](const fs::path& tmp) {
-    std::ofstream out(tmp);
-    out << j.dump(2) << "\n";
-    out.close();
-    if (!out) throw RenderError(fmt::format("{}: cannot write statistics", statsFile_.string()));
-  });
+  std::error_code ec;
+  if (fs::is_directory(statsFile_, ec))
+    throw InputError(fmt::format("{}: --stats names a folder; give the statistics file's name",
+                                 statsFile_.string()));
+  checkWritableFolder(statsFile_.has_parent_path() ? statsFile_.parent_path() : fs::path("."),
+                      "statistics file's");
+}
+
+void FrameWriter::writeStats(const RunReport& report) {
+  if (statsFile_.empty()) return;
+  // The tail never gets shorter (padded with spaces, which JSON ignores): one write of the new
+  // frames and the tail replaces the old tail exactly, leaving no stale bytes after it.
+  std::string tail = statsTail(report);
+  if (tail.size() < statsTailSize_) tail.insert(tail.size() - 2, statsTailSize_ - tail.size(), ' ');
+  std::string frames;
+  for (std::size_t k = statsFrames_; k < report.frames.size(); ++k)
+    frames += (k == 0 ? "\n" : ",\n") + indented(frameJson(report.frames[k]));
+  const bool first = statsFrames_ == 0 || report.frames.size() < statsFrames_;
+  if (first) {
+    const std::string head = "{\n  \"frames\": [";
+    writeAtomically(statsFile_, [&](const fs::path& tmp) {
+      std::ofstream out(tmp);
+      out << head << frames << tail;
+      out.close();
+      if (!out) throw RenderError(fmt::format("{}: cannot write statistics", statsFile_.string()));
+    });
+    statsTailAt_ = head.size() + frames.size();
+  } else {
+    writeAt(statsFile_, statsTailAt_, frames + tail);
+    statsTailAt_ += frames.size();
+  }
+  statsFrames_ = report.frames.size();
+  statsTailSize_ = tail.size();
 }
 
 }  // namespace ryan

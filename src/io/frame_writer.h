@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,12 +41,29 @@ class FrameWriter {
                    const std::vector<Aov>& aovs, const FrameMetadata& meta) const;
   // The deformed scene's .glb bytes (src/scene's exporter makes them). Throws RenderError.
   void writeExported(const std::filesystem::path& file, const std::vector<std::uint8_t>& glb) const;
+  // Removes the temporaries a killed job left of files this job writes: `.NAME.tmp-PID-RANDOM`
+  // beside the images of the frame named `base` and its export, and beside the statistics
+  // file, when `ours(final file)` and no live process holds them (isStaleTemporary). Returns how
+  // many were removed.
+  int removeStaleTemporaries(const std::string& base,
+                             const std::function<bool(const std::filesystem::path&)>& ours) const;
+  // The statistics file, checked like the output folder: not a folder, in a folder that can be
+  // created and written. Throws InputError naming the file.
+  void checkStatsFile() const;
   // The statistics file (nothing without one) with every frame of `report` so far: called
-  // after each frame. Throws RenderError.
-  void writeStats(const RunReport& report) const;
+  // after each frame. The first call writes the whole file (atomically); later ones append the
+  // new frames and rewrite only the file's tail, in one write, so a frame costs the same
+  // whatever came before and a kill leaves valid JSON (docs/cli.md "Statistics file"). Throws
+  // RenderError.
+  void writeStats(const RunReport& report);
 
  private:
   std::filesystem::path outputDir_, exportDir_, statsFile_;
+  // What the statistics file holds: its frames, and where its tail (the closing of the frame
+  // list and the job's totals) starts and how long it is.
+  std::size_t statsFrames_ = 0;
+  std::uint64_t statsTailAt_ = 0;
+  std::size_t statsTailSize_ = 0;
 };
 
 }  // namespace ryan

@@ -1,4 +1,4 @@
-// Frame output through OpenImageIO (DESIGN.md §2 "Output"): EXR with AOV channels and the
+// Frame output through OpenImageIO (docs/output.md): EXR with AOV channels and the
 // standard camera attributes, sRGB PNG previews, both written atomically.
 #include <ryan/error.h>
 #include <ryan/image_io.h>
@@ -8,6 +8,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,9 +17,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <stdexcept>
 #include <system_error>
+#include <tuple>
 
 namespace ryan {
 namespace {
@@ -26,8 +30,10 @@ namespace fs = std::filesystem;
 using OIIO::TypeDesc;
 
 // Reserves a unique temporary name beside `file` by creating it (O_EXCL), so a folder we
-// cannot write to fails here with the system's reason, before OIIO is involved.
-fs::path createTemp(const fs::path& file) {
+// cannot write to fails here with the system's reason, before OIIO is involved. The returned
+// descriptor holds an flock on it until the temporary is renamed or removed: a later job tells
+// a live writer's temporary from one a killed process left (isStaleTemporary).
+std::pair<fs::path, int> createTemp(const fs::path& file) {
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   std::random_device rd;
   std::mt19937_64 rng((std::uint64_t(rd()) << 32) ^ rd());
@@ -36,8 +42,8 @@ fs::path createTemp(const fs::path& file) {
                                             ::getpid(), std::uint32_t(rng()));
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd >= 0) {
-      ::close(fd);
-      return temp;
+      ::flock(fd, LOCK_EX | LOCK_NB);  // just created: nobody else holds it
+      return {temp, fd};
     }
     if (errno != EEXIST || attempt > 16) throw std::runtime_error(std::strerror(errno));
   }
@@ -85,20 +91,35 @@ std::string sanitizeChannel(const std::string& name) {
 
 void writeAtomically(const fs::path& file, const std::function<void(const fs::path&)>& write) {
   fs::path temp;
+  int lock = -1;
   try {
-    temp = createTemp(file);
+    std::tie(temp, lock) = createTemp(file);
     write(temp);
     fs::rename(temp, file);  // atomic: same folder, hence same filesystem
+    ::close(lock);
   } catch (const std::exception& e) {
     if (!temp.empty()) {
       std::error_code ignored;
       fs::remove(temp, ignored);
+      ::close(lock);
     }
     // std::filesystem_error's what() repeats the paths; its code's message is the reason.
     const auto* fsError = dynamic_cast<const fs::filesystem_error*>(&e);
     throw RenderError(fmt::format("cannot write {}: {}", file.string(),
                                   fsError ? fsError->code().message() : std::string(e.what())));
   }
+}
+
+bool isStaleTemporary(const fs::path& temp) {
+  struct stat st {};
+  if (::lstat(temp.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  // Younger than this: maybe a writer between creating its temporary and locking it.
+  if (std::time(nullptr) - st.st_mtime < 5) return false;
+  const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return false;
+  const bool unlocked = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+  ::close(fd);
+  return unlocked;
 }
 
 void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& aovs,

@@ -37,13 +37,13 @@ bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
 }
 
 // The shot of the command line's input: a shot file, or a bare glTF with every default.
-Shot loadInput(const fs::path& input) {
+Shot loadInput(const fs::path& input, const ReadPolicy& policy) {
   std::error_code ec;
   if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
   if (const std::string kind = nonRegularKind(input); !kind.empty())  // a FIFO would block
     throw InputError(fmt::format("{}: is {}, not a regular file", input.string(), kind));
   if (hasExtension(input, {".gltf", ".glb"})) return shotForScene(input);
-  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input);
+  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input, policy);
   throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
                                input.string()));
 }
@@ -69,7 +69,7 @@ void applyOverrides(const RunOptions& options, RenderSettings& rs) {
 
 RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
   const auto t0 = Clock::now();
-  Shot shot = loadInput(options.input);
+  Shot shot = loadInput(options.input, options.load.read);
   const double parseSeconds = secondsSince(t0);
   RunReport report = runShot(std::move(shot), options, callbacks);
   report.loadSeconds += parseSeconds;
@@ -100,7 +100,10 @@ RunReport Job::run() {
   loadScene();
   checkKeyedFrames();
   report_.loadSeconds = secondsSince(t0);
-  for (int index = 0; index < frameCount(); ++index) runFrame(index);
+  for (int index = 0; index < frameCount(); ++index) {
+    stopIfAsked();
+    runFrame(index);
+  }
   return std::move(report_);
 }
 
@@ -126,6 +129,23 @@ void Job::preflight() {
                     "frames of {}-{} would overwrite each other",
                     source_.file.string(), rs.output, frames_.first, frames_.last));
   writer_.checkExportFolder();
+  writer_.checkStatsFile();
+  removeStaleTemporaries();
+}
+
+void Job::removeStaleTemporaries() const {
+  const auto ours = [this](const fs::path& file) {
+    if (!options_.statsFile.empty() &&
+        file.lexically_normal() == options_.statsFile.lexically_normal())
+      return true;
+    const std::string ext = file.extension().string();
+    if (ext != ".exr" && ext != ".png" && ext != ".glb") return false;
+    const fs::path dir = ext == ".glb" ? options_.exportDeformedDir : options_.outputDir;
+    const std::string base = file.lexically_relative(dir).replace_extension().string();
+    return isOutputName(source_, base, frames_.first, frames_.last, frames_.step);
+  };
+  if (const int n = writer_.removeStaleTemporaries(outputName(source_, frames_.first), ours))
+    info(fmt::format("removed {} temporary file(s) a killed render of these frames left", n));
 }
 
 void Job::loadScene() {
@@ -163,6 +183,7 @@ void Job::checkKeyedFrames() {
   if (!source_.keyed) return;
   const Scene& scene = poser_->scene();
   for (int index = 0; index < frameCount(); ++index) {
+    stopIfAsked();
     const int f = frameAt(index);
     const Shot at = source_.at(f);
     // A ghost shows another (maybe fractional) frame, or a changed lackey value: checked too,
@@ -187,6 +208,7 @@ void Job::runFrame(int index) {
     deformFrame();
     buildFrameGhosts();
     renderFrame();
+    stopIfAsked();  // the film may be missing tiles: abandon the frame, write nothing of it
     writeFrame();
   }
   finishFrame();
@@ -277,6 +299,7 @@ void Job::renderFrame() {
   ro.settings = rs;
   ro.threads = options_.threads;
   ro.progress = callbacks_.tileProgress;
+  if (callbacks_.stopRequested) ro.cancelled = [this] { return callbacks_.stopRequested() != 0; };
   // The linear and lackey views are plain linear renders: the boss's eye shades.
   ro.illumination = deformView_ ? shot_.illumination : Illumination::Boss;
   if (deformView_) ro.meshIllumination = meshIllumination(shot_, poser_->scene());  // per object
@@ -310,6 +333,11 @@ void Job::writeFrame() {
   }
   fr.writeSeconds = secondsSince(tw);
   fr.stages.write = fr.writeSeconds;
+}
+
+void Job::stopIfAsked() const {
+  if (const int signal = callbacks_.stopRequested ? callbacks_.stopRequested() : 0)
+    throw JobStopped(signal, int(report_.frames.size()));
 }
 
 void Job::finishFrame() {

@@ -38,6 +38,9 @@ class Job {
   // Checks that need no scene: memory for the frame buffers, the output folders, an output
   // pattern under which the frames would overwrite each other. Throws InputError.
   void preflight();
+  // The temporaries a killed job left of this job's files (frames in range, their exports,
+  // the statistics file), removed before the first frame: docs/output.md "Atomic writes".
+  void removeStaleTemporaries() const;
   // Loads and refines the scene, then resolves the boss, the projection, the view and the
   // lights against it (a name the scene lacks fails here, not mid-job).
   void loadScene();
@@ -73,6 +76,8 @@ class Job {
   void renderFrame();
   void writeFrame();
   void finishFrame();
+  // Throws JobStopped when the callbacks ask the job to stop.
+  void stopIfAsked() const;
 
   // The renderer's side of a frame: built on the first frame rendered (returns the seconds of
   // posing that needed), then the frame's BVH step (Renderer::updateBvh).

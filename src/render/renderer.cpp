@@ -207,7 +207,7 @@ Film Renderer::render(const FrameInput& frame, RenderStats& stats) const {
 
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   const auto t0 = std::chrono::steady_clock::now();
-  const shade::RayCounts rays = tiles.renderTiles(threads, options.progress);
+  const shade::RayCounts rays = tiles.renderTiles(threads, options.progress, options.cancelled);
   stats.renderSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stats.primaryRays = rays.primary;

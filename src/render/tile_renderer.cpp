@@ -35,7 +35,8 @@ TileRenderer::TileRenderer(const Inputs& inputs, Film& film)
   if (in_.ghosts) cameraBounds_.extend(in_.accels->ghosts()->bounds());
 }
 
-shade::RayCounts TileRenderer::renderTiles(int threads, const ProgressFn& progress) const {
+shade::RayCounts TileRenderer::renderTiles(int threads, const ProgressFn& progress,
+                                           const std::function<bool()>& cancelled) const {
   const RenderSettings& rs = *in_.settings;
   const int ts = rs.tileSize;
   const int tilesX = (rs.width + ts - 1) / ts, tilesY = (rs.height + ts - 1) / ts;
@@ -48,6 +49,7 @@ shade::RayCounts TileRenderer::renderTiles(int threads, const ProgressFn& progre
     shade::RayCounts c;
 #pragma omp for schedule(dynamic, 1)
     for (int tile = 0; tile < tiles; ++tile) {
+      if (cancelled && cancelled()) continue;
       const int x0 = (tile % tilesX) * ts, y0 = (tile / tilesX) * ts;
       renderTile(x0, y0, std::min(x0 + ts, rs.width), std::min(y0 + ts, rs.height), c);
       if (progress) {

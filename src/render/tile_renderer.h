@@ -39,7 +39,9 @@ class TileRenderer {
 
   // Renders every tile into the film on `threads` threads (OpenMP, dynamic schedule),
   // calling `progress` (serialised) after each. Returns the rays traced.
-  shade::RayCounts renderTiles(int threads, const ProgressFn& progress) const;
+  // `cancelled`, when set and true, skips the tiles not yet started.
+  shade::RayCounts renderTiles(int threads, const ProgressFn& progress,
+                               const std::function<bool()>& cancelled = {}) const;
 
  private:
   void renderTile(int x0, int y0, int x1, int y1, shade::RayCounts& c) const;

@@ -13,4 +13,8 @@ struct PatternInfo {
 
 PatternInfo checkOutputPattern(const std::string& pattern);
 
+// A regular expression (ECMAScript) matching the names `pattern` expands to with {shot} =
+// `shotName`: every frame placeholder a group "(-?[0-9]+)". `pattern` must be valid.
+std::string outputNameRegex(const std::string& pattern, const std::string& shotName);
+
 }  // namespace ryan::shot

@@ -1,4 +1,5 @@
 // The shot-file parser: docs/shot-format.md is the reference for every key read here.
+#include <ryan/read_policy.h>
 #include <ryan/shot.h>
 
 #include "shot/camera_spec.h"
@@ -9,14 +10,15 @@
 #include "shot/output_pattern.h"
 #include "shot/projection_spec.h"
 #include "shot/schema.h"
+#include "shot/yaml_syntax.h"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
-#include <cstdio>
+#include <charconv>
 #include <cstring>
-#include <memory>
+#include <regex>
 #include <system_error>
 
 namespace ryan {
@@ -41,32 +43,34 @@ SourceLocation location(const std::string& file, const YAML::Mark& mark) {
   return mark.is_null() ? location(file) : location(file, mark.line + 1, mark.column + 1);
 }
 
+// Regular files only: a FIFO or a device as the shot would block or never end.
 std::string readFile(const std::filesystem::path& file) {
   const SourceLocation where = location(file.string());
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "rb"), &std::fclose);
-  if (!f) throw InputError(where, fmt::format("cannot open: {}", std::strerror(errno)));
-  std::string text;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
-  if (std::ferror(f.get()))  // e.g. a folder: fopen succeeds, reading fails
-    throw InputError(where, fmt::format("cannot read: {}", std::strerror(errno)));
-  return text;
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(where, fmt::format("cannot read: {}", std::strerror(EISDIR)));
+  std::vector<unsigned char> bytes;
+  std::string why;
+  if (!readRegularFile(file, bytes, why))
+    throw InputError(where, fmt::format("cannot open: {}", why));
+  return std::string(bytes.begin(), bytes.end());
 }
+
+constexpr IntRange kFrames{kMinFrame, kMaxFrame};
 
 void readFrames(const Field& f, Shot& s) {
   if (!f) return;
   if (f.isScalar()) {  // `frames: 12`: that one frame
-    s.frameStart = s.frameEnd = f.asInt();
+    s.frameStart = s.frameEnd = f.asInt(kFrames);
     return;
   }
   if (!f.isMap() && !f.isNull())
     f.fail(fmt::format("expected an integer or a map of start, end, fps, got {}", f.describe()));
   const Map m = f.asMap({"start", "end", "fps", "time_offset", "time_scale"});
-  if (const Field start = m["start"]) s.frameStart = start.asInt();
+  if (const Field start = m["start"]) s.frameStart = start.asInt(kFrames);
   s.frameEnd = s.frameStart;  // a lone start renders that frame
   if (const Field end = m["end"]) {
-    s.frameEnd = end.asInt();
+    s.frameEnd = end.asInt(kFrames);
     if (s.frameEnd < s.frameStart)
       end.fail(fmt::format("expected an integer >= {} ('{}'), got {}", s.frameStart,
                            m["start"].key(), end.describe()));
@@ -182,25 +186,26 @@ void readIllumination(const Field& f, Shot& s) {
   }
 }
 
-std::vector<YAML::Node> loadYaml(const std::filesystem::path& file, const std::string& text) {
+// The shot file's one document. yaml-cpp reads it first (its messages are the ones the docs
+// show), one document only: YAML::LoadAll can loop forever (yaml_syntax.h). Then libyaml checks
+// what yaml-cpp accepted.
+YAML::Node loadYaml(const std::filesystem::path& file, const std::string& text) {
   const std::string name = file.string();
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(location(name, e.mark), "YAML syntax error: " + e.msg);
   }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+  if (const auto problem = shot::yamlProblem(text))
+    throw InputError(location(name, problem->line, problem->column), problem->message);
+  if (doc.IsNull())
     throw InputError(location(name, 1, 1), "the shot file is empty; it needs at least 'scene'");
-  if (docs.size() > 1) {
-    throw InputError(location(name, docs[1].Mark()),
-                     "a second YAML document: a shot file holds one");
-  }
-  return docs;
+  return doc;
 }
 
 // The shot as the file gives it, its keyed values evaluated at the first frame.
-Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
+Shot parse(const std::filesystem::path& file, const YAML::Node& node, const ReadPolicy& policy) {
   const std::string name = file.string();
   const Field root = Field::root(node, name);
   if (!root.isMap())
@@ -212,7 +217,12 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
   Shot s;
   s.file = file;
   const Field scene = top.require("scene");
-  std::filesystem::path scenePath = scene.asString();
+  const std::string written = scene.asString();
+  // Outside the allowed folders: refused before anything there is looked at.
+  const ResolvedInput input =
+      resolveInput(file.has_parent_path() ? file.parent_path() : ".", written, policy);
+  if (input.outside) scene.fail(fmt::format("'{}' {}", written, input.refusal));
+  std::filesystem::path scenePath = written;
   if (scenePath.is_relative()) scenePath = file.parent_path() / scenePath;
   scenePath = scenePath.lexically_normal();
   std::error_code ec;
@@ -220,6 +230,7 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
   if (!std::filesystem::exists(status)) scene.fail("file not found: " + scenePath.string());
   if (std::filesystem::is_directory(status))
     scene.fail("is a folder, not a glTF file: " + scenePath.string());
+  if (!input.refusal.empty()) scene.fail(fmt::format("{}: {}", input.refusal, scenePath.string()));
   s.scene = scenePath;
 
   s.name = file.stem().string();
@@ -296,9 +307,9 @@ auto guarded(const std::filesystem::path& file, F&& f) {
 
 }  // namespace
 
-Shot loadShot(const std::filesystem::path& file) {
+Shot loadShot(const std::filesystem::path& file, const ReadPolicy& policy) {
   const std::string text = readFile(file);
-  Shot s = guarded(file, [&] { return parse(file, loadYaml(file, text)[0]); });
+  Shot s = guarded(file, [&] { return parse(file, loadYaml(file, text), policy); });
   // A ghost's parameter is checked now, at the first frame, not when a frame shows it.
   for (const GhostSpec& g : s.ghosts)
     if (!g.parameter.empty()) (void)shot::shotForGhost(s, g, s.frameStart, false);
@@ -321,6 +332,20 @@ std::string outputName(const Shot& shot, int frame) {
     throw InputError(SourceLocation{shot.file.string(), 0, 0, "render.output"}, info.error);
   return fmt::format(fmt::runtime(shot.render.output), fmt::arg("shot", shot.name),
                      fmt::arg("frame", frame));
+}
+
+bool isOutputName(const Shot& shot, const std::string& base, int first, int last, int step) {
+  const shot::PatternInfo info = shot::checkOutputPattern(shot.render.output);
+  if (!info.error.empty()) return false;
+  if (!info.hasFrame) return base == outputName(shot, first);
+  std::smatch m;
+  const std::regex re(shot::outputNameRegex(shot.render.output, shot.name));
+  if (!std::regex_match(base, m, re)) return false;
+  int frame = 0;
+  const std::string digits = m[1].str();
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), frame);
+  return ec == std::errc() && end == digits.data() + digits.size() && frame >= first &&
+         frame <= last && (frame - first) % step == 0 && outputName(shot, frame) == base;
 }
 
 double frameTime(const Shot& shot, double frame) {
