@@ -23,7 +23,6 @@ struct ResolvedInput {
   // it may, or when there is simply no such file (found == false). A refusal of a path outside
   // the allowed folders never depends on that path: it says nothing about files there.
   std::string refusal;
-  bool outside = false;  // refused because it leads outside the allowed folders
 };
 
 // Resolves `name` against `folder`. The path is checked against the allowed folders twice:

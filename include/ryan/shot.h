@@ -6,7 +6,6 @@
 #include <ryan/error.h>
 #include <ryan/keyed.h>
 #include <ryan/lackey.h>
-#include <ryan/read_policy.h>
 #include <ryan/scene.h>
 #include <ryan/subdivision.h>
 
@@ -244,10 +243,8 @@ LackeyPose lackeyPoseFromNode(const LackeySpec& spec, const SceneCamera& camera)
 
 // Parses a shot file. Throws InputError "shot.yaml:LINE:COL: key 'a.b': message" for a YAML
 // syntax error, an unknown key (with "did you mean"), a wrong type, a value out of range or a
-// missing scene file. The scene must be under the shot file's folder or one of
-// `policy.allowRead` (docs/cli.md "Security"): a shot others wrote must not make us read, or
-// tell anything about, files elsewhere.
-Shot loadShot(const std::filesystem::path& file, const ReadPolicy& policy = {});
+// missing scene file.
+Shot loadShot(const std::filesystem::path& file);
 
 // The shot for a bare glTF on the command line: every default, name from the file's stem.
 Shot shotForScene(const std::filesystem::path& gltf);

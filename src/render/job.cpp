@@ -37,13 +37,13 @@ bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
 }
 
 // The shot of the command line's input: a shot file, or a bare glTF with every default.
-Shot loadInput(const fs::path& input, const ReadPolicy& policy) {
+Shot loadInput(const fs::path& input) {
   std::error_code ec;
   if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
   if (const std::string kind = nonRegularKind(input); !kind.empty())  // a FIFO would block
     throw InputError(fmt::format("{}: is {}, not a regular file", input.string(), kind));
   if (hasExtension(input, {".gltf", ".glb"})) return shotForScene(input);
-  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input, policy);
+  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input);
   throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
                                input.string()));
 }
@@ -69,7 +69,7 @@ void applyOverrides(const RunOptions& options, RenderSettings& rs) {
 
 RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
   const auto t0 = Clock::now();
-  Shot shot = loadInput(options.input, options.load.read);
+  Shot shot = loadInput(options.input);
   const double parseSeconds = secondsSince(t0);
   RunReport report = runShot(std::move(shot), options, callbacks);
   report.loadSeconds += parseSeconds;

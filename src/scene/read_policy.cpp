@@ -72,7 +72,6 @@ ResolvedInput resolveInput(const fs::path& folder, const std::string& name,
   p = p.lexically_normal();
   // First as written: nothing outside is looked at, so the answer tells nothing about it.
   if (!underAny(p, written) && !underAny(p, real)) {
-    out.outside = true;
     out.refusal = kOutside;
     return out;
   }
@@ -83,7 +82,6 @@ ResolvedInput resolveInput(const fs::path& folder, const std::string& name,
     return out;
   }
   if (!underAny(out.path, real)) {  // a symlink inside that points out
-    out.outside = true;
     out.refusal = std::string(kOutside) + "; it is a symbolic link that leads out";
     return out;
   }

@@ -205,7 +205,7 @@ YAML::Node loadYaml(const std::filesystem::path& file, const std::string& text) 
 }
 
 // The shot as the file gives it, its keyed values evaluated at the first frame.
-Shot parse(const std::filesystem::path& file, const YAML::Node& node, const ReadPolicy& policy) {
+Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
   const std::string name = file.string();
   const Field root = Field::root(node, name);
   if (!root.isMap())
@@ -217,12 +217,7 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node, const Read
   Shot s;
   s.file = file;
   const Field scene = top.require("scene");
-  const std::string written = scene.asString();
-  // Outside the allowed folders: refused before anything there is looked at.
-  const ResolvedInput input =
-      resolveInput(file.has_parent_path() ? file.parent_path() : ".", written, policy);
-  if (input.outside) scene.fail(fmt::format("'{}' {}", written, input.refusal));
-  std::filesystem::path scenePath = written;
+  std::filesystem::path scenePath = scene.asString();
   if (scenePath.is_relative()) scenePath = file.parent_path() / scenePath;
   scenePath = scenePath.lexically_normal();
   std::error_code ec;
@@ -230,7 +225,6 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node, const Read
   if (!std::filesystem::exists(status)) scene.fail("file not found: " + scenePath.string());
   if (std::filesystem::is_directory(status))
     scene.fail("is a folder, not a glTF file: " + scenePath.string());
-  if (!input.refusal.empty()) scene.fail(fmt::format("{}: {}", input.refusal, scenePath.string()));
   s.scene = scenePath;
 
   s.name = file.stem().string();
@@ -307,9 +301,9 @@ auto guarded(const std::filesystem::path& file, F&& f) {
 
 }  // namespace
 
-Shot loadShot(const std::filesystem::path& file, const ReadPolicy& policy) {
+Shot loadShot(const std::filesystem::path& file) {
   const std::string text = readFile(file);
-  Shot s = guarded(file, [&] { return parse(file, loadYaml(file, text), policy); });
+  Shot s = guarded(file, [&] { return parse(file, loadYaml(file, text)); });
   // A ghost's parameter is checked now, at the first frame, not when a frame shows it.
   for (const GhostSpec& g : s.ghosts)
     if (!g.parameter.empty()) (void)shot::shotForGhost(s, g, s.frameStart, false);

@@ -204,5 +204,86 @@ TEST(HostileCli, TextureMemoryBudget) {
   EXPECT_EQ(r.exitCode, 2);
 }
 
+TEST(HostileCli, ShotYamlThatYamlCppLoopsOnIsASyntaxError) {
+  // yaml-cpp 0.7.0 loops forever on these (its issue 1040): each must end within the limit.
+  Job j;
+  for (const std::string text : {",", "scene: scene.gltf\n,\n", "[a, b]\n,", "}"}) {
+    SCOPED_TRACE(text);
+    writeFile(j.job / "shot.yaml", text);
+    const RunResult r = runWithin(20, j.args());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr((j.job / "shot.yaml").string() + ":"));
+    EXPECT_THAT(r.output, HasSubstr("YAML syntax error"));
+  }
+}
+
+TEST(HostileCli, FrameNumbersOutsideTheirRangeAreExit2) {
+  const fs::path keyed = fs::path(RYAN_SOURCE_DIR) / "scenes/projection/keyed.yaml";
+  const fs::path out = scratch() / "out";
+  for (const std::string frames :
+       {"2147483647-2147483647", "=-2147483648-2147483647", "1000000001", "-1000000001-1",
+        "1-2:2147483647", "99999999999"}) {
+    SCOPED_TRACE(frames);
+    const std::string arg = frames[0] == '=' ? "--frames" + frames : "--frames " + frames;
+    const RunResult r = runWithin(20, q(keyed) + " -o " + q(out) + kSmall + arg);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("--frames: "));
+    EXPECT_FALSE(fs::exists(out) && !fs::is_empty(out));
+  }
+  // The ends of the range are frames like any other.
+  const RunResult r = runWithin(60, q(keyed) + " -o " + q(out) + kSmall +
+                                        "--format png --frames 1000000000");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "keyed.1000000000.png"));
+  // A shot's own frames are checked the same way, with the line and key.
+  Job j;
+  writeFile(j.job / "shot.yaml", "scene: scene.gltf\nframes: {start: 2147483647}\n");
+  j.gltf(triangle().text());
+  const RunResult s = runWithin(20, j.args());
+  EXPECT_EQ(s.exitCode, 2) << s.output;
+  EXPECT_THAT(s.output, HasSubstr("shot.yaml:2:"));
+  EXPECT_THAT(s.output, HasSubstr("key 'frames.start'"));
+}
+
+TEST(HostileCli, OutputPatternsStayUnderTheOutputFolder) {
+  Job j;
+  j.gltf(triangle().text());
+  for (const std::string pattern :
+       {"../outside/x.{frame:04d}", "../../x", "/tmp/ryan-abs-{frame}", "a/../../x"}) {
+    SCOPED_TRACE(pattern);
+    writeFile(j.job / "shot.yaml", "scene: scene.gltf\nrender: {output: \"" + pattern + "\"}\n");
+    FolderWatch watch(j.outside);
+    FolderWatch rootWatch(j.root);
+    const RunResult r = runWithin(20, j.args());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("shot.yaml:2:"));
+    EXPECT_THAT(r.output, HasSubstr("key 'render.output'"));
+    EXPECT_THAT(r.output, HasSubstr("outside the output folder (-o)"));
+    EXPECT_THAT(watch.events(), IsEmpty());
+    for (const std::string& e : rootWatch.events()) EXPECT_THAT(e, ::testing::EndsWith("out"));
+  }
+  EXPECT_FALSE(fs::exists("/tmp/ryan-abs-1"));
+  // A sub-folder of -o is fine.
+  writeFile(j.job / "shot.yaml", "scene: scene.gltf\nrender: {output: \"sub/x.{frame}\"}\n");
+  const RunResult r = runWithin(60, j.args() + "--format png");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(j.out / "sub" / "x.1.png"));
+}
+
+TEST(HostileCli, StatsPathIsCheckedBeforeAnyFrame) {
+  Job j;
+  j.gltf(triangle().text());
+  fs::create_directories(j.root / "folder.json");
+  RunResult r = runWithin(20, j.args() + "--stats " + q(j.root / "folder.json"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("folder.json: --stats names a folder"));
+  EXPECT_FALSE(fs::exists(j.out / "shot.0001.png")) << "a frame was written";
+  writeFile(j.root / "file", "x");
+  r = runWithin(20, j.args() + "--stats " + q(j.root / "file" / "stats.json"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr((j.root / "file").string() + ": cannot create statistics"));
+  EXPECT_FALSE(fs::exists(j.out / "shot.0001.png")) << "a frame was written";
+}
+
 }  // namespace
 }  // namespace ryan::test
