@@ -21,6 +21,14 @@ bool parseInt(std::string_view s, int& out) {
   return ec == std::errc() && p == s.data() + s.size();
 }
 
+// Frame numbers have a range (docs/cli.md) so that no frame arithmetic (a range's length, a
+// frame plus its step) overflows an int.
+void checkFrameNumber(int n, const std::string& what, const std::string& text) {
+  if (n < kMinFrame || n > kMaxFrame)
+    throw InputError(fmt::format("{}: frame numbers are from {} to {}, got {} in '{}'", what,
+                                 kMinFrame, kMaxFrame, n, text));
+}
+
 }  // namespace
 
 FrameRange parseFrameRange(const std::string& text, const std::string& what) {
@@ -45,11 +53,9 @@ FrameRange parseFrameRange(const std::string& text, const std::string& what) {
     if (!parseInt(s.substr(0, dash), r.first) || !parseInt(s.substr(dash + 1), r.last)) throw bad();
   }
   if (r.last < r.first) throw bad();
-  if (r.first < kMinFrame || r.last > kMaxFrame || r.step > kMaxFrame)
-    throw InputError(
-        fmt::format("{}: frame numbers are between {} and {} and a step at most {}, "
-                    "got '{}'",
-                    what, kMinFrame, kMaxFrame, kMaxFrame, text));
+  for (const int n : {r.first, r.last}) checkFrameNumber(n, what, text);
+  if (r.step > kMaxFrame)
+    throw InputError(fmt::format("{}: a step is at most {}, got '{}'", what, kMaxFrame, text));
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sys/stat.h>
 
 namespace ryan {
 namespace {
@@ -66,7 +67,7 @@ TEST(FrameWriter, StatisticsHoldEveryFrameSoFar) {
   none.writeStats(report);  // no --stats: no file
   EXPECT_EQ(dir.entries(), std::vector<std::string>{});
 
-  const FrameWriter writer(dir.path(), "", dir / "stats.json");
+  FrameWriter writer(dir.path(), "", dir / "stats.json");
   report.shot = "demo";
   report.triangles = 12;
   report.animated = true;
@@ -118,4 +119,32 @@ TEST(FrameWriter, StatisticsHoldEveryFrameSoFar) {
 }
 
 }  // namespace
+TEST(FrameWriter, StatisticsAreAppendedInPlaceAndValidAfterEveryFrame) {
+  // Whole once, then each frame appended where the old tail was: the file is never replaced
+  // (same inode), so a frame costs the same however many came before, and it parses each time.
+  ScratchDir dir;
+  FrameWriter writer(dir.path(), "", dir / "stats.json");
+  RunReport report;
+  report.shot = "a-much-longer-shot-name-first";
+  std::uint64_t inode = 0;
+  for (int k = 1; k <= 40; ++k) {
+    FrameReport f;
+    f.frame = k;
+    f.stats.primaryRays = std::uint64_t(k) * 1000003;
+    report.frames.push_back(f);
+    if (k == 20) report.shot = "short";  // the tail gets shorter: padded, still valid
+    writer.writeStats(report);
+    const auto j = nlohmann::json::parse(readText(dir / "stats.json"));
+    ASSERT_EQ(j["frames"].size(), std::size_t(k));
+    EXPECT_EQ(j["frames"][k - 1]["frame"], k);
+    EXPECT_EQ(j["frames"][k - 1]["primary_rays"], std::uint64_t(k) * 1000003);
+    EXPECT_EQ(j["shot"], k < 20 ? "a-much-longer-shot-name-first" : "short");
+    struct stat st {};
+    ASSERT_EQ(::stat((dir / "stats.json").c_str(), &st), 0);
+    const std::uint64_t now = st.st_ino;
+    if (k == 1) inode = now;
+    EXPECT_EQ(now, inode) << "frame " << k << " rewrote the whole file";
+  }
+}
+
 }  // namespace ryan
