@@ -129,6 +129,16 @@ void writeAt(const fs::path& file, std::uint64_t offset, const std::string& byte
   ::close(fd);
 }
 
+// A pattern may name a sub-folder of the output folder ("renders/{shot}.{frame}"; never one
+// outside it: the shot's parser refuses '..' and absolute patterns): created on first use.
+void createParent(const fs::path& file) {
+  std::error_code ec;
+  fs::create_directories(file.parent_path(), ec);
+  if (ec)
+    throw RenderError(fmt::format("cannot create folder {}: {}", file.parent_path().string(),
+                                  ec.message()));
+}
+
 }  // namespace
 
 FrameWriter::FrameWriter(fs::path outputDir, fs::path exportDir, fs::path statsFile)
@@ -157,6 +167,7 @@ fs::path FrameWriter::exportFile(const std::string& base) const {
 void FrameWriter::writeImages(const std::vector<fs::path>& files, const Film& film,
                               const std::vector<Aov>& aovs, const FrameMetadata& meta) const {
   for (const auto& path : files) {
+    createParent(path);
     if (path.extension() == ".exr")
       writeExr(path, film, aovs, meta);
     else
@@ -165,6 +176,7 @@ void FrameWriter::writeImages(const std::vector<fs::path>& files, const Film& fi
 }
 
 void FrameWriter::writeExported(const fs::path& file, const std::vector<std::uint8_t>& glb) const {
+  createParent(file);
   writeAtomically(file, [&](const fs::path& tmp) {
     std::ofstream out(tmp, std::ios::binary);
     out.write(reinterpret_cast<const char*>(glb.data()), std::streamsize(glb.size()));
