@@ -13,6 +13,7 @@
 #include "shot/yaml_syntax.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -194,6 +195,9 @@ YAML::Node loadYaml(const std::filesystem::path& file, const std::string& text) 
   YAML::Node doc;
   try {
     doc = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // its own message is "bad file"
+    throw InputError(location(name, e.mark),
+                     "YAML syntax error: nested deeper than 2000 levels; refused");
   } catch (const YAML::Exception& e) {
     throw InputError(location(name, e.mark), "YAML syntax error: " + e.msg);
   }

@@ -207,13 +207,16 @@ TEST(HostileCli, TextureMemoryBudget) {
 TEST(HostileCli, ShotYamlThatYamlCppLoopsOnIsASyntaxError) {
   // yaml-cpp 0.7.0 loops forever on these (its issue 1040): each must end within the limit.
   Job j;
-  for (const std::string text : {",", "scene: scene.gltf\n,\n", "[a, b]\n,", "}"}) {
-    SCOPED_TRACE(text);
+  // yaml-cpp recurses per nesting level: deep flows are refused, not a stack overflow.
+  const std::string deep = "scene: " + std::string(100000, '[');
+  for (const std::string text : {",", "scene: scene.gltf\n,\n", "[a, b]\n,", "}", "[:", deep}) {
+    SCOPED_TRACE(text.substr(0, 20));
     writeFile(j.job / "shot.yaml", text);
     const RunResult r = runWithin(20, j.args());
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_THAT(r.output, HasSubstr((j.job / "shot.yaml").string() + ":"));
     EXPECT_THAT(r.output, HasSubstr("YAML syntax error"));
+    if (text == deep) EXPECT_THAT(r.output, HasSubstr("nested deeper than 2000 levels"));
   }
 }
 
