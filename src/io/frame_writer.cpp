@@ -135,8 +135,8 @@ void createParent(const fs::path& file) {
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
   if (ec)
-    throw RenderError(fmt::format("cannot create folder {}: {}", file.parent_path().string(),
-                                  ec.message()));
+    throw RenderError(
+        fmt::format("cannot create folder {}: {}", file.parent_path().string(), ec.message()));
 }
 
 }  // namespace

@@ -223,9 +223,8 @@ TEST(HostileCli, ShotYamlThatYamlCppLoopsOnIsASyntaxError) {
 TEST(HostileCli, FrameNumbersOutsideTheirRangeAreExit2) {
   const fs::path keyed = fs::path(RYAN_SOURCE_DIR) / "scenes/projection/keyed.yaml";
   const fs::path out = scratch() / "out";
-  for (const std::string frames :
-       {"2147483647-2147483647", "=-2147483648-2147483647", "1000000001", "-1000000001-1",
-        "1-2:2147483647", "99999999999"}) {
+  for (const std::string frames : {"2147483647-2147483647", "=-2147483648-2147483647", "1000000001",
+                                   "-1000000001-1", "1-2:2147483647", "99999999999"}) {
     SCOPED_TRACE(frames);
     const std::string arg = frames[0] == '=' ? "--frames" + frames : "--frames " + frames;
     const RunResult r = runWithin(20, q(keyed) + " -o " + q(out) + kSmall + arg);
@@ -234,8 +233,8 @@ TEST(HostileCli, FrameNumbersOutsideTheirRangeAreExit2) {
     EXPECT_FALSE(fs::exists(out) && !fs::is_empty(out));
   }
   // The ends of the range are frames like any other.
-  const RunResult r = runWithin(60, q(keyed) + " -o " + q(out) + kSmall +
-                                        "--format png --frames 1000000000");
+  const RunResult r =
+      runWithin(60, q(keyed) + " -o " + q(out) + kSmall + "--format png --frames 1000000000");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "keyed.1000000000.png"));
   // A shot's own frames are checked the same way, with the line and key.

@@ -2,9 +2,9 @@
 // signal's number, every frame on disk whole and no temporary left; SIGKILL leaves a valid
 // statistics file; a later run removes the temporaries a killed run left of its own frames
 // (docs/cli.md "Signals").
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/file.h>
@@ -103,9 +103,18 @@ struct LongJob {
     writeFile(root / "shot.yaml", "scene: scene.gltf\nframes: {start: 1, end: 400}\n");
   }
   std::vector<std::string> args(std::vector<std::string> more = {}) const {
-    std::vector<std::string> a{(root / "shot.yaml").string(), "-o", out.string(), "-q",
-                               "--resolution", "256x256", "--spp", "16", "--threads", "1",
-                               "--format", "png"};
+    std::vector<std::string> a{(root / "shot.yaml").string(),
+                               "-o",
+                               out.string(),
+                               "-q",
+                               "--resolution",
+                               "256x256",
+                               "--spp",
+                               "16",
+                               "--threads",
+                               "1",
+                               "--format",
+                               "png"};
     a.insert(a.end(), more.begin(), more.end());
     return a;
   }
@@ -202,7 +211,8 @@ TEST(Signals, ALaterRunRemovesStaleTemporariesOfItsOwnFramesOnly) {
     Background run(args, job.root / "log");
     ASSERT_EQ(run.wait(120), 0) << run.output();
     EXPECT_FALSE(fs::exists(stale));
-    for (const fs::path& f : {young, locked, otherFrame, otherShot}) EXPECT_TRUE(fs::exists(f)) << f;
+    for (const fs::path& f : {young, locked, otherFrame, otherShot})
+      EXPECT_TRUE(fs::exists(f)) << f;
     for (const char* f : {"shot.0001.png", "shot.0002.png", "shot.0003.png"})
       EXPECT_TRUE(completePng(job.out / f)) << f;
   }

@@ -328,7 +328,8 @@ TEST(HostileGltf, JpegScansAreBounded) {
   for (int k = 0; k < 101; ++k)  // SOS headers, each followed by one byte of scan data
     jpeg.insert(jpeg.end(), {0xff, 0xda, 0, 8, 1, 1, 0, 0, 0x3f, 0, 0x00});
   jpeg.insert(jpeg.end(), {0xff, 0xd9});
-  EXPECT_THAT(imageError(jpeg, "image/jpeg"), HasSubstr("image 0: the JPEG has more than 100 scans"));
+  EXPECT_THAT(imageError(jpeg, "image/jpeg"),
+              HasSubstr("image 0: the JPEG has more than 100 scans"));
 }
 
 TEST(HostileGltf, OnlyPngAndJpegAreDecoded) {
