@@ -3,7 +3,7 @@
 #include <ryan/error.h>
 #include <ryan/image_io.h>
 
-#include "io/srgb.h"
+#include <ryan/srgb.h>
 
 #include <OpenImageIO/imageio.h>
 
@@ -212,8 +212,8 @@ void writePng(const fs::path& file, const Film& film) {
       const glm::vec4 c = film.color[i];
       // Straight alpha for PNG; where alpha is 0 the background colour is kept as is.
       const float unpremultiply = c.w > 0.0f ? 1.0f / c.w : 1.0f;
-      for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = io::encodeSrgb8(c[k] * unpremultiply);
-      pixels[i * 4 + 3] = io::encodeLinear8(c.w);
+      for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = encodeSrgb8(c[k] * unpremultiply);
+      pixels[i * 4 + 3] = encodeLinear8(c.w);
     }
     OIIO::ImageSpec spec(film.width, film.height, 4, TypeDesc::UINT8);
     spec.alpha_channel = 3;
