@@ -209,14 +209,17 @@ TEST(HostileCli, ShotYamlThatYamlCppLoopsOnIsASyntaxError) {
   Job j;
   // yaml-cpp recurses per nesting level: deep flows are refused, not a stack overflow.
   const std::string deep = "scene: " + std::string(100000, '[');
-  for (const std::string text : {",", "scene: scene.gltf\n,\n", "[a, b]\n,", "}", "[:", deep}) {
+  for (const std::string& text :
+       std::vector<std::string>{",", "scene: scene.gltf\n,\n", "[a, b]\n,", "}", "[:", deep}) {
     SCOPED_TRACE(text.substr(0, 20));
     writeFile(j.job / "shot.yaml", text);
     const RunResult r = runWithin(20, j.args());
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_THAT(r.output, HasSubstr((j.job / "shot.yaml").string() + ":"));
     EXPECT_THAT(r.output, HasSubstr("YAML syntax error"));
-    if (text == deep) EXPECT_THAT(r.output, HasSubstr("nested deeper than 2000 levels"));
+    if (text == deep) {
+      EXPECT_THAT(r.output, HasSubstr("nested deeper than 2000 levels"));
+    }
   }
 }
 
