@@ -57,21 +57,27 @@ std::string readFile(const std::filesystem::path& file) {
   return std::string(bytes.begin(), bytes.end());
 }
 
-constexpr IntRange kFrames{kMinFrame, kMaxFrame};
+// Frame numbers have a range (docs/shot-format.md "frames") so no frame arithmetic overflows.
+int frameNumber(const Field& f) {
+  const int n = f.asInt();
+  if (n < kMinFrame || n > kMaxFrame)
+    f.fail(fmt::format("expected a frame number from {} to {}, got {}", kMinFrame, kMaxFrame, n));
+  return n;
+}
 
 void readFrames(const Field& f, Shot& s) {
   if (!f) return;
   if (f.isScalar()) {  // `frames: 12`: that one frame
-    s.frameStart = s.frameEnd = f.asInt(kFrames);
+    s.frameStart = s.frameEnd = frameNumber(f);
     return;
   }
   if (!f.isMap() && !f.isNull())
     f.fail(fmt::format("expected an integer or a map of start, end, fps, got {}", f.describe()));
   const Map m = f.asMap({"start", "end", "fps", "time_offset", "time_scale"});
-  if (const Field start = m["start"]) s.frameStart = start.asInt(kFrames);
+  if (const Field start = m["start"]) s.frameStart = frameNumber(start);
   s.frameEnd = s.frameStart;  // a lone start renders that frame
   if (const Field end = m["end"]) {
-    s.frameEnd = end.asInt(kFrames);
+    s.frameEnd = frameNumber(end);
     if (s.frameEnd < s.frameStart)
       end.fail(fmt::format("expected an integer >= {} ('{}'), got {}", s.frameStart,
                            m["start"].key(), end.describe()));
