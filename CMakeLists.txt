@@ -11,6 +11,7 @@ option(RYAN_WERROR "Treat warnings as errors (CI builds with it on)" ON)
 option(RYAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RYAN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RYAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(RYAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 
 include(cmake/Dependencies.cmake)
 
@@ -20,6 +21,9 @@ if(RYAN_SANITIZE)
   target_compile_options(ryan_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                  -fno-sanitize-recover=undefined)
   target_link_options(ryan_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(RYAN_FUZZ)
+  target_compile_options(ryan_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # Public headers (include/ryan/), one concept a header.
@@ -43,14 +47,23 @@ function(ryan_stage name)
   target_link_libraries(ryan_${name} PUBLIC ryan_headers ${ARG_DEPS})
 endfunction()
 
-ryan_stage(scene DEPS TinyGLTF::TinyGLTF)
+if(RYAN_FUZZ)
+  # tinygltf's implementation compiled with coverage (fuzz/tinygltf.cpp), not Debian's .so.
+  add_library(ryan_tinygltf STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tinygltf.cpp)
+  target_compile_options(ryan_tinygltf PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_link_libraries(ryan_tinygltf PUBLIC PkgConfig::STB nlohmann_json::nlohmann_json)
+  set(RYAN_TINYGLTF ryan_tinygltf)
+else()
+  set(RYAN_TINYGLTF TinyGLTF::TinyGLTF)
+endif()
+ryan_stage(scene DEPS ${RYAN_TINYGLTF} PkgConfig::STB)
 ryan_stage(projection DEPS ryan_scene Eigen3::Eigen OpenMP::OpenMP_CXX)
 # The deformation's vertex loops (src/projection/deform.cpp, weights.cpp) vectorise only when
 # sqrt need not set errno and a comparison or division may run where its result is discarded.
 # Neither changes a value (no reassociation, no contraction, no finite-math assumption).
 target_compile_options(ryan_projection PRIVATE -fno-math-errno -fno-trapping-math)
 ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
-ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp)
+ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp PkgConfig::LIBYAML)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
 ryan_stage(shade DEPS ryan_scene ryan_trace)
 ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR PkgConfig::OpenColorIO
@@ -74,3 +87,6 @@ if(RYAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(tools)
+if(RYAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()

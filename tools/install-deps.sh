@@ -7,7 +7,7 @@ packages=(
   g++ cmake ninja-build
   libembree-dev libtbb-dev
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libopencolorio-dev
-  libglm-dev libtinygltf-dev nlohmann-json3-dev libosd-dev libyaml-cpp-dev
+  libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libosd-dev libyaml-cpp-dev libyaml-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev libeigen3-dev
   python3 python3-venv clang-format
   # The Blender add-on's tests (tests/blender/): Blender, numpy for its glTF exporter,
@@ -16,6 +16,8 @@ packages=(
   # Previews and packaging (docs/preview.md, README "Install"): the MP4 encoder and its
   # ffprobe, the font contact_sheet.py --labels draws with, the man page generator.
   ffmpeg fonts-dejavu-core help2man
+  # The fuzz preset (./dev fuzz; ./dev test runs it): clang's libFuzzer and OpenMP.
+  clang-14 libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <ryan/read_policy.h>
+
 namespace ryan {
 
 struct Bounds {
@@ -181,10 +183,24 @@ struct Scene {
   }
 };
 
-// How to read what the file does not say for certain.
+// The decoded images of one glTF may take this much (width x height x 4 bytes each) unless
+// LoadOptions says otherwise: 512 MiB, two 8k textures (docs/cli.md, --texture-memory).
+inline constexpr std::uint64_t kDefaultTextureBytes = std::uint64_t(512) << 20;
+
+// JSON nested deeper than this (arrays and objects) is refused before it is parsed: a glTF's
+// own structure needs about 8 levels, and a parser's recursion must not run out of stack.
+inline constexpr int kMaxJsonDepth = 128;
+
+// What a glTF file may make the loader read and hold. The file is untrusted (a farm renders
+// what others submit): its external buffers and images are read only from its own folder and
+// `read.allowRead` (ryan/read_policy.h), and its decoded images take at most `textureBytes`.
+//
+// Also how to read what the file does not say for certain: the units of its
+// KHR_lights_punctual intensities, photometric as the spec says, unless a shot says the tool
+// that wrote the file ignored it (`lights.units`).
 struct LoadOptions {
-  // The units of the file's KHR_lights_punctual intensities: photometric, as the spec says,
-  // unless a shot says the tool that wrote the file ignored it (`lights.units`).
+  ReadPolicy read;
+  std::uint64_t textureBytes = kDefaultTextureBytes;
   LightUnits lightUnits = LightUnits::Photometric;
 };
 

@@ -196,6 +196,11 @@ struct GhostSpec {
   GhostKeys keys;
 };
 
+// Frame numbers a shot and --frames may use: wide enough for any sequence, narrow enough that
+// no frame arithmetic (a range's length, a frame plus its step) overflows an int.
+inline constexpr int kMinFrame = -1'000'000'000;
+inline constexpr int kMaxFrame = 1'000'000'000;
+
 struct Shot {
   std::filesystem::path file;   // the shot file ("" for a bare glTF)
   std::filesystem::path scene;  // resolved: relative to the shot file's folder
@@ -272,6 +277,9 @@ Shot shotForScene(const std::filesystem::path& gltf);
 // render.output expanded for one frame, without extension: "{shot}.{frame:04}" with shot
 // "hallway" and frame 7 gives "hallway.0007". Throws InputError for a malformed pattern.
 std::string outputName(const Shot& shot, int frame);
+
+// `base` is outputName(shot, f) for a frame f of first..last, every step-th (a job's frames).
+bool isOutputName(const Shot& shot, const std::string& base, int first, int last, int step);
 
 // The glTF animation time of `frame` (seconds): timeOffset + timeScale * (frame - start) / fps.
 // Fractional frames (a ghost's f + offset) are not rounded.

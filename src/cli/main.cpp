@@ -7,10 +7,12 @@
 #include <ryan/log.h>
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -130,7 +132,9 @@ struct Arguments {
   std::string input, outDir, frames, frame, resolution, format, aovs, stats, view = "boss",
                                                                              exportDir;
   std::string progress;  // --progress: "openjd" or empty
+  std::vector<std::string> allowRead;
   int spp = 0;
+  std::uint64_t textureMiB = ryan::kDefaultTextureBytes >> 20;
   int threads = 0;
   bool skipExisting = false;
   bool quiet = false;
@@ -159,6 +163,12 @@ struct Arguments {
                    "Write each frame's deformed scene as DIR/NAME.glb (positions, weights)");
     app.add_flag("--skip-existing", skipExisting, "Skip frames whose every output file exists");
     app.add_option("--stats", stats, "Write per-frame statistics to FILE.json");
+    app.add_option("--allow-read", allowRead,
+                   "Also read files the shot or glTF names under DIR (repeatable; by default "
+                   "only files beside them are read)");
+    app.add_option("--texture-memory", textureMiB,
+                   "Decoded texture memory a glTF may use, in MiB (default 512)")
+        ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 24));
     app.add_flag("-q,--quiet", quiet, "No progress or summary (warnings and errors still shown)");
     app.add_option("--progress", progress,
                    "openjd: also print Open Job Description progress (openjd_progress: PERCENT) "
@@ -195,6 +205,13 @@ struct Arguments {
     opt.statsFile = stats;
     opt.view = ryan::parseView(view, "--view");
     opt.exportDeformedDir = exportDir;
+    for (const std::string& dir : allowRead) {
+      std::error_code ec;
+      if (!std::filesystem::is_directory(dir, ec))
+        throw ryan::InputError(fmt::format("--allow-read: '{}' is not a folder", dir));
+      opt.load.read.allowRead.push_back(dir);
+    }
+    opt.load.textureBytes = textureMiB << 20;
     return opt;
   }
 };
@@ -208,8 +225,26 @@ void setLogSink(bool quiet) {
   });
 }
 
+// SIGTERM (a farm's scheduler) and SIGINT (Ctrl-C) ask the job to stop: it abandons the frame
+// it is rendering, writes nothing of it, and exits 128 + the signal's number. The handler only
+// records the signal; a second one gets the default action (SA_RESETHAND), for a user who
+// does not want to wait for the current step.
+std::atomic<int> stopSignal{0};
+
+void onStopSignal(int signal) { stopSignal.store(signal); }
+
+void installStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = &onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  ::sigaction(SIGTERM, &sa, nullptr);
+  ::sigaction(SIGINT, &sa, nullptr);
+}
+
 // Runs the job; errors become exit codes (docs/cli.md "Exit codes").
 int render(const Arguments& args) {
+  installStopHandlers();
   try {
     const ryan::RunOptions opt = args.options();
     Progress progress(args.quiet, ::isatty(STDERR_FILENO), args.progress == "openjd");
@@ -217,9 +252,17 @@ int render(const Arguments& args) {
     cb.frameStarted = [&](int f, int i, int n) { progress.frameStarted(f, i, n); };
     cb.tileProgress = [&](int done, int total) { progress.tiles(done, total); };
     cb.frameFinished = [&](const ryan::FrameReport& f) { progress.frameFinished(f); };
+    cb.stopRequested = [] { return stopSignal.load(); };
     ryan::RunReport report = ryan::runJob(opt, cb);
     if (!args.quiet) printSummary(report);
     return kExitOk;
+  } catch (const ryan::JobStopped& e) {
+    if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\r\033[K");
+    printError(
+        fmt::format("stopped by {} after {} frame(s); those are complete, the frame being "
+                    "rendered was abandoned",
+                    e.signal == SIGINT ? "SIGINT" : "SIGTERM", e.framesDone));
+    return 128 + e.signal;
   } catch (const ryan::InputError& e) {
     printError(e.what());
     return kExitBadInput;

@@ -10,6 +10,7 @@
 #include <ryan/error.h>
 #include <ryan/gltf_export.h>
 #include <ryan/log.h>
+#include <ryan/read_policy.h>
 
 #include <fmt/format.h>
 
@@ -39,6 +40,8 @@ bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
 Shot loadInput(const fs::path& input) {
   std::error_code ec;
   if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
+  if (const std::string kind = nonRegularKind(input); !kind.empty())  // a FIFO would block
+    throw InputError(fmt::format("{}: is {}, not a regular file", input.string(), kind));
   if (hasExtension(input, {".gltf", ".glb"})) return shotForScene(input);
   if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input);
   throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
@@ -120,7 +123,10 @@ Job::~Job() = default;
 
 RunReport Job::run() {
   preflight();
-  for (int index = 0; index < frameCount(); ++index) runFrame(index);
+  for (int index = 0; index < frameCount(); ++index) {
+    stopIfAsked();
+    runFrame(index);
+  }
   return std::move(report_);
 }
 
@@ -154,11 +160,30 @@ void Job::preflight() {
                     "frames of {}-{} would overwrite each other",
                     source_.file.string(), rs.output, f.front(), f.back()));
   writer_.checkExportFolder();
+  writer_.checkStatsFile();
+  removeStaleTemporaries();
+}
+
+void Job::removeStaleTemporaries() const {
+  const auto ours = [this](const fs::path& file) {
+    if (!options_.statsFile.empty() &&
+        file.lexically_normal() == options_.statsFile.lexically_normal())
+      return true;
+    const std::string ext = file.extension().string();
+    if (ext != ".exr" && ext != ".png" && ext != ".glb") return false;
+    const fs::path dir = ext == ".glb" ? options_.exportDeformedDir : options_.outputDir;
+    const std::string base = file.lexically_relative(dir).replace_extension().string();
+    return isOutputName(source_, base, frames_.first, frames_.last, frames_.step);
+  };
+  if (const int n = writer_.removeStaleTemporaries(outputName(source_, frames_.first), ours))
+    info(fmt::format("removed {} temporary file(s) a killed render of these frames left", n));
 }
 
 void Job::loadScene() {
   // An animated file is posed per frame (docs/animation.md); a static one is loadScene's.
-  poser_ = std::make_unique<ScenePoser>(source_);
+  LoadOptions load = options_.load;
+  load.lightUnits = source_.lightUnits;  // lights.units (docs/rendering-model.md)
+  poser_ = std::make_unique<ScenePoser>(source_, load);
   report_.animated = poser_->animated();
   if (poser_->scene().meshes.empty())
     warn(fmt::format("{}: the scene has no triangles", source_.scene.string()));
@@ -191,6 +216,7 @@ void Job::checkKeyedFrames() {
   if (!source_.keyed) return;
   const Scene& scene = poser_->scene();
   for (int index = 0; index < frameCount(); ++index) {
+    stopIfAsked();
     const int f = frameAt(index);
     const Shot at = source_.at(f);
     // A ghost shows another (maybe fractional) frame, or a changed lackey value: checked too,
@@ -217,6 +243,7 @@ void Job::runFrame(int index) {
     deformFrame();
     buildFrameGhosts();
     renderFrame();
+    stopIfAsked();  // the film may be missing tiles: abandon the frame, write nothing of it
     writeFrame();
   }
   finishFrame();
@@ -318,6 +345,7 @@ void Job::renderFrame() {
   ro.settings = rs;
   ro.threads = options_.threads;
   ro.progress = callbacks_.tileProgress;
+  if (callbacks_.stopRequested) ro.cancelled = [this] { return callbacks_.stopRequested() != 0; };
   // The linear and lackey views are plain linear renders: the boss's eye shades.
   ro.illumination = deformView_ ? shot_.illumination : Illumination::Boss;
   if (deformView_) ro.meshIllumination = meshIllumination(shot_, poser_->scene());  // per object
@@ -352,6 +380,11 @@ void Job::writeFrame() {
   }
   fr.writeSeconds = secondsSince(tw);
   fr.stages.write = fr.writeSeconds;
+}
+
+void Job::stopIfAsked() const {
+  if (const int signal = callbacks_.stopRequested ? callbacks_.stopRequested() : 0)
+    throw JobStopped(signal, int(report_.frames.size()));
 }
 
 void Job::finishFrame() {

@@ -22,8 +22,9 @@ class ScenePoser {
   };
 
   // Loads the shot's scene and keeps the animations the shot plays (all by default), posed at
-  // t = 0. Throws InputError naming the file (or the shot's `animation` key).
-  explicit ScenePoser(const Shot& shot);
+  // t = 0; `load` bounds what the glTF may make the loader read. Throws InputError naming the
+  // file (or the shot's `animation` key).
+  explicit ScenePoser(const Shot& shot, const LoadOptions& load = {});
   ScenePoser(const ScenePoser&) = delete;
   ScenePoser& operator=(const ScenePoser&) = delete;
 

@@ -34,8 +34,7 @@ bool posable(const tinygltf::Model& model) {
 
 class Loader {
  public:
-  Loader(const std::filesystem::path& file, const LoadOptions& options, AnimatedScene* keep)
-      : file_(file), options_(options), keep_(keep) {}
+  Loader(GltfFile&& file, AnimatedScene* keep) : file_(std::move(file)), keep_(keep) {}
 
   Scene load() {
     checkExtensions();
@@ -145,14 +144,18 @@ class Loader {
 }  // namespace
 
 Scene loadScene(const std::filesystem::path& file, const LoadOptions& options) {
-  return Loader(file, options, nullptr).load();
+  return Loader(GltfFile(file, options), nullptr).load();
+}
+
+AnimatedScene scene_detail::loadAnimatedGltf(GltfFile&& file) {
+  AnimatedScene anim;
+  anim.scene = Loader(std::move(file), &anim).load();
+  finishAnimatedScene(anim);
+  return anim;
 }
 
 AnimatedScene loadAnimatedScene(const std::filesystem::path& file, const LoadOptions& options) {
-  AnimatedScene anim;
-  anim.scene = Loader(file, options, &anim).load();
-  finishAnimatedScene(anim);
-  return anim;
+  return loadAnimatedGltf(GltfFile(file, options));
 }
 
 }  // namespace ryan
