@@ -61,6 +61,7 @@ struct NodeRest {
 };
 
 struct Skin {
+  std::string name;                    // as the file gives it (may be empty)
   std::vector<int> joints;             // node indices
   std::vector<glm::mat4> inverseBind;  // one per joint (identity when the file has none)
   int skeleton = -1;                   // informative only: joints carry world matrices

@@ -51,6 +51,10 @@ struct RunCallbacks {
   std::function<void(const FrameReport&)> frameFinished;
 };
 
+// The shot of a command-line input: a shot file (.yaml, .yml), or a bare glTF (.gltf, .glb)
+// with every default (shotForScene). Throws InputError for a missing file or another extension.
+Shot loadInput(const std::filesystem::path& input);
+
 // Loads, validates everything (output folder writable, memory estimate) before the first
 // frame, then renders and writes each frame. Throws InputError (bad input, exit 2) or
 // RenderError (exit 1).

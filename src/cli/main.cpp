@@ -3,6 +3,7 @@
 #include "cli/arguments.h"
 
 #include <ryan/error.h>
+#include <ryan/inspect.h>
 #include <ryan/job.h>
 #include <ryan/log.h>
 
@@ -15,6 +16,7 @@
 #include <iostream>
 #include <mutex>
 #include <new>
+#include <string_view>
 
 namespace {
 
@@ -207,9 +209,42 @@ int render(const Arguments& args) {
   }
 }
 
+// `ryanrender inspect INPUT [--json]` (docs/cli.md "inspect"): the scene and the shot's
+// projection at its first frame, on stdout.
+int inspectCommand(int argc, char** argv) {
+  CLI::App app{"ryanrender inspect: what a shot can name in a scene (nodes, cameras, joints, "
+               "attributes) and what its lackeys select",
+               "ryanrender inspect"};
+  std::string input;
+  bool json = false;
+  app.add_option("input", input, "Shot file (.yaml) or glTF scene (.gltf, .glb)")->required();
+  app.add_flag("--json", json, "Print JSON (docs/cli.md \"inspect\") instead of text");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    printError(e.what());
+    return kExitBadInput;
+  }
+  setLogSink(true);
+  try {
+    const ryan::Inspection in = ryan::inspect(input);
+    std::fputs((json ? ryan::inspectionJson(in) : ryan::inspectionText(in)).c_str(), stdout);
+    return kExitOk;
+  } catch (const ryan::InputError& e) {
+    printError(e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    printError(fmt::format("internal error: {}", e.what()));
+    return kExitFailure;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "inspect") return inspectCommand(argc - 1, argv + 1);
   CLI::App app{"ryanrender: batch ray tracer for non-linear projections (Coleman & Singh, RYAN)",
                "ryanrender"};
   Arguments args;

@@ -32,6 +32,22 @@ MeshView MeshView::of(const Mesh& mesh) {
   return v;
 }
 
+const float* paintedValues(const PaintedWeight& pw, const MeshView& mesh, std::size_t& stride) {
+  const std::size_t count = mesh.positions.size();
+  if (pw.attribute == "COLOR_0") {
+    if (mesh.colors.size() != count || pw.channel < 0 || pw.channel >= 4) return nullptr;
+    stride = 4;
+    return &mesh.colors.data()->x + pw.channel;
+  }
+  if (!mesh.custom) return nullptr;
+  const auto it = mesh.custom->find(pw.attribute);
+  if (it == mesh.custom->end() || it->second.components <= 0 ||
+      it->second.values.size() != count * std::size_t(it->second.components))
+    return nullptr;
+  stride = std::size_t(it->second.components);
+  return it->second.values.data();
+}
+
 namespace {
 
 using detail::BlockScratch;
@@ -87,24 +103,6 @@ struct TermPlan {
   std::vector<const glm::dmat4*> logA;         // log blend: log Â
   std::vector<const Constraint*> constraints;  // PerVertex: the blended set
 };
-
-// The painted weight's values on this mesh (§2.2): a COLOR_0 channel or the first component of
-// a custom attribute; null where the mesh does not have it.
-const float* paintedValues(const PaintedWeight& pw, const MeshView& mesh, std::size_t& stride) {
-  const std::size_t count = mesh.positions.size();
-  if (pw.attribute == "COLOR_0") {
-    if (mesh.colors.size() != count || pw.channel < 0 || pw.channel >= 4) return nullptr;
-    stride = 4;
-    return &mesh.colors.data()->x + pw.channel;
-  }
-  if (!mesh.custom) return nullptr;
-  const auto it = mesh.custom->find(pw.attribute);
-  if (it == mesh.custom->end() || it->second.components <= 0 ||
-      it->second.values.size() != count * std::size_t(it->second.components))
-    return nullptr;
-  stride = std::size_t(it->second.components);
-  return it->second.values.data();
-}
 
 // The matrices of the term's path cameras for this mesh (Eq. 3): A with the one constraint
 // that applies, or the constraints to blend per vertex (§2.1 end).

@@ -35,16 +35,6 @@ bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
   return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
 }
 
-// The shot of the command line's input: a shot file, or a bare glTF with every default.
-Shot loadInput(const fs::path& input) {
-  std::error_code ec;
-  if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
-  if (hasExtension(input, {".gltf", ".glb"})) return shotForScene(input);
-  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input);
-  throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
-                               input.string()));
-}
-
 std::string lackeyNames(const Shot& shot) {
   std::string names;
   for (const auto& l : shot.lackeys)
@@ -63,6 +53,15 @@ void applyOverrides(const RunOptions& options, RenderSettings& rs) {
 }
 
 }  // namespace
+
+Shot loadInput(const fs::path& input) {
+  std::error_code ec;
+  if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
+  if (hasExtension(input, {".gltf", ".glb"})) return shotForScene(input);
+  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input);
+  throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
+                               input.string()));
+}
 
 RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
   const auto t0 = Clock::now();

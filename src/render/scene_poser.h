@@ -39,6 +39,10 @@ class ScenePoser {
   // poser's lifetime: the renderer keeps a reference to it.
   const Scene& scene() const { return scene_; }
 
+  // What the loader kept for posing: skins (joint nodes), animations, per-mesh sources. Its
+  // `scene` is not the rendered one (use scene()).
+  const AnimatedScene& animation() const { return anim_; }
+
   // Poses the scene at `t` seconds in place and returns it; a static scene is returned as is.
   // `spent`, when given, gets the seconds of posing and of refining added.
   const Scene& at(double t, Seconds* spent = nullptr);

@@ -272,6 +272,7 @@ std::vector<Skin> readSkins(const GltfFile& file) {
       if (j < 0 || std::size_t(j) >= file.model.nodes.size())
         file.fail(fmt::format("{}: joint node {} does not exist (the file has {} nodes)", who, j,
                               file.model.nodes.size()));
+    out.name = sk.name;
     out.joints = sk.joints;
     out.skeleton = sk.skeleton;
     out.inverseBind.assign(sk.joints.size(), glm::mat4(1.0f));
