@@ -113,6 +113,13 @@ AnimatedScene loadAnimatedScene(const std::filesystem::path& file);
 void selectAnimations(AnimatedScene& anim, const std::vector<std::string>& names,
                       const SourceLocation& where);
 
+// Per vertex of anim.scene.meshes[mesh], the share of its skin weights on the joint nodes
+// marked in `joints` (indexed by node; weights normalised by their sum), for a lackey's
+// `weights.joints` (issue 12). A rigid mesh follows its nearest ancestor node that is some
+// skin's joint: 1 everywhere when that joint is marked. Empty: the mesh has no such influence.
+std::vector<float> jointInfluence(const AnimatedScene& anim, std::size_t mesh,
+                                  const std::vector<bool>& joints);
+
 // Poses the scene at `timeSeconds`: `out` must be anim.scene or a previous pose of it (same
 // meshes and vertex counts); updated in place are node local/world matrices, the positions,
 // normals and tangents of the meshes that animate, cameras, lights and bounds. Morph weights

@@ -52,6 +52,24 @@ struct PaintedWeight {
   int channel = 0;  // COLOR_0 only: 0 = R, 1 = G, 2 = B, 3 = A
 };
 
+// Skin weights (issue 12; docs/shot-format.md "weights.joints"): per vertex, the sum s of its
+// skin weights on the named joints (and on every joint below them when `children`), so a
+// character's head can be selected though the character is one mesh; a rigid mesh follows its
+// nearest joint ancestor (s = 1 when that joint is named). The term is 0 at s <= low, 1 at
+// s >= high, falloff between (the defaults give s itself). The weight follows the skin: it is
+// a property of the vertex, evaluated on the undeformed pose like every term.
+struct JointWeight {
+  std::vector<std::string> names;  // joint node names / glob patterns
+  bool children = false;
+  float low = 0.0f;
+  float high = 1.0f;
+  Falloff falloff = Falloff::Linear;
+};
+
+// The custom vertex attribute holding a lackey's joint sum s per vertex (the scene stage fills
+// it from the skins, subdivision refines it like any attribute): this prefix + the lackey name.
+inline constexpr const char* kJointWeightAttribute = "_ryan_joints:";
+
 enum class BlendMode { Linear, Log };
 
 // The lackey's linear camera. Near, far, depth range and aspect default to the boss's
@@ -76,10 +94,12 @@ struct Lackey {
 
   // Weight terms (§2.2); absent ones do not limit the weight.
   std::vector<std::string> selection;  // node names / glob patterns; empty: every object
+  std::vector<std::string> materials;  // material names / glob patterns; empty: every material
   std::optional<CentreOfInterest> centreOfInterest;
   std::optional<DirectionCone> direction;
   std::optional<FacingRatio> facing;
   std::optional<PaintedWeight> painted;
+  std::optional<JointWeight> joints;
 
   std::vector<Constraint> constraints;  // this lackey only (per object per lackey)
 
@@ -94,6 +114,25 @@ struct Lackey {
 // +Y up; yfov, and aspect, near, far where the node gives them. Throws InputError "<what>: ..."
 // for an orthographic camera or a degenerate matrix.
 LackeyPose lackeyPoseFromCamera(const SceneCamera& camera, const std::string& what);
+
+// An orbit lackey (issue 12; docs/shot-format.md "orbit"): the boss camera turned rigidly about
+// a pivot, so the pivot stays where the boss sees it, then dollied towards it and zoomed about
+// its image point. Angles in radians: yaw about the boss's up axis, pitch about its right axis
+// (both through the pivot), roll about the line from the eye to the pivot; applied as
+// R = R_yaw · R_pitch · R_roll.
+struct Orbit {
+  float yaw = 0.0f, pitch = 0.0f, roll = 0.0f;
+  float dolly = 1.0f;  // the eye's distance to the pivot, times this (< 1: closer)
+  float zoom = 1.0f;   // image magnification about the pivot's image point (> 1: closer)
+};
+
+// Sets lackey.pose (eye, target, up, fov; aspect unset) and lackey.filmbox from the boss and
+// the orbit. Every rigid turn about the pivot keeps its coordinates in the camera's frame, and
+// the dolly moves the eye along the pivot's line of sight, so the pivot projects to the same
+// point through the lackey as through the boss; the zoom scales the filmbox about that point.
+// Throws InputError "<what>: ..." for an orthographic boss or a pivot not in front of it.
+void orbitLackey(const Camera& boss, const glm::vec3& pivot, const Orbit& orbit, Lackey& lackey,
+                 const std::string& what);
 
 // The lackey's camera S_i = V_i M_i C_i, its defaults taken from the boss. Throws InputError
 // "lackey 'NAME': ..." for a degenerate pose, fov, clip range, filmbox or depth range.

@@ -115,13 +115,14 @@ glm::vec3 virtualEye(const FrameProjection& projection, std::span<const float> w
 
 // The vertices of one mesh, undeformed, world space.
 struct MeshView {
-  std::string_view name;  // the glTF node's name (selection and constraint scopes)
+  std::string_view name;      // the glTF node's name (selection and constraint scopes)
+  std::string_view material;  // its material's name (weights.materials); "" for the default
   std::span<const glm::vec3> positions;
   std::span<const glm::vec3> normals;  // same count, or empty (facing terms then see N = 0)
   std::span<const glm::vec4> colors;   // COLOR_0 or empty
   const std::map<std::string, CustomAttribute>* custom = nullptr;
 
-  static MeshView of(const Mesh& mesh);
+  static MeshView of(const Mesh& mesh, std::string_view material = {});
 };
 
 // The painted weight's values on `mesh` (§2.2): a COLOR_0 channel or the first component of a

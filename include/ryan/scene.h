@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ryan {
@@ -153,6 +154,13 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<SceneCamera> cameras;
   Bounds bounds;  // of every mesh's world-space positions
+
+  // The name of a mesh's material ("" for the default material).
+  std::string_view materialName(const Mesh& m) const {
+    return m.material >= 0 && std::size_t(m.material) < materials.size()
+               ? std::string_view(materials[std::size_t(m.material)].name)
+               : std::string_view();
+  }
 
   std::size_t triangleCount() const {
     std::size_t n = 0;

@@ -121,7 +121,21 @@ struct LackeyKeys {
   std::optional<Keyed<double>> coiInner, coiOuter;
   std::optional<Keyed<double>> directionInner, directionOuter;  // weights.direction, degrees
   std::optional<Keyed<double>> facingLow, facingHigh;           // weights.facing
+  std::optional<Keyed<double>> jointsLow, jointsHigh;           // weights.joints
+  std::optional<Keyed<glm::vec3>> orbitPivot;                   // orbit
+  std::optional<Keyed<double>> orbitYaw, orbitPitch, orbitRoll, orbitDolly, orbitZoom;
 };
+
+// `orbit:` (docs/shot-format.md "orbit"): the lackey is the boss camera turned about a pivot
+// (orbitLackey), resolved per frame against the boss and the scene (a node's or joint's
+// position follows its animation).
+struct OrbitSpec {
+  std::string node;  // the pivot's node (`node:` or `joint:`); empty: `pivot`
+  bool joint = false;
+  glm::vec3 pivot{0.0f};  // at the shot's frame, when no node
+  Orbit orbit;            // at the shot's frame, radians
+  SourceLocation where;
+  SourceLocation nodeWhere;};
 
 // A lackey as the shot gives it: the projection's description plus what can only be checked
 // against the scene (camera node, node names, painted attributes).
@@ -136,6 +150,9 @@ struct LackeySpec {
   SourceLocation cameraNodeWhere;           // of `node`'s value
   SourceLocation selectionWhere;            // of `weights.select`
   SourceLocation paintedWhere;              // of `weights.painted`
+  SourceLocation jointsWhere;               // of `weights.joints` (names no joint: errors)
+  SourceLocation materialsWhere;            // of `weights.materials`
+  std::optional<OrbitSpec> orbit;           // the pose is the boss's, turned (no eye/node)
   SourceLocation parentWhere;               // of `parent`
   SourceLocation blendWhere;                // of `blend` (a log blend excludes a chain)
   LackeyKeys keys;

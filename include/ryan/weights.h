@@ -23,8 +23,9 @@ float bandWeight(float x, float inner, float outer, Falloff kind);
 // '*' (any run) and '?' (one character) glob match of a whole node name; no wildcard: equality.
 bool globMatch(std::string_view pattern, std::string_view name);
 
-// The selection term for a node name: 1 if `patterns` is empty or one matches, else 0.
-bool selected(const Lackey& lackey, std::string_view nodeName);
+// The selection term of a mesh: its node name matches one of lackey.selection (or that is
+// empty) and its material's name one of lackey.materials (or that is empty).
+bool selected(const Lackey& lackey, std::string_view nodeName, std::string_view material = {});
 
 float centreOfInterestWeight(const CentreOfInterest& c, const glm::vec3& p);
 // eye and unit axis of the lackey's camera.
@@ -32,6 +33,9 @@ float directionWeight(const DirectionCone& d, const glm::vec3& eye, const glm::v
                       const glm::vec3& p);
 float facingWeight(const FacingRatio& f, const glm::vec3& eye, const glm::vec3& axis,
                    const glm::vec3& p, const glm::vec3& n);
+
+// The joints term of a vertex whose skin weights on the named joints sum to `s`.
+float jointWeight(const JointWeight& j, float s);
 
 // Everything but selection and painting, for a point the lackey selects:
 // gain * product of the terms, clamped to [0, 1]. `painted` is the painted value (1 if none).

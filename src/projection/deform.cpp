@@ -22,9 +22,10 @@
 
 namespace ryan {
 
-MeshView MeshView::of(const Mesh& mesh) {
+MeshView MeshView::of(const Mesh& mesh, std::string_view material) {
   MeshView v;
   v.name = mesh.name;
+  v.material = material;
   v.positions = mesh.positions;
   v.normals = mesh.normals;
   v.colors = mesh.colors;
@@ -98,6 +99,7 @@ struct TermPlan {
   std::vector<glm::dvec3> eyes;    // per path camera (the virtual eye walks them)
   const float* painted = nullptr;  // first component of vertex v at painted[v * stride]
   std::size_t paintedStride = 0;
+  std::vector<float> ownPainted;  // the joints term (times the painted one): `painted` points here
   ConstraintMode mode = ConstraintMode::Single;
   std::vector<PathMatrix> a;                   // per path camera: A (with its single constraint)
   std::vector<const glm::dmat4*> logA;         // log blend: log Â
@@ -127,6 +129,28 @@ void planConstraints(const FrameProjection& projection, const MeshView& mesh, st
   }
 }
 
+// The joints term (issue 12) enters the blend as a painted weight does: per vertex, its value
+// times the painted one, computed once per mesh. A mesh without skin weights on the joints has
+// no such attribute: weight 0 there.
+void planJoints(const Lackey& lackey, const MeshView& mesh, TermPlan& plan) {
+  PaintedWeight sum;
+  sum.attribute = kJointWeightAttribute + lackey.name;
+  std::size_t stride = 0;
+  const float* s = paintedValues(sum, mesh, stride);
+  if (!s) {
+    plan.active = false;
+    return;
+  }
+  const std::size_t n = mesh.positions.size();
+  plan.ownPainted.resize(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const float painted = plan.painted ? plan.painted[v * plan.paintedStride] : 1.0f;
+    plan.ownPainted[v] = jointWeight(*lackey.joints, s[v * stride]) * painted;
+  }
+  plan.painted = plan.ownPainted.data();
+  plan.paintedStride = 1;
+}
+
 TermPlan planTerm(const FrameProjection& projection, const MeshView& mesh, std::size_t t) {
   TermPlan plan;
   const ProjectionTerm& term = projection.terms()[t];
@@ -138,11 +162,12 @@ TermPlan planTerm(const FrameProjection& projection, const MeshView& mesh, std::
   plan.eye = term.path.back().camera.eye();
   plan.axis = term.path.back().camera.forward();
   for (const PathCamera& pc : term.path) plan.eyes.push_back(glm::dvec3(pc.camera.eye()));
-  plan.active = selected(lackey, mesh.name) && lackey.gain > 0.0f;
+  plan.active = selected(lackey, mesh.name, mesh.material) && lackey.gain > 0.0f;
   if (plan.active && lackey.painted) {
     plan.painted = paintedValues(*lackey.painted, mesh, plan.paintedStride);
     if (!plan.painted) plan.active = false;  // not painted here: weight 0
   }
+  if (plan.active && lackey.joints) planJoints(lackey, mesh, plan);
   if (plan.active && plan.deform) planConstraints(projection, mesh, t, plan);
   return plan;
 }

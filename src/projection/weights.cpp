@@ -54,10 +54,23 @@ bool globMatch(std::string_view pattern, std::string_view name) {
   return p == pattern.size();
 }
 
-bool selected(const Lackey& lackey, std::string_view nodeName) {
-  if (lackey.selection.empty()) return true;
-  return std::any_of(lackey.selection.begin(), lackey.selection.end(),
-                     [&](const std::string& pat) { return globMatch(pat, nodeName); });
+namespace {
+
+bool anyMatch(const std::vector<std::string>& patterns, std::string_view name) {
+  return patterns.empty() || std::any_of(patterns.begin(), patterns.end(), [&](const std::string& p) {
+           return globMatch(p, name);
+         });
+}
+
+}  // namespace
+
+bool selected(const Lackey& lackey, std::string_view nodeName, std::string_view material) {
+  return anyMatch(lackey.selection, nodeName) && anyMatch(lackey.materials, material);
+}
+
+float jointWeight(const JointWeight& j, float s) {
+  // 1 at s >= high (the inner edge), 0 at s <= low: a band on -s, as the facing ratio's.
+  return bandWeight(-s, -j.high, -j.low, j.falloff);
 }
 
 float centreOfInterestWeight(const CentreOfInterest& c, const glm::vec3& p) {

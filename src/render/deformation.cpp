@@ -26,10 +26,11 @@ namespace {
 
 // Whether some lackey can give this mesh a weight: selected, with a positive gain. Others
 // would get weight 0 everywhere (P' = P), so deformMesh is not run on them at all.
-bool touched(const FrameProjection& frame, const Mesh& mesh) {
+bool touched(const FrameProjection& frame, const Scene& scene, const Mesh& mesh) {
   for (std::size_t i = 0; i < frame.lackeyCount(); ++i) {
     const Lackey& l = frame.setup().lackeys[i];
-    if (!frame.pathOnly(int(i)) && l.gain > 0.0f && selected(l, mesh.name)) return true;
+    if (!frame.pathOnly(int(i)) && l.gain > 0.0f && selected(l, mesh.name, scene.materialName(mesh)))
+      return true;
   }
   return false;
 }
@@ -73,14 +74,15 @@ WeightUse weightUse(const FrameProjection& frame, const std::vector<float>& w) {
 
 // One mesh: weights and P' (deformMesh), then the virtual eye per vertex, into mesh g's
 // buffers of `d`.
-void deformOne(const FrameProjection& frame, const Mesh& mesh, std::size_t g, Deformation& d) {
+void deformOne(const FrameProjection& frame, const Scene& scene, std::size_t g, Deformation& d) {
+  const Mesh& mesh = scene.meshes[g];
   const std::size_t nLackeys = frame.lackeyCount();
   const std::size_t n = mesh.positions.size();
   std::vector<glm::vec3>& p = d.positions[g];
   std::vector<float>& w = d.weights[g];
   p.resize(n);
   w.resize(n * nLackeys);
-  deformMesh(frame, MeshView::of(mesh), p, w);
+  deformMesh(frame, MeshView::of(mesh, scene.materialName(mesh)), p, w);
 
   const WeightUse use = weightUse(frame, w);
   if (!use.weighs) {  // every weight 0 (e.g. outside every centre of interest): P' = P
@@ -133,11 +135,11 @@ Deformation deformScene(const FrameProjection& frame, const Scene& scene) {
   std::vector<std::size_t> small, large;
   for (std::size_t g = 0; g < scene.meshes.size(); ++g) {
     const std::size_t n = scene.meshes[g].positions.size();
-    if (n == 0 || !touched(frame, scene.meshes[g])) continue;
+    if (n == 0 || !touched(frame, scene, scene.meshes[g])) continue;
     (n > kSerialDeformVertices ? large : small).push_back(g);
   }
-  for (std::size_t g : large) deformOne(frame, scene.meshes[g], g, d);
-  parallelEach(small, [&](std::size_t g) { deformOne(frame, scene.meshes[g], g, d); });
+  for (std::size_t g : large) deformOne(frame, scene, g, d);
+  parallelEach(small, [&](std::size_t g) { deformOne(frame, scene, g, d); });
   return d;
 }
 

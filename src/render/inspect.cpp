@@ -152,21 +152,31 @@ void addAttributes(const Scene& scene, Inspection& out) {
   };
   for (const Mesh& m : scene.meshes) {
     if (!m.colors.empty()) add("COLOR_0", 4, m.name);
-    for (const auto& [name, attr] : m.custom) add(name, attr.components, m.name);
+    for (const auto& [name, attr] : m.custom)
+      if (name.rfind(kJointWeightAttribute, 0) != 0) add(name, attr.components, m.name);  // ours
   }
   for (auto& [name, a] : byName) out.attributes.push_back(std::move(a));
 }
 
-// Vertex counts of a lackey's terms, each alone among its selected vertices.
+// Vertex counts of a lackey's terms: `select` by node name; each other term alone among the
+// vertices of the meshes both node and material selection take.
 std::vector<TermCount> termCounts(const Lackey& l, const Camera& cam, const Scene& scene,
                                   std::size_t effective) {
-  std::size_t sel = 0, coi = 0, dir = 0, facing = 0, painted = 0;
+  std::size_t sel = 0, mats = 0, joints = 0, coi = 0, dir = 0, facing = 0, painted = 0;
   const glm::vec3 eye = cam.eye(), axis = cam.forward();
+  PaintedWeight jointSum;
+  jointSum.attribute = kJointWeightAttribute + l.name;
+  Lackey byNode = l;  // `select` alone
+  byNode.materials.clear();
   for (const Mesh& m : scene.meshes) {
-    if (!selected(l, m.name)) continue;
+    if (!selected(byNode, m.name)) continue;
     sel += m.positions.size();
-    std::size_t stride = 0;
-    const float* values = l.painted ? paintedValues(*l.painted, MeshView::of(m), stride) : nullptr;
+    const MeshView view = MeshView::of(m, scene.materialName(m));
+    if (!selected(l, view.name, view.material)) continue;
+    mats += m.positions.size();
+    std::size_t stride = 0, jointStride = 0;
+    const float* values = l.painted ? paintedValues(*l.painted, view, stride) : nullptr;
+    const float* s = l.joints ? paintedValues(jointSum, view, jointStride) : nullptr;
     for (std::size_t v = 0; v < m.positions.size(); ++v) {
       const glm::vec3& p = m.positions[v];
       const glm::vec3 n = v < m.normals.size() ? m.normals[v] : glm::vec3(0.0f);
@@ -174,9 +184,12 @@ std::vector<TermCount> termCounts(const Lackey& l, const Camera& cam, const Scen
       if (l.direction && directionWeight(*l.direction, eye, axis, p) > 0.0f) ++dir;
       if (l.facing && facingWeight(*l.facing, eye, axis, p, n) > 0.0f) ++facing;
       if (values && values[v * stride] > 0.0f) ++painted;
+      if (s && jointWeight(*l.joints, s[v * jointStride]) > 0.0f) ++joints;
     }
   }
   std::vector<TermCount> out{{"select", sel}};
+  if (!l.materials.empty()) out.push_back({"materials", mats});
+  if (l.joints) out.push_back({"joints", joints});
   if (l.centreOfInterest) out.push_back({"centre_of_interest", coi});
   if (l.direction) out.push_back({"direction", dir});
   if (l.facing) out.push_back({"facing", facing});
@@ -196,7 +209,7 @@ void addLackeys(const Shot& shot, const Scene& scene, const Camera& boss, int fr
   for (const Mesh& m : scene.meshes) {
     std::vector<glm::vec3> deformed(m.positions.size());
     std::vector<float> w(m.positions.size() * nLackeys);
-    deformMesh(projection, MeshView::of(m), deformed, w);
+    deformMesh(projection, MeshView::of(m, scene.materialName(m)), deformed, w);
     for (std::size_t v = 0; v < m.positions.size(); ++v)
       for (std::size_t i = 0; i < nLackeys; ++i)
         if (w[v * nLackeys + i] > 0.0f) ++positive[i];

@@ -68,6 +68,40 @@ bool meshHasPainted(const Mesh& m, const PaintedWeight& p) {
   return m.custom.count(p.attribute) != 0;
 }
 
+// weights.materials: each pattern names the material of some mesh (a typo selects nothing).
+void requireMaterialMatches(const std::vector<std::string>& patterns, const Scene& scene,
+                            const SourceLocation& where) {
+  for (const std::string& p : patterns)
+    if (std::none_of(scene.meshes.begin(), scene.meshes.end(),
+                     [&](const Mesh& m) { return globMatch(p, scene.materialName(m)); }))
+      throw InputError(where, fmt::format("'{}' matches no mesh's material in {} (materials: {})",
+                                          p, scene.source.filename().string(),
+                                          listNames(scene.materials,
+                                                    [](const Material& m) { return m.name; })));
+}
+
+// An orbit lackey's pose at this frame: the boss turned about the pivot, which is a point or a
+// node's world position (following its animation).
+void resolveOrbit(const OrbitSpec& orbit, const Scene& scene, const Camera& boss, Lackey& lackey,
+                  const SourceLocation& where) {
+  glm::vec3 pivot = orbit.pivot;
+  if (!orbit.node.empty()) {
+    const SourceLocation at = orDescribed(orbit.nodeWhere, where.str());
+    const auto it = std::find_if(scene.nodes.begin(), scene.nodes.end(),
+                                 [&](const Node& n) { return n.name == orbit.node; });
+    if (it == scene.nodes.end())
+      throw InputError(at, fmt::format("no {} named '{}' in {} (`ryanrender inspect` lists them)",
+                                       orbit.joint ? "joint" : "node", orbit.node,
+                                       scene.source.filename().string()));
+    pivot = glm::vec3(it->world[3]);
+  }
+  try {
+    orbitLackey(boss, pivot, orbit.orbit, lackey, "orbit");
+  } catch (const InputError& e) {
+    throw InputError(where, e.what());
+  }
+}
+
 }  // namespace
 
 ProjectionSetup resolveProjection(const Shot& shot, const Scene& scene, const Camera& boss) {
@@ -97,11 +131,13 @@ ProjectionSetup resolveProjection(const Shot& shot, const Scene& scene, const Ca
       lackey.pose = lackeyPoseFromNode(spec, *it);  // the shot's lens overrides the node's
     }
 
+    if (spec.orbit) resolveOrbit(*spec.orbit, scene, boss, lackey, orDescribed(spec.orbit->where, what));
     requireMeshMatches(lackey.selection, scene, spec.selectionWhere, what + " weights.select");
+    requireMaterialMatches(lackey.materials, scene, orDescribed(spec.materialsWhere, what));
 
     if (lackey.painted) {
       const bool found = std::any_of(scene.meshes.begin(), scene.meshes.end(), [&](const Mesh& m) {
-        return selected(lackey, m.name) && meshHasPainted(m, *lackey.painted);
+        return selected(lackey, m.name, scene.materialName(m)) && meshHasPainted(m, *lackey.painted);
       });
       if (!found)
         throw InputError(

@@ -1,6 +1,8 @@
 // Posing and refining the job's scene (scene_poser.h).
 #include "render/scene_poser.h"
 
+#include "render/joint_weights.h"
+
 #include <chrono>
 #include <utility>
 
@@ -18,6 +20,7 @@ double secondsBetween(Clock::time_point a, Clock::time_point b) {
 
 ScenePoser::ScenePoser(const Shot& shot) : anim_(loadAnimatedScene(shot.scene)) {
   if (!shot.animations.empty()) selectAnimations(anim_, shot.animations, shot.animationsWhere);
+  addJointWeights(shot, anim_);  // before the rendered copy is taken: it carries them
   animated_ = anim_.animated();
   // A static scene is loadScene's and is never posed: the poser keeps only the copy it renders.
   scene_ = animated_ ? anim_.scene : std::move(anim_.scene);

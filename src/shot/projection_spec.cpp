@@ -3,6 +3,8 @@
 #include "shot/camera_spec.h"
 #include "shot/constraint_spec.h"
 #include "shot/lackey_keys.h"
+#include "shot/orbit_spec.h"
+#include "shot/selection_spec.h"
 
 #include <ryan/camera.h>
 
@@ -21,12 +23,6 @@ constexpr float kDefaultFovDegrees = 40.0f;        // as for the boss (docs/shot
 
 const NumberRange kConeDegrees = NumberRange::between(0, 180, false, false);
 const NumberRange kFacing = NumberRange::between(-1, 1, false, false);
-
-Falloff readFalloff(const Field& f, Falloff fallback) {
-  if (!f) return fallback;
-  static const Falloff curves[] = {Falloff::Linear, Falloff::Smooth, Falloff::Gaussian};
-  return curves[f.asChoice({"linear", "smooth", "gaussian"})];
-}
 
 // The ends of an `inner`/`outer` (or `low`/`high`) band, and their keys.
 struct BandKeys {
@@ -86,6 +82,14 @@ void evaluateWeights(LackeySpec& spec, const Evaluation& at) {
                  at, low, high);
     l.facing->low = static_cast<float>(low);
     l.facing->high = static_cast<float>(high);
+  }
+  if (l.joints) {
+    const std::string key = keyIn(weights, "joints");
+    double low = JointWeight{}.low, high = JointWeight{}.high;
+    evaluateBand({k.jointsLow, k.jointsHigh, keyIn(key, "low"), keyIn(key, "high")},
+                 NumberRange::between(0, 1, false, false), true, at, low, high);
+    l.joints->low = static_cast<float>(low);
+    l.joints->high = static_cast<float>(high);
   }
 }
 
@@ -165,15 +169,20 @@ void readWeights(const Field& f, LackeySpec& spec) {
     l.facing->falloff = readFalloff(c["falloff"], l.facing->falloff);
   }
   if (const Field v = m["painted"]) readPainted(v, spec);
+  if (const Field v = m["materials"]) readMaterials(v, spec);
+  if (const Field v = m["joints"]) readJoints(v, spec);
 }
 
 // The pose (read and checked as the boss's is: node, or eye/target/up; fov, near, far), the
 // aspect, filmbox and depth range.
 void readLackeyView(const Map& m, LackeySpec& spec) {
   LackeyKeys& k = spec.keys;
+  if (const Field orbit = m["orbit"]) readOrbit(orbit, m, spec);  // before the pose's checks
   const CameraSpec cam = readCameraSpec(m);
   k.pose = cam.keys;
-  if (!cam.node.empty()) {
+  if (spec.orbit) {
+    // The pose is the boss's, turned: resolveProjection sets it each frame.
+  } else if (!cam.node.empty()) {
     spec.cameraNode = cam.node;
     spec.cameraNodeWhere = cam.nodeWhere;
   } else if (!cam.explicitPose) {
@@ -238,6 +247,12 @@ LackeySpec readLackey(const Field& item, SourceLocation& nameWhere) {
 
 }  // namespace
 
+Falloff readFalloff(const Field& f, Falloff fallback) {
+  if (!f) return fallback;
+  static const Falloff curves[] = {Falloff::Linear, Falloff::Smooth, Falloff::Gaussian};
+  return curves[f.asChoice({"linear", "smooth", "gaussian"})];
+}
+
 std::string logBlendConflict(const Lackey& l, const std::string& chainKey, int chainLine) {
   if (l.blend != BlendMode::Log || !l.deform || (l.parent.empty() && l.inbetweens == 0)) return "";
   return fmt::format(
@@ -287,6 +302,7 @@ void evaluateLackey(LackeySpec& spec, const Evaluation& at) {
     l.depthRange = glm::vec2(static_cast<float>(d[0]), static_cast<float>(d[1]));
   }
   evaluateWeights(spec, at);
+  evaluateOrbit(spec, at);
   for (ConstraintSpec& c : spec.constraints) evaluateConstraint(c, at);
 }
 

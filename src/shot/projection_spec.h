@@ -28,6 +28,9 @@ void evaluateLackey(LackeySpec& spec, const Evaluation& at);
 // named by `chainKey`, given at `chainLine`), "" when not.
 std::string logBlendConflict(const Lackey& lackey, const std::string& chainKey, int chainLine);
 
+// A weight term's `falloff` (absent: `fallback`).
+Falloff readFalloff(const Field& f, Falloff fallback);
+
 // `subdivision:` (absent or null: none).
 std::vector<SubdivisionRule> readSubdivision(const Field& f);
 
