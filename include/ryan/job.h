@@ -81,6 +81,10 @@ class JobStopped : public std::runtime_error {
   int framesDone;  // frames finished (rendered or skipped) before the stop
 };
 
+// The shot of a command-line input: a shot file (.yaml, .yml), or a bare glTF (.gltf, .glb)
+// with every default (shotForScene). Throws InputError for a missing file or another extension.
+Shot loadInput(const std::filesystem::path& input);
+
 // Loads, validates everything (output folder writable, memory estimate) before the first
 // frame, then renders and writes each frame. Throws InputError (bad input, exit 2) or
 // RenderError (exit 1).

@@ -115,14 +115,20 @@ glm::vec3 virtualEye(const FrameProjection& projection, std::span<const float> w
 
 // The vertices of one mesh, undeformed, world space.
 struct MeshView {
-  std::string_view name;  // the glTF node's name (selection and constraint scopes)
+  std::string_view name;      // the glTF node's name (selection and constraint scopes)
+  std::string_view material;  // its material's name (weights.materials); "" for the default
   std::span<const glm::vec3> positions;
   std::span<const glm::vec3> normals;  // same count, or empty (facing terms then see N = 0)
   std::span<const glm::vec4> colors;   // COLOR_0 or empty
   const std::map<std::string, CustomAttribute>* custom = nullptr;
 
-  static MeshView of(const Mesh& mesh);
+  static MeshView of(const Mesh& mesh, std::string_view material = {});
 };
+
+// The painted weight's values on `mesh` (§2.2): a COLOR_0 channel or the first component of a
+// custom attribute, vertex v's at result[v * stride]; null where the mesh does not have it.
+const float* paintedValues(const PaintedWeight& painted, const MeshView& mesh,
+                           std::size_t& stride);
 
 struct DeformStats {
   std::size_t skippedInvalid = 0;  // (vertex, term) pairs skipped by the validity rule

@@ -36,18 +36,6 @@ bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
   return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
 }
 
-// The shot of the command line's input: a shot file, or a bare glTF with every default.
-Shot loadInput(const fs::path& input) {
-  std::error_code ec;
-  if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
-  if (const std::string kind = nonRegularKind(input); !kind.empty())  // a FIFO would block
-    throw InputError(fmt::format("{}: is {}, not a regular file", input.string(), kind));
-  if (hasExtension(input, {".gltf", ".glb"})) return shotForScene(input);
-  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input);
-  throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
-                               input.string()));
-}
-
 std::string lackeyNames(const Shot& shot) {
   std::string names;
   for (const auto& l : shot.lackeys)
@@ -92,6 +80,17 @@ FrameList::FrameList(const std::vector<FrameRange>& ranges) {
       numbers.push_back(int(f));
   std::sort(numbers.begin(), numbers.end());
   numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
+}
+
+Shot loadInput(const fs::path& input) {
+  std::error_code ec;
+  if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
+  if (const std::string kind = nonRegularKind(input); !kind.empty())  // a FIFO would block
+    throw InputError(fmt::format("{}: is {}, not a regular file", input.string(), kind));
+  if (hasExtension(input, {".gltf", ".glb"})) return shotForScene(input);
+  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input);
+  throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
+                               input.string()));
 }
 
 RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
