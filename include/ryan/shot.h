@@ -106,6 +106,7 @@ struct ConstraintSpec {
   CoordinateFrameSpec from;          // F_f, seen through the lackey
   CoordinateFrameSpec to;            // F_t, seen through the boss
   std::vector<std::string> objects;  // node names / globs; empty: all objects
+  ConstraintKind kind = ConstraintKind::Frame;
   SourceLocation where;
   SourceLocation objectsWhere;
 };

@@ -90,10 +90,29 @@ bool invertAffine(const glm::dmat4& m, glm::dmat4& out) {
   return detail::finite(out);
 }
 
+// The position kind's Con: the screen-space translation taking dehom(S_i F_f o) to
+// dehom(S_b F_t o). Its linear part is the identity, so A = S_b^-1 Con S_i keeps the lackey's
+// projective look about the pinned origin (Fig. 6).
+bool positionConstraint(const glm::dmat4& sBoss, const glm::dmat4& sLackey, const glm::dmat4& to,
+                        const glm::dmat4& from, glm::dmat4& out, bool& behindBoss) {
+  const glm::dvec4 ob = sBoss * to[3], oi = sLackey * from[3];
+  behindBoss = !(ob.w > 0.0);
+  if (behindBoss || !(oi.w > 0.0)) return false;
+  glm::dmat4 con(1.0);
+  con[3] = glm::dvec4(glm::dvec3(ob) / ob.w - glm::dvec3(oi) / oi.w, 1.0);
+  if (!detail::finite(con)) return false;
+  out = con;
+  return true;
+}
+
 }  // namespace
 
-bool tryConstraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, const glm::dmat4& to,
-                         const glm::dmat4& from, glm::dmat4& out) {
+bool tryConstraintMatrix(ConstraintKind kind, const glm::dmat4& sBoss, const glm::dmat4& sLackey,
+                         const glm::dmat4& to, const glm::dmat4& from, glm::dmat4& out) {
+  if (kind == ConstraintKind::Position) {
+    bool behindBoss = false;
+    return positionConstraint(sBoss, sLackey, to, from, out, behindBoss);
+  }
   glm::dmat4 cartTo, cartFrom, cartFromInv;
   if (!cartesianize(sBoss, to, cartTo) || !cartesianize(sLackey, from, cartFrom)) return false;
   if (!invertAffine(cartFrom, cartFromInv)) return false;
@@ -110,6 +129,16 @@ glm::dmat4 constraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, 
         !(glm::length(f->rotation) > 0.0))
       throw InputError(who + ": frame '" + (f == &c.from ? "from" : "to") +
                        "' has non-finite values or a zero rotation");
+  if (c.kind == ConstraintKind::Position) {
+    glm::dmat4 con;
+    bool behindBoss = false;
+    if (positionConstraint(sBoss, sLackey, c.to.matrix(), c.from.matrix(), con, behindBoss))
+      return con;
+    throw InputError(who + (behindBoss ? ": frame 'to' has clip w <= 0 (behind or on the boss's "
+                                         "eye plane) at its origin"
+                                       : ": frame 'from' has clip w <= 0 (behind or on the "
+                                         "lackey's eye plane) at its origin"));
+  }
   glm::dmat4 cartTo, cartFrom, cartFromInv;
   if (!cartesianize(sBoss, c.to.matrix(), cartTo))
     throw InputError(who +

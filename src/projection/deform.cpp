@@ -86,6 +86,7 @@ struct TermPlan {
   std::vector<PathMatrix> a;                   // per path camera: A (with its single constraint)
   std::vector<const glm::dmat4*> logA;         // log blend: log Â
   std::vector<const Constraint*> constraints;  // PerVertex: the blended set
+  ConstraintKind constraintKind = ConstraintKind::Frame;  // PerVertex: the set's one kind
 };
 
 // The painted weight's values on this mesh (§2.2): a COLOR_0 channel or the first component of
@@ -119,6 +120,14 @@ void planConstraints(const FrameProjection& projection, const MeshView& mesh, st
     plan.mode = ConstraintMode::PerVertex;
     for (int k : cons)
       plan.constraints.push_back(&projection.constraints()[std::size_t(k)].constraint);
+    // Blended frames (§2.1 end) give one Con(P): the set must agree on what it pins.
+    plan.constraintKind = plan.constraints[0]->kind;
+    for (const Constraint* c : plan.constraints)
+      if (c->kind != plan.constraintKind)
+        throw InputError("lackey '" + plan.lackey->name + "': constraints '" +
+                         plan.constraints[0]->name + "' and '" + c->name + "' on '" +
+                         std::string(mesh.name) +
+                         "' are blended per vertex but differ in kind (frame, position)");
   }
   const bool single = cons.size() == 1;
   for (const PathCamera& pc : plan.term->path) {
@@ -293,7 +302,7 @@ class MeshDeformer {
         const PathCamera& pc = plan.term->path[c];
         glm::dmat4 con;
         glm::dvec3 pt(0.0);
-        ok = tryConstraintMatrix(boss_.s, pc.s, fTo, fFrom, con);
+        ok = tryConstraintMatrix(plan.constraintKind, boss_.s, pc.s, fTo, fFrom, con);
         if (ok) {
           const glm::dvec4 qc = pc.s * ph;
           ok = validPoint(boss_.sInv * (con * qc), qc.w, boss_, pt);

@@ -60,6 +60,7 @@ Constraint resolveConstraint(const ConstraintSpec& spec, const Scene& scene,
   c.from = resolveCoordinateFrame(spec.from, scene, what + ".from");
   c.to = resolveCoordinateFrame(spec.to, scene, what + ".to");
   c.objects = spec.objects;
+  c.kind = spec.kind;
   return c;
 }
 

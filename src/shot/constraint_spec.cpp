@@ -77,13 +77,16 @@ void evaluateFrame(CoordinateFrameSpec& spec, const Evaluation& at) {
 }
 
 ConstraintSpec readConstraint(const Field& item) {
-  const Map m = item.asMap({"name", "objects", "from", "to"});
+  const Map m = item.asMap({"name", "kind", "objects", "from", "to"});
   if (!item.isMap())  // a null item
     item.fail(fmt::format("expected a map with from and to, got {}", item.describe()));
   ConstraintSpec c;
   c.name = item.key();
   c.where = item.where();
   if (const Field v = m["name"]) c.name = v.asString();
+  if (const Field v = m["kind"])
+    c.kind = v.asChoice({"frame", "position"}) == 0 ? ConstraintKind::Frame
+                                                    : ConstraintKind::Position;
   const Field objects = m["objects"];
   c.objects = readNames(objects);
   c.objectsWhere = objects ? objects.where() : item.where();

@@ -83,6 +83,55 @@ TEST(Constraint, LandsFromOriginOnToOrigin) {
   EXPECT_GT(glm::distance(glm::dvec3(other.points[0]), expected[0]), 0.1);
 }
 
+// The position kind's defining property (Fig. 6): with weight 1, F_f's origin lands on F_t's
+// origin in world space, and every point keeps the lackey's look about it: its boss-screen
+// offset from F_t's origin is its lackey-screen offset from F_f's origin (mapped depth too).
+// The frame kind, which also pins size and orientation, does not keep that look.
+TEST(Constraint, PositionKindPinsTheOriginAndKeepsTheLackeysLook) {
+  Constraint c = pin("pin", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
+  c.kind = ConstraintKind::Position;
+  const FrameProjection frame = FrameProjection::build(setupWith({c}));
+  const glm::dmat4 sb = testBoss().worldToScreenDouble();
+  const glm::dmat4 si = frame.terms()[0].path.back().s;
+  std::vector<glm::vec3> pts = test::pointsInView(testBoss(), 200, 3.0f, 12.0f);
+  pts.insert(pts.begin(), glm::vec3(c.from.translation));
+  const auto d = deformPoints(frame, pts);
+  expectNear(d.points[0], glm::dvec3(glm::vec3(c.to.translation)), 2e-4, "origin");
+  const glm::dvec3 ob = test::project(sb, c.to.translation),
+                   oi = test::project(si, glm::dvec3(pts[0]));
+  double worstFrame = 0.0;
+  Constraint full = c;
+  full.kind = ConstraintKind::Frame;
+  const auto f = deformPoints(FrameProjection::build(setupWith({full})), pts);
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    ASSERT_EQ(d.weights[i], 1.0f);
+    const glm::dvec3 look = test::project(si, glm::dvec3(pts[i])) - oi;
+    const glm::dvec3 got = test::project(sb, glm::dvec3(d.points[i])) - ob;
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(got[k], look[k], 2e-5) << "point " << i;
+    EXPECT_NEAR(got.z, look.z, 1e-4 * (1.0 + std::abs(look.z))) << "point " << i;
+    const glm::dvec3 gotFrame = test::project(sb, glm::dvec3(f.points[i])) - ob;
+    worstFrame = std::max(worstFrame, glm::length(glm::dvec2(gotFrame - look)));
+  }
+  EXPECT_GT(worstFrame, 0.02);  // the frame kind changes the look (scale, rotation)
+  // Only the origins matter: the frames' rotation and scale change nothing.
+  Constraint turned = c;
+  turned.from.rotation = glm::angleAxis(1.0, glm::dvec3(1.0, 0.0, 0.0));
+  turned.to.scale = {3.0, 0.2, 1.0};
+  const auto t = deformPoints(FrameProjection::build(setupWith({turned})), pts);
+  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(t.points[i], d.points[i]);
+}
+
+// Blended per vertex, constraints must agree on their kind.
+TEST(Constraint, MixedKindsBlendedPerVertexAreAnError) {
+  Constraint a = pin("a", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
+  Constraint b = pin("b", {-0.5, 0.5, -1.0}, {1.0, 0.5, 0.0});
+  b.kind = ConstraintKind::Position;
+  const FrameProjection frame = FrameProjection::build(setupWith({a, b}));
+  EXPECT_THAT([&] { deformPoints(frame, {glm::vec3(0.0f, 1.0f, 0.0f)}); },
+              testing::ThrowsMessage<InputError>(testing::AllOf(
+                  testing::HasSubstr("'a' and 'b'"), testing::HasSubstr("differ in kind"))));
+}
+
 TEST(Constraint, SeveralReduceToOne) {
   const Constraint c = pin("pin", {0.5, 1.0, 0.0}, {-1.0, 1.5, 1.0});
   // The blend of one frame is that frame, bitwise.
