@@ -208,6 +208,7 @@ struct Shot {
   Illumination illumination = Illumination::Blend;  // for objects no rule names
   std::vector<IlluminationRule> illuminationObjects;
   ShadowSource shadows = ShadowSource::Undeformed;
+  bool overlayFrames = false;  // `overlay: frames`: the constraint frames drawn in the boss view
   std::vector<SubdivisionRule> subdivision;  // the first rule matching a node applies
   std::vector<GhostSpec> ghosts;
 

@@ -67,4 +67,24 @@ void blendViews(std::span<const float> w, std::size_t n, std::span<const BlendTe
     for (int i = 0; i < views.count; ++i) views.coef[i] /= sum;
 }
 
+float viewFacing(float nDotV) {
+  const float t = std::clamp(nDotV / kViewFadeCos, 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+void fadeBackFacingViews(const glm::vec3& n, ShadingViews& views) {
+  float kept[kMaxViews];
+  float total = 0.0f;
+  bool changed = false;
+  for (int i = 0; i < views.count; ++i) {
+    const float facing = viewFacing(glm::dot(n, views.dir[i]));
+    changed = changed || (facing < 1.0f && views.coef[i] > 0.0f);
+    kept[i] = views.coef[i] * facing;
+    total += kept[i];
+  }
+  // Every view seeing the surface fully: the weights' own blend, bit for bit.
+  if (!changed || !(total > 0.0f)) return;
+  for (int i = 0; i < views.count; ++i) views.coef[i] = kept[i] / total;
+}
+
 }  // namespace ryan

@@ -51,4 +51,18 @@ void blendViews(std::span<const float> weights, std::size_t lackeyCount,
                 std::span<const BlendTerm> terms, const glm::uvec3& tri, float u, float v,
                 const glm::vec3& p, ShadingViews& views);
 
+// Blended views fade out as they turn away from the surface (§3.3, a blend without seams):
+// each view's coefficient, the boss's included, is scaled by viewFacing(dot(n, dir[i])), a
+// smoothstep from 0 at N·V = 0 to 1 at N·V = kViewFadeCos, and the coefficients are scaled to
+// sum to 1 again (left as they were where every view has turned away: none lights the point).
+// They stay >= 0 and sum to 1, so the blended radiance is a convex combination of single-view
+// radiances: never brighter than the brightest view at the point. A view that sees the
+// surface at a grazing angle, where a GGX highlight is sharpest and brightest (fireflies),
+// gives little; one that does not see it gives nothing, and reaches nothing continuously (no
+// seam where a lackey stops seeing the surface, no half-dark surface: its share goes to the
+// views that see it). `n` is the shading normal (after a double-sided flip).
+inline constexpr float kViewFadeCos = 0.3f;
+float viewFacing(float nDotV);
+void fadeBackFacingViews(const glm::vec3& n, ShadingViews& views);
+
 }  // namespace ryan

@@ -285,6 +285,13 @@ void Job::renderFrame() {
   frame_.film = renderer_->render(in, fr.stats);
   if (overview)
     drawLines(frame_.film, viewCamera_, overviewLines(frame_.projection, poser_->scene().bounds));
+  if (deformView_ && shot_.overlayFrames) {
+    // Cross hairs over everything, as the paper's Fig. 6b draws them: no depth test.
+    std::vector<float> depth;
+    depth.swap(frame_.film.depth);
+    drawLines(frame_.film, viewCamera_, bossFrameLines(frame_.projection, poser_->scene().bounds));
+    depth.swap(frame_.film.depth);
+  }
   fr.stats.triangles = report_.triangles;
   fr.stats.bvhBuildMs = frame_.index == 0 ? report_.bvhBuildMs : 0.0;
   fr.stages.render = fr.stats.renderSeconds;

@@ -98,6 +98,38 @@ void appendCoordinateFrameAxes(std::vector<OverviewLine>& out, const CoordinateF
   }
 }
 
+float frameAxisLength(const Bounds& bounds) {
+  return bounds.empty() ? 0.5f : 0.08f * std::max(glm::length(bounds.extent()), 1e-3f);
+}
+
+std::vector<OverviewLine> bossFrameLines(const FrameProjection& frame, const Bounds& bounds) {
+  namespace oc = overview_colors;
+  std::vector<OverviewLine> lines;
+  const float axis = frameAxisLength(bounds);
+  for (std::size_t k = 0; k < frame.constraints().size(); ++k) {
+    const Constraint& c = frame.constraints()[k].constraint;
+    appendCoordinateFrameAxes(lines, c.to, axis, 1.0f);
+    // F_f where the lackey alone would show it (§2.1 Fig. 6b: "where the unconstrained pillar
+    // would have appeared"): its axes through each term's A without Con.
+    std::vector<OverviewLine> from;
+    appendCoordinateFrameAxes(from, c.from, 1.5f * axis, oc::kFromAxesScale);
+    for (const ProjectionTerm& term : frame.terms()) {
+      if (std::find(term.constraints.begin(), term.constraints.end(), int(k)) ==
+          term.constraints.end())
+        continue;
+      const glm::dmat4& a = term.path.back().a;
+      auto moved = [&](const glm::vec3& p, glm::vec3& out) {
+        const glm::dvec4 q = a * glm::dvec4(dvec(p), 1.0);
+        out = glm::vec3(glm::dvec3(q) / q.w);
+        return q.w > 0.0 && std::isfinite(out.x) && std::isfinite(out.y) && std::isfinite(out.z);
+      };
+      for (OverviewLine l : from)
+        if (moved(l.a, l.a) && moved(l.b, l.b)) lines.push_back(l);
+    }
+  }
+  return lines;
+}
+
 std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Bounds& bounds) {
   namespace oc = overview_colors;
   std::vector<OverviewLine> lines;
@@ -120,7 +152,7 @@ std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Boun
     }
   }
 
-  const float axis = bounds.empty() ? 0.5f : 0.08f * std::max(glm::length(bounds.extent()), 1e-3f);
+  const float axis = frameAxisLength(bounds);
   for (const ConstraintEntry& e : frame.constraints()) {
     appendCoordinateFrameAxes(lines, e.constraint.to, axis, 1.0f);
     // F_f longer and dimmer: a pinned object's F_f and F_t coincide, and both stay visible.

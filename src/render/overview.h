@@ -65,6 +65,14 @@ void appendCoordinateFrameAxes(std::vector<OverviewLine>& out, const CoordinateF
 // (frustum and filmbox; in-betweens dimmer), each constraint's F_t and F_f.
 std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Bounds& bounds);
 
+// The constraint frames' axis length: 8 % of the scene's bounds diagonal (0.5 when empty).
+float frameAxisLength(const Bounds& bounds);
+
+// `overlay: frames` in the boss view (paper Fig. 6b, "R_t, R_f (boss view)"): each constraint's
+// F_t in full RGB where the boss sees it, and F_f half-bright and longer where each lackey it
+// applies to would show it without the constraint (its axes through that term's A, Con = I).
+std::vector<OverviewLine> bossFrameLines(const FrameProjection& frame, const Bounds& bounds);
+
 // The shot's `overview:` camera (node or eye/target), else one framed on the union of the
 // scene bounds and every camera's eye (frameBounds).
 Camera overviewCamera(const Shot& shot, const Scene& scene, const ProjectionSetup& setup);

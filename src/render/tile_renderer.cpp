@@ -246,6 +246,7 @@ inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
     deformedSurface(g, mesh.triangles[prim], l);
   // The material once, seen from the boss (or virtual eye); the BRDF per view (integrator).
   l.s = shade::evaluateMaterial(*in_.scene, mat, in, l.views.dir[0]);
+  if (l.views.count > 1) fadeBackFacingViews(l.s.normal, l.views);
   l.geometricNormal = in.geometricNormal;
   l.eps = trace::rayEpsilon(bounds_, l.position, l.t);
   if (!in_.deformation && !copy) l.seenEps = l.eps;

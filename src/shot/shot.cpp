@@ -205,9 +205,10 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
   const Field root = Field::root(node, name);
   if (!root.isMap())
     root.fail(fmt::format("expected a map of shot keys at the top, got {}", root.describe()));
-  const Map top = root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights",
-                              "default_lights", "illumination", "shadows", "normalize", "lackeys",
-                              "constraints", "subdivision", "overview", "ghosts", "animation"});
+  const Map top =
+      root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights", "default_lights",
+                  "illumination", "shadows", "normalize", "lackeys", "constraints", "subdivision",
+                  "overview", "overlay", "ghosts", "animation"});
 
   Shot s;
   s.file = file;
@@ -270,6 +271,12 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
 
   // The non-linear projection (docs/shot-format.md "Lackeys").
   readIllumination(top["illumination"], s);
+  // Drawn over the boss view (docs/views.md "Overlays"): a name or a list of names.
+  if (const Field v = top["overlay"]) {
+    const std::vector<Field> items = v.isList() ? v.asList() : std::vector<Field>{v};
+    for (const Field& item : items)
+      if (item.asChoice({"frames"}) == 0) s.overlayFrames = true;
+  }
   if (const Field v = top["shadows"])
     s.shadows = v.asChoice({"undeformed", "deformed"}) == 0 ? ShadowSource::Undeformed
                                                             : ShadowSource::Deformed;

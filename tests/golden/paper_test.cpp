@@ -2,9 +2,9 @@
 // and, per figure, the visual property the figure is about, measured on the rendered images:
 // Fig. 4 the number of highlights, Fig. 8 rim pixels brighter with the geometry unchanged,
 // Fig. 9 where the shadow falls, Fig. 10 the figure reflected twice in the sphere, Fig. 5
-// the table, floor, walls and ceiling kept in place by constraints, Fig. 6 a pillar moved to F_t
-// and both constraint frames drawn in the overview, Fig. 3 the ghosts trailing where the
-// runner was, fading with their opacity.
+// the table, floor, walls and ceiling kept in place by constraints, Fig. 6 a pillar with the
+// lackey's look moved over to F_t and both constraint frames drawn, Fig. 3 the ghosts trailing
+// where the runner was, fading with their opacity.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
 #include "support/exr_frame.h"
 #include "support/golden.h"
@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -41,7 +42,8 @@ struct Rendered {
 };
 
 Rendered render(const std::string& shot, const std::string& tag,
-                ryan::ViewSpec::Kind view = ryan::ViewSpec::Kind::Boss) {
+                ryan::ViewSpec::Kind view = ryan::ViewSpec::Kind::Boss,
+                const std::string& lackey = "") {
   const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
   fs::remove_all(out);
   ryan::RunOptions opt;
@@ -55,6 +57,7 @@ Rendered render(const std::string& shot, const std::string& tag,
   opt.writePng = true;
   opt.aovs = std::vector<ryan::Aov>{ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId};
   opt.view.kind = view;
+  opt.view.lackey = lackey;
   const ryan::RunReport report = ryan::runJob(opt);
   Rendered r;
   if (report.frames.size() != 1) {
@@ -201,6 +204,85 @@ TEST(PaperFigure, Fig4BlendedIlluminationShowsFourHighlightsTheOthersTwo) {
   EXPECT_EQ(hd.size(), 4u);
 }
 
+// A copy of shot `source` (relative to the repo) in the build tree with each (from, to) text
+// replaced once (each must occur), its scene made absolute; returns the copy's path.
+fs::path variantShot(const std::string& source, const std::string& tag,
+                     const std::vector<std::pair<std::string, std::string>>& edits) {
+  const fs::path dir = fs::path(RYAN_BINARY_DIR) / "golden-out" / (tag + "-shot");
+  fs::create_directories(dir);
+  std::ifstream in(fs::path(RYAN_SOURCE_DIR) / source);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::pair<std::string, std::string>> all = edits;
+  const std::string scene = (fs::path(RYAN_SOURCE_DIR) / source).parent_path().string() + "/";
+  all.emplace_back("\nscene: ", "\nscene: " + scene);
+  for (const auto& [from, to] : all) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << source << ": no '" << from << "'";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  const fs::path file = dir / fs::path(source).filename();
+  std::ofstream(file) << text;
+  return file;
+}
+
+// The 99.9th percentile of the linear luminance over an image's pixels, and its maximum.
+std::pair<float, float> brightest(const Frame& f) {
+  std::vector<float> l(f.r.size());
+  for (std::size_t i = 0; i < l.size(); ++i) l[i] = f.lum(i);
+  std::sort(l.begin(), l.end());
+  return {l.empty() ? 0.0f : l[std::size_t(0.999 * double(l.size() - 1))],
+          l.empty() ? 0.0f : l.back()};
+}
+
+// §3.3 without fireflies: the blend of Fig. 4d, and of the same scene with the lackey 100
+// degrees round the ball from the boss (the boss sees much of the ball the lackey does not),
+// at 16 samples: its 99.9th percentile pixel is no brighter than the brightest pixel of the
+// boss-lit (4b) and the virtual-eye (4c) renders; and, at the 100-degree lackey, the side of the
+// ball the lackey does not see is as bright as the boss-lit image there, not half as bright.
+TEST(PaperFigure, Fig4BlendHasNoFirefliesAndNoHalfDarkSideWithAFarLackey) {
+  const float ball = float(objectId("scenes/paper/fig4/fig4.glb", "Ball"));
+  const std::string far = "eye: [3.94, 0, -0.69]";  // 100 degrees from the boss's (0, 0, 4)
+  for (const bool farLackey : {false, true}) {
+    SCOPED_TRACE(farLackey ? "100-degree lackey" : "Fig. 4");
+    std::vector<std::pair<std::string, std::string>> lackey;
+    if (farLackey) lackey.emplace_back("eye: [3.76, 0, 1.37]", far);
+    const std::string tag = farLackey ? "paper-fig4-far" : "paper-fig4-ff";
+    auto renderAs = [&](const std::string& shot, const std::string& mode) {
+      auto edits = lackey;
+      edits.emplace_back("\nillumination: blend", "\nillumination: " + mode);
+      return readCoordinateFrame(
+          render(variantShot(shot, tag + "-" + mode, edits).string(), tag + "-" + mode)
+              .exr.string());
+    };
+    const Frame blend = renderAs("scenes/paper/fig4/4d.yaml", "blend");
+    const Frame boss = renderAs("scenes/paper/fig4/4d.yaml", "boss");
+    const Frame virt = renderAs("scenes/paper/fig4/4d.yaml", "virtual");
+    const auto [pb, mb] = brightest(boss);
+    const auto [pv, mv] = brightest(virt);
+    const auto [pd, md] = brightest(blend);
+    // On the left of the ball as the boss sees it (x < 0.4 w), the side facing away from a
+    // lackey on the right: blend / boss-lit, mean over lit ball pixels.
+    double ratio = 0.0;
+    long n = 0;
+    for (std::size_t i = 0; i < blend.r.size(); ++i)
+      if (blend.id[i] == ball && boss.id[i] == ball && boss.lum(i) > 0.02f &&
+          int(i % std::size_t(blend.w)) < blend.w * 2 / 5) {
+        ratio += double(blend.lum(i) / boss.lum(i));
+        ++n;
+      }
+    ratio /= double(std::max(n, 1L));
+    std::printf(
+        "fig4%s: luminance p99.9 / max: blend %.3f / %.3f, boss %.3f / %.3f, virtual %.3f / "
+        "%.3f; blend / boss on the ball's left %.3f (%ld px)\n",
+        farLackey ? " (100-degree lackey)" : "", pd, md, pb, mb, pv, mv, ratio, n);
+    EXPECT_LE(pd, std::max(mb, mv));
+    if (farLackey) {
+      EXPECT_GT(n, 300);
+      EXPECT_GT(ratio, 0.9);
+    }
+  }
+}
+
 // Fig. 10: the lackey sees the sphere from the other side of the figure; blended, the sphere
 // shows the figure's orange shirt in two separate column ranges, the linear view in one.
 TEST(PaperFigure, Fig10MirrorSphereShowsTheFigureTwice) {
@@ -279,8 +361,9 @@ TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
   EXPECT_GT(edgeRim, 1.08 * edgeBoss);
 }
 
-// Fig. 5: under a strong lackey, the constraints keep the table about where the boss sees it
-// and the floor, back wall and ceiling exactly (object-id overlap with the linear view): each
+// Fig. 5: under a strong lackey acting on the table, back wall and ceiling (the floor is the
+// undeformed rest of the scene), the constraints keep the table about where the boss sees it
+// and the back wall and ceiling exactly (object-id overlap with the linear view): each
 // of those is two triangles spanned by their anchor frames, and a constraint, affine in screen
 // space, puts the triangle its frame spans exactly on the boss's view of it; only what the
 // table covers differs. Without them the table flies off and the wall and ceiling cave in.
@@ -322,43 +405,94 @@ TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallsInPlace) {
   std::printf(
       "fig5: IoU with the linear view, constrained vs unconstrained: table %.3f vs %.3f (%ld px "
       "linear); where the table is in neither image: back wall %.3f vs %.3f, ceiling %.3f vs "
-      "%.3f, floor %.3f vs %.3f\n",
-      tp.iou(), tl.iou(), tp.b, wp.iou(), wl.iou(), cp.iou(), cl.iou(), fp.iou(), fl.iou());
+      "%.3f, floor %.3f vs %.3f (%.3f of its pixels the linear view's)\n",
+      tp.iou(), tl.iou(), tp.b, wp.iou(), wl.iou(), cp.iou(), cl.iou(), fp.iou(), fl.iou(),
+      double(fl.both) / double(std::max(fl.a, 1L)));
   EXPECT_GT(tp.b, 800);
   EXPECT_GT(tp.iou(), 0.4);  // about in place, drawn as the lackey sees it
   EXPECT_LT(tl.iou(), 0.2);  // flies off
   for (const auto& [what, with, without] :
-       {std::tuple{"back wall", wp, wl}, std::tuple{"ceiling", cp, cl},
-        std::tuple{"floor", fp, fl}}) {
+       {std::tuple{"back wall", wp, wl}, std::tuple{"ceiling", cp, cl}}) {
     EXPECT_GT(with.b, 3000) << what;
     EXPECT_GT(with.iou(), 0.98) << what;  // exact but for edge pixels
     EXPECT_LT(without.iou(), 0.7) << what;
   }
+  // The floor is not influenced by the lackey: undeformed in both, the rest of the scene the
+  // wall and ceiling cave into. Without constraints they cover some of it, but every floor
+  // pixel left is one of the linear view's.
+  EXPECT_GT(fp.b, 3000);
+  EXPECT_GT(fp.iou(), 0.98);
+  EXPECT_GT(double(fl.both) / double(std::max(fl.a, 1L)), 0.98);
 }
 
-// Fig. 6: the position constraint moves the pillar, which has the lackey's appearance, over to
-// F_t (0.8 m to the right of its axis): its pixels move right against the linear view. The
-// overview draws F_t (full-bright axes) and F_f (half-bright).
-TEST(PaperFigure, Fig6PillarMovesToTheTargetFrameAndTheOverviewShowsBothFrames) {
-  const std::string shot = "scenes/paper/fig6/shot.yaml";
-  const float pillar = float(objectId("scenes/paper/fig6/fig6.glb", "Pillar"));
-  const Frame boss = readCoordinateFrame(render(shot, "paper-fig6").exr.string());
-  const Frame linear = readCoordinateFrame(
-      render(shot, "paper-fig6-linear", ryan::ViewSpec::Kind::Linear).exr.string());
+// Where the view camera of an EXR (its worldToNDC metadata) puts world point `p`, in pixels.
+glm::dvec2 pixelOf(const fs::path& exr, const glm::dvec3& p) {
+  const glm::dmat4 clip(ryan::test::readExrMatrix(exr.string(), "worldToNDC"));
+  const glm::dvec4 q = clip * glm::dvec4(p, 1.0);
+  const ryan::test::ExrFrame size = readCoordinateFrame(exr.string());
+  return {(0.5 * q.x / q.w + 0.5) * size.w, (0.5 - 0.5 * q.y / q.w) * size.h};
+}
+
+// Fig. 6b, the position constraint's defining property measured on the images: the pillar
+// in the boss view is the lackey's view of it (Fig. 6a), moved over so that F_f's origin, as
+// the lackey sees it, is where the boss sees F_t's. The lackey view's pillar shifted by that
+// offset covers the boss view's (IoU), the linear view's shifted the same way does not (its
+// look is the boss's). `overlay: frames` draws F_t's axes (full red) at F_t and F_f's
+// (half red) where the unconstrained pillar would have been, as the figure does; the
+// overview shows both frames too.
+TEST(PaperFigure, Fig6PillarKeepsTheLackeysLookMovedOverToTheTargetFrame) {
+  const std::string shot = "scenes/paper/fig6/shot.yaml", glb = "scenes/paper/fig6/fig6.glb";
+  const float pillar = float(objectId(glb, "Pillar"));
+  const Rendered bossR = render(shot, "paper-fig6");
+  const Rendered lackeyR = render(shot, "paper-fig6-lackey", ryan::ViewSpec::Kind::Lackey, "high");
+  const Rendered linearR = render(shot, "paper-fig6-linear", ryan::ViewSpec::Kind::Linear);
+  const Frame boss = readCoordinateFrame(bossR.exr.string());
+  const Frame lackey = readCoordinateFrame(lackeyR.exr.string());
+  const Frame linear = readCoordinateFrame(linearR.exr.string());
   const Frame overview = readCoordinateFrame(
       render(shot, "paper-fig6-overview", ryan::ViewSpec::Kind::Overview).exr.string());
-  auto centroidX = [&](const Frame& f, long& n) {
-    double sx = 0;
-    n = 0;
-    for (std::size_t i = 0; i < f.id.size(); ++i)
-      if (f.id[i] == pillar) {
-        sx += double(i % std::size_t(f.w));
-        ++n;
+  const ryan::Scene scene = ryan::loadScene(fs::path(RYAN_SOURCE_DIR) / glb);
+  glm::dvec3 from(0.0), to(0.0);
+  for (const auto& n : scene.nodes) {
+    if (n.name == "PillarFrom") from = glm::dvec3(n.world[3]);
+    if (n.name == "PillarTo") to = glm::dvec3(n.world[3]);
+  }
+  const glm::dvec2 target = pixelOf(bossR.exr, to), seen = pixelOf(lackeyR.exr, from),
+                   plain = pixelOf(linearR.exr, from);
+  // IoU of the boss view's pillar with `f`'s moved by `shift` pixels.
+  auto shiftedIoU = [&](const Frame& f, glm::dvec2 shift, long& n) {
+    const int dx = int(std::lround(shift.x)), dy = int(std::lround(shift.y));
+    SetCompare c;
+    for (int y = 0; y < boss.h; ++y)
+      for (int x = 0; x < boss.w; ++x) {
+        const int sx = x - dx, sy = y - dy;
+        const bool a = boss.id[std::size_t(y * boss.w + x)] == pillar;
+        const bool b = sx >= 0 && sy >= 0 && sx < f.w && sy < f.h &&
+                       f.id[std::size_t(sy * f.w + sx)] == pillar;
+        c.a += a;
+        c.b += b;
+        c.both += a && b;
       }
-    return n > 0 ? sx / double(n) : 0.0;
+    n = c.b;
+    return c.iou();
   };
-  long nb = 0, nl = 0;
-  const double xb = centroidX(boss, nb), xl = centroidX(linear, nl);
+  long nLackey = 0, nLinear = 0;
+  const double iouLackey = shiftedIoU(lackey, target - seen, nLackey);
+  const double iouLinear = shiftedIoU(linear, target - plain, nLinear);
+  // Cross hairs: full-red pixels near F_t, half-red ones near where the lackey shows F_f.
+  auto reds = [](const Frame& f, glm::dvec2 at, bool full) {
+    long n = 0;
+    for (int y = 0; y < f.h; ++y)
+      for (int x = 0; x < f.w; ++x) {
+        if (glm::length(glm::dvec2(x, y) - at) > 30.0) continue;
+        const std::size_t i = std::size_t(y * f.w + x);
+        const float r = f.r[i], g = f.g[i], b = f.b[i];
+        n += full ? r > 0.6f && g < 0.12f && b < 0.12f
+                  : r > 0.3f && r < 0.6f && g < 0.08f && b < 0.08f;
+      }
+    return n;
+  };
+  const long atTarget = reds(boss, target, true), atFrom = reds(boss, seen, false);
   long bright = 0, dim = 0;
   for (std::size_t i = 0; i < overview.r.size(); ++i) {
     const float r = overview.r[i], g = overview.g[i], b = overview.b[i];
@@ -366,12 +500,17 @@ TEST(PaperFigure, Fig6PillarMovesToTheTargetFrameAndTheOverviewShowsBothFrames) 
     dim += r > 0.3f && r < 0.6f && g < 0.08f && b < 0.08f;
   }
   std::printf(
-      "fig6: pillar centroid x %.1f (%ld px) linear, %.1f (%ld px) constrained; "
-      "overview: %ld full-red px (F_t), %ld half-red px (F_f)\n",
-      xl, nl, xb, nb, bright, dim);
-  EXPECT_GT(nl, 300);
-  EXPECT_GT(nb, 300);
-  EXPECT_GT(xb, xl + 20.0);
+      "fig6: F_t at px (%.1f, %.1f), F_f through the lackey at (%.1f, %.1f); boss pillar vs "
+      "lackey pillar moved over: IoU %.3f (%ld px), vs linear pillar moved over: IoU %.3f (%ld "
+      "px); overlay red px at F_t %ld, half-red at F_f %ld; overview %ld full-red, %ld "
+      "half-red\n",
+      target.x, target.y, seen.x, seen.y, iouLackey, nLackey, iouLinear, nLinear, atTarget, atFrom,
+      bright, dim);
+  EXPECT_GT(nLackey, 300);
+  EXPECT_GT(iouLackey, 0.9);
+  EXPECT_LT(iouLinear, iouLackey - 0.15);
+  EXPECT_GE(atTarget, 8);
+  EXPECT_GE(atFrom, 8);
   EXPECT_GE(bright, 8);
   EXPECT_GE(dim, 4);
 }

@@ -7,6 +7,7 @@
 #include <OpenImageIO/imagebuf.h>
 
 #include <gtest/gtest.h>
+#include <glm/glm.hpp>
 
 #include <filesystem>
 #include <string>
@@ -57,6 +58,15 @@ inline ExrFrame readExrFrame(const std::string& file) {
       f.nx.push_back(at(cn));
     }
   return f;
+}
+
+// A 4x4 matrix attribute of an EXR's header (worldToNDC, worldToCamera); identity if absent.
+inline glm::mat4 readExrMatrix(const std::string& file, const std::string& name) {
+  glm::mat4 m(1.0f);
+  OIIO::ImageBuf buf(file);
+  if (!buf.init_spec(file, 0, 0) || !buf.spec().getattribute(name, OIIO::TypeMatrix44, &m[0][0]))
+    ADD_FAILURE() << file << ": no " << name << " attribute";
+  return m;
 }
 
 }  // namespace ryan::test

@@ -12,9 +12,11 @@ lights:
   - {name: fill, type: directional, direction: [0.3, -1, -0.6], intensity: 1}
 illumination: boss
 # A strong lackey: low on the left in front of the table, looking up across the room; weight 1
-# on everything.
+# on what it influences, the table, the back wall and the ceiling; the floor is the rest of the
+# scene, undeformed (paper §2.1: they "cave into the rest of the undeformed scene").
 lackeys:
   - name: low
     eye: [-1.6, 0.5, 1.6]
     target: [0.3, 1.2, -1.5]
     fov: 60
+    weights: {select: [Table, BackWall*, Ceiling*]}

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace ryan {
@@ -81,6 +83,44 @@ TEST(Views, AChainBlendsOnlyTheTwoPathCamerasAroundItsWeight) {
   EXPECT_FLOAT_EQ(v.coef[0], 0.5f);
   EXPECT_FLOAT_EQ(v.coef[1], 0.5f);
   EXPECT_EQ(v.dir[1], glm::vec3(1, 0, 0));
+}
+
+// §3.3 without seams: as the normal turns away from a lackey, its share fades to 0 smoothly
+// (a smoothstep of N·V over [0, kViewFadeCos]) and goes to the views that still see the
+// surface; the coefficients stay a convex combination (>= 0, summing to 1) for every normal.
+TEST(Views, BackFacingViewsFadeOutContinuouslyAndTheCoefficientsStayConvex) {
+  const std::vector<BlendTerm> terms = {{0, {glm::vec3(4, 0, 0)}}};  // the lackey along +x
+  float previous = 0.5f, worstStep = 0.0f;
+  const int steps = 2000;
+  for (int k = 0; k <= steps; ++k) {
+    // The normal from +x (facing the lackey) over +z (the boss) to -x (away from it).
+    const float a = 3.14159265f * float(k) / float(steps);
+    const glm::vec3 n = glm::normalize(glm::vec3(std::cos(a), 0.0f, std::sin(a) + 0.2f));
+    ShadingViews v = blended({0.5f, 0.5f, 0.5f}, terms, 1);
+    fadeBackFacingViews(n, v);
+    ASSERT_EQ(v.count, 2);
+    EXPECT_GE(v.coef[0], 0.0f);
+    EXPECT_GE(v.coef[1], 0.0f);
+    EXPECT_NEAR(v.coef[0] + v.coef[1], 1.0f, 1e-6f);
+    if (glm::dot(n, v.dir[1]) <= 0.0f) {
+      EXPECT_EQ(v.coef[1], 0.0f) << "a view that does not see the surface";
+    }
+    if (k > 0) worstStep = std::max(worstStep, std::abs(v.coef[1] - previous));
+    previous = v.coef[1];
+  }
+  // The lackey's share goes 0.5 -> 0 over ~17 degrees (N·V 0.3 -> 0) of 180: 1000 steps of
+  // 0.09 degrees each would step 0.5 at once with a hard switch.
+  EXPECT_LT(worstStep, 0.01f);
+  EXPECT_EQ(previous, 0.0f);
+  // Both views seeing the surface fully: the weights' blend, bit for bit.
+  ShadingViews full = blended({0.25f, 0.25f, 0.25f}, terms, 1);
+  const ShadingViews before = full;
+  fadeBackFacingViews(glm::normalize(glm::vec3(1, 0, 1)), full);
+  EXPECT_EQ(full.coef[0], before.coef[0]);
+  EXPECT_EQ(full.coef[1], before.coef[1]);
+  EXPECT_FLOAT_EQ(viewFacing(0.0f), 0.0f);
+  EXPECT_FLOAT_EQ(viewFacing(kViewFadeCos), 1.0f);
+  EXPECT_FLOAT_EQ(viewFacing(0.5f * kViewFadeCos), 0.5f);
 }
 
 }  // namespace

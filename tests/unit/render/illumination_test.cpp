@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 namespace ryan {
@@ -279,6 +280,72 @@ TEST(Blend, ShadeOnlyFacingLackeyKeepsTheGeometryAndLightsTheRim) {
     gain = std::max(gain, blended.color[i].x - plain.color[i].x);
   }
   EXPECT_GT(gain, 0.02f);
+}
+
+// §3.3 blend without artifacts, with a lackey 100 degrees from the boss around a sphere
+// (weight 0.5, shade-only), at 1 sample per pixel so that each pixel is one shading point:
+// - energy (glossy sphere): every pixel of the blend is at most the brighter of the boss-lit
+//   and the lackey-lit image (the blend is a convex combination of the views at each point);
+// - no seam (matte sphere, no highlight to step over): the lackey-lit image steps to black
+//   where the lackey stops seeing the sphere; the blend's difference from the boss image has
+//   no such step (its largest jump between neighbouring pixels is a fraction of the lackey
+//   image's);
+// - no half-dark surface: where the lackey does not see the sphere, the blend is the boss's.
+TEST(Blend, ALackeyFarFromTheBossFadesOutWithoutSeamAndNeverBrightens) {
+  const Camera boss = Camera::lookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 0.5f, 1.0f, 0.1f, 100.0f);
+  const float a = glm::radians(100.0f);
+  const glm::vec3 eye(5.0f * std::sin(a), 0.0f, 5.0f * std::cos(a));
+  Light light;
+  light.type = LightType::Point;
+  light.position = {2.0f, 2.0f, 3.0f};
+  light.intensity = 40.0f;
+  const RenderSettings rs = settings(96, 96, 1);
+  auto lum = [](const glm::vec4& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; };
+  for (const float roughness : {0.25f, 1.0f}) {
+    SCOPED_TRACE(roughness);
+    Scene scene;
+    scene.materials.push_back(glossy(glm::vec3(0.7f), 0.0f, roughness));
+    scene.meshes.push_back(sphere({0, 0, 0}, 1.0f, 0, 48, 96));
+    testing::finish(scene);
+    testing::RendererRig r(scene, {light});
+    const Film bossLit = renderWith(r, boss, rs, Illumination::Boss);
+    const Deformation lackeyEye = shadeOnly(scene, {1.0f}, {}, eye);
+    r.setDeformation(&lackeyEye);
+    const Film lackeyLit = renderWith(r, boss, rs, Illumination::Virtual);
+    const Deformation half = shadeOnly(scene, {0.5f}, {{0, {eye}}}, eye);
+    r.setDeformation(&half);
+    const Film blend = renderWith(r, boss, rs, Illumination::Blend);
+    float brighter = 0.0f, jumpBlend = 0.0f, jumpLackey = 0.0f, darkest = 1.0f;
+    long unseen = 0;
+    for (int y = 0; y < rs.height; ++y)
+      for (int x = 0; x + 1 < rs.width; ++x) {
+        const std::size_t i = blend.index(x, y), j = blend.index(x + 1, y);
+        brighter = std::max(brighter, lum(blend.color[i]) -
+                                          std::max(lum(bossLit.color[i]), lum(lackeyLit.color[i])));
+        const float bi = lum(bossLit.color[i]), bj = lum(bossLit.color[j]);
+        if (!(bi > 0.02f && bj > 0.02f)) continue;  // the sphere, lit, both pixels
+        jumpBlend =
+            std::max(jumpBlend, std::abs((lum(blend.color[j]) - bj) - (lum(blend.color[i]) - bi)));
+        jumpLackey = std::max(
+            jumpLackey, std::abs((lum(lackeyLit.color[j]) - bj) - (lum(lackeyLit.color[i]) - bi)));
+        if (lum(lackeyLit.color[i]) == 0.0f) {
+          ++unseen;
+          darkest = std::min(darkest, lum(blend.color[i]) / bi);
+        }
+      }
+    std::printf(
+        "100-degree lackey, roughness %.2f: blend above the brighter view by %.2e; largest "
+        "neighbour jump of (view - boss): blend %.4f, lackey %.4f; %ld lit px the lackey does "
+        "not see, blend / boss there >= %.3f\n",
+        roughness, brighter, jumpBlend, jumpLackey, unseen, darkest);
+    EXPECT_LE(brighter, 1e-5f);
+    EXPECT_GT(unseen, 200);
+    EXPECT_GT(darkest, 0.999f);
+    if (roughness == 1.0f) {
+      ASSERT_GT(jumpLackey, 0.05f);  // the lackey image has its step: the test can fail
+      EXPECT_LT(jumpBlend, 0.25f * jumpLackey);
+    }
+  }
 }
 
 // A mirror floor at z = 0 under the boss at height 5; a red emissive panel at z = 3 facing
