@@ -102,18 +102,18 @@ float frameAxisLength(const Bounds& bounds) {
   return bounds.empty() ? 0.5f : 0.08f * std::max(glm::length(bounds.extent()), 1e-3f);
 }
 
-std::vector<OverviewLine> bossFrameLines(const FrameProjection& frame, const Bounds& bounds) {
+std::vector<OverviewLine> bossFrameLines(const FrameProjection& projection, const Bounds& bounds) {
   namespace oc = overview_colors;
   std::vector<OverviewLine> lines;
   const float axis = frameAxisLength(bounds);
-  for (std::size_t k = 0; k < frame.constraints().size(); ++k) {
-    const Constraint& c = frame.constraints()[k].constraint;
+  for (std::size_t k = 0; k < projection.constraints().size(); ++k) {
+    const Constraint& c = projection.constraints()[k].constraint;
     appendCoordinateFrameAxes(lines, c.to, axis, 1.0f);
     // F_f where the lackey alone would show it (§2.1 Fig. 6b: "where the unconstrained pillar
     // would have appeared"): its axes through each term's A without Con.
     std::vector<OverviewLine> from;
     appendCoordinateFrameAxes(from, c.from, 1.5f * axis, oc::kFromAxesScale);
-    for (const ProjectionTerm& term : frame.terms()) {
+    for (const ProjectionTerm& term : projection.terms()) {
       if (std::find(term.constraints.begin(), term.constraints.end(), int(k)) ==
           term.constraints.end())
         continue;
@@ -130,10 +130,10 @@ std::vector<OverviewLine> bossFrameLines(const FrameProjection& frame, const Bou
   return lines;
 }
 
-std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Bounds& bounds) {
+std::vector<OverviewLine> overviewLines(const FrameProjection& projection, const Bounds& bounds) {
   namespace oc = overview_colors;
   std::vector<OverviewLine> lines;
-  const Camera& boss = frame.boss();
+  const Camera& boss = projection.boss();
   const float bossDistance = frustumDisplayDistance(boss, bounds);
   appendFrustum(lines, boss, bossDistance, oc::kBoss);
 
@@ -141,8 +141,8 @@ std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Boun
   // inside its frustum, in front of most of the scene (docs/views.md).
   const float filmboxDistance = std::max(boss.near(), 0.35f * bossDistance);
   const int palette = int(std::size(oc::kLackeys));
-  for (std::size_t t = 0; t < frame.terms().size(); ++t) {
-    const ProjectionTerm& term = frame.terms()[t];
+  for (std::size_t t = 0; t < projection.terms().size(); ++t) {
+    const ProjectionTerm& term = projection.terms()[t];
     const glm::vec3 color = oc::kLackeys[int(t) % palette];
     for (std::size_t k = 0; k < term.path.size(); ++k) {
       const Camera& cam = term.path[k].camera;
@@ -153,7 +153,7 @@ std::vector<OverviewLine> overviewLines(const FrameProjection& frame, const Boun
   }
 
   const float axis = frameAxisLength(bounds);
-  for (const ConstraintEntry& e : frame.constraints()) {
+  for (const ConstraintEntry& e : projection.constraints()) {
     appendCoordinateFrameAxes(lines, e.constraint.to, axis, 1.0f);
     // F_f longer and dimmer: a pinned object's F_f and F_t coincide, and both stay visible.
     appendCoordinateFrameAxes(lines, e.constraint.from, 1.5f * axis, oc::kFromAxesScale);
