@@ -43,7 +43,8 @@ TEST_F(ShotErrors, UnknownKeyFarFromEveryAllowedKeyListsThem) {
             at(2, 1,
                "key 'exposure': unknown key; expected one of 'scene', 'shot', 'frames', 'render', "
                "'camera', 'boss', 'lights', 'default_lights', 'illumination', 'shadows', "
-               "'normalize', 'lackeys', 'constraints', 'subdivision', 'overview', 'ghosts', "
+               "'normalize', 'lackeys', 'constraints', 'subdivision', 'overview', 'overlay', "
+               "'ghosts', "
                "'animation'"));
 }
 
