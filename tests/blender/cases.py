@@ -27,6 +27,9 @@ except ModuleNotFoundError:
     sys.exit("numpy is missing: Blender's glTF exporter needs it (Debian: apt-get install "
              "python3-numpy; tools/install-deps.sh installs it)")
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import light_cases  # noqa: E402  (beside this script, which Blender runs as __main__)
+
 A = argparse.Namespace()
 RESOLUTION = (96, 54)
 
@@ -483,7 +486,9 @@ def case_zip_install() -> None:
 
 
 CASES = {"export": case_export, "render": case_render, "lackey-view": case_lackey_view,
-         "roundtrip": case_roundtrip, "zip-install": case_zip_install}
+         "roundtrip": case_roundtrip, "zip-install": case_zip_install,
+         "light-units": light_cases.case_light_units,
+         "spot-cone": light_cases.case_spot_cone}
 
 
 def main() -> None:
@@ -493,6 +498,7 @@ def main() -> None:
     p.add_argument("--source", required=True)
     p.add_argument("--work", required=True)
     p.parse_args(sys.argv[sys.argv.index("--") + 1:], namespace=A)
+    light_cases.bind(sys.modules[__name__])
     CASES[A.case]()
     print(f"PASSED: {A.case}")
 
