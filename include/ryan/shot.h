@@ -125,6 +125,7 @@ struct ConstraintSpec {
   CoordinateFrameSpec from;          // F_f, seen through the lackey
   CoordinateFrameSpec to;            // F_t, seen through the boss
   std::vector<std::string> objects;  // node names / globs; empty: all objects
+  ConstraintKind kind = ConstraintKind::Frame;
   SourceLocation where;
   SourceLocation objectsWhere;
 };
@@ -254,6 +255,7 @@ struct Shot {
   Illumination illumination = Illumination::Blend;  // for objects no rule names
   std::vector<IlluminationRule> illuminationObjects;
   ShadowSource shadows = ShadowSource::Undeformed;
+  bool overlayFrames = false;  // `overlay: frames`: the constraint frames drawn in the boss view
   std::vector<SubdivisionRule> subdivision;  // the first rule matching a node applies
   std::vector<GhostSpec> ghosts;
 

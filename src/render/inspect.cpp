@@ -233,7 +233,7 @@ void addLackeys(const Shot& shot, const Scene& scene, const Camera& boss, int fr
 Inspection inspect(const std::filesystem::path& input) {
   Shot shot = loadInput(input);
   if (shot.keyed) shot = shot.at(shot.frameStart);
-  ScenePoser poser(shot);
+  ScenePoser poser(shot, LoadOptions{.lightUnits = shot.lightUnits});
   Inspection out;
   out.input = input;
   out.scene = shot.scene;
