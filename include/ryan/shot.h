@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -297,8 +298,8 @@ Shot shotForScene(const std::filesystem::path& gltf);
 // "hallway" and frame 7 gives "hallway.0007". Throws InputError for a malformed pattern.
 std::string outputName(const Shot& shot, int frame);
 
-// `base` is outputName(shot, f) for a frame f of first..last, every step-th (a job's frames).
-bool isOutputName(const Shot& shot, const std::string& base, int first, int last, int step);
+// `base` is outputName(shot, f) for a frame f of `frames` (a job's frames, sorted).
+bool isOutputName(const Shot& shot, const std::string& base, std::span<const int> frames);
 
 // The glTF animation time of `frame` (seconds): timeOffset + timeScale * (frame - start) / fps.
 // Fractional frames (a ghost's f + offset) are not rounded.

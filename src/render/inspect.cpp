@@ -233,7 +233,9 @@ void addLackeys(const Shot& shot, const Scene& scene, const Camera& boss, int fr
 Inspection inspect(const std::filesystem::path& input) {
   Shot shot = loadInput(input);
   if (shot.keyed) shot = shot.at(shot.frameStart);
-  ScenePoser poser(shot, LoadOptions{.lightUnits = shot.lightUnits});
+  LoadOptions load;
+  load.lightUnits = shot.lightUnits;  // as the render job reads the scene
+  ScenePoser poser(shot, load);
   Inspection out;
   out.input = input;
   out.scene = shot.scene;
@@ -254,10 +256,11 @@ Inspection inspect(const std::filesystem::path& input) {
   std::set<int> joints;
   for (const Skin& s : anim.skins) joints.insert(s.joints.begin(), s.joints.end());
   addNodes(scene, joints, out);
-  for (const SceneCamera& c : scene.cameras) out.cameras.push_back(describeSceneCamera(c, scene.bounds));
+  for (const SceneCamera& c : scene.cameras)
+    out.cameras.push_back(describeSceneCamera(c, scene.bounds));
   for (const Light& l : scene.lights)
-    out.lights.push_back({l.name, lightTypeName(l.type), l.position, l.direction, l.color,
-                          l.intensity});
+    out.lights.push_back(
+        {l.name, lightTypeName(l.type), l.position, l.direction, l.color, l.intensity});
   addAnimations(anim, out);
   addSkins(anim, scene, out);
   addAttributes(scene, out);

@@ -172,9 +172,9 @@ void Job::removeStaleTemporaries() const {
     if (ext != ".exr" && ext != ".png" && ext != ".glb") return false;
     const fs::path dir = ext == ".glb" ? options_.exportDeformedDir : options_.outputDir;
     const std::string base = file.lexically_relative(dir).replace_extension().string();
-    return isOutputName(source_, base, frames_.first, frames_.last, frames_.step);
+    return isOutputName(source_, base, frames_.numbers);
   };
-  if (const int n = writer_.removeStaleTemporaries(outputName(source_, frames_.first), ours))
+  if (const int n = writer_.removeStaleTemporaries(outputName(source_, frameAt(0)), ours))
     info(fmt::format("removed {} temporary file(s) a killed render of these frames left", n));
 }
 

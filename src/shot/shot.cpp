@@ -16,6 +16,7 @@
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -349,18 +350,18 @@ std::string outputName(const Shot& shot, int frame) {
                      fmt::arg("frame", frame));
 }
 
-bool isOutputName(const Shot& shot, const std::string& base, int first, int last, int step) {
+bool isOutputName(const Shot& shot, const std::string& base, std::span<const int> frames) {
   const shot::PatternInfo info = shot::checkOutputPattern(shot.render.output);
-  if (!info.error.empty()) return false;
-  if (!info.hasFrame) return base == outputName(shot, first);
+  if (!info.error.empty() || frames.empty()) return false;
+  if (!info.hasFrame) return base == outputName(shot, frames.front());
   std::smatch m;
   const std::regex re(shot::outputNameRegex(shot.render.output, shot.name));
   if (!std::regex_match(base, m, re)) return false;
   int frame = 0;
   const std::string digits = m[1].str();
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), frame);
-  return ec == std::errc() && end == digits.data() + digits.size() && frame >= first &&
-         frame <= last && (frame - first) % step == 0 && outputName(shot, frame) == base;
+  return ec == std::errc() && end == digits.data() + digits.size() &&
+         std::binary_search(frames.begin(), frames.end(), frame) && outputName(shot, frame) == base;
 }
 
 double frameTime(const Shot& shot, double frame) {

@@ -70,7 +70,7 @@ Rendered render(const std::string& shot, const std::string& tag,
 
 using ryan::test::objectId;
 using Frame = ryan::test::ExrFrame;
-constexpr auto* readCoordinateFrame = &ryan::test::readExrFrame;
+constexpr auto* readRenderedFrame = &ryan::test::readExrFrame;
 
 // Sizes of the 8-connected components of `mask` (w × h) with at least `minSize` pixels,
 // largest first.
@@ -190,11 +190,11 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(PaperFigure, Fig4BlendedIlluminationShowsFourHighlightsTheOthersTwo) {
   const float ball = float(objectId("scenes/paper/fig4/fig4.glb", "Ball"));
   const Frame b =
-      readCoordinateFrame(render("scenes/paper/fig4/4b.yaml", "paper-fig4b").exr.string());
+      readRenderedFrame(render("scenes/paper/fig4/4b.yaml", "paper-fig4b").exr.string());
   const Frame c =
-      readCoordinateFrame(render("scenes/paper/fig4/4c.yaml", "paper-fig4c").exr.string());
+      readRenderedFrame(render("scenes/paper/fig4/4c.yaml", "paper-fig4c").exr.string());
   const Frame d =
-      readCoordinateFrame(render("scenes/paper/fig4/4d.yaml", "paper-fig4d").exr.string());
+      readRenderedFrame(render("scenes/paper/fig4/4d.yaml", "paper-fig4d").exr.string());
   const auto hb = highlights(b, ball, 0.5f), hc = highlights(c, ball, 0.5f),
              hd = highlights(d, ball, 0.5f);
   std::printf("fig4: highlights (px, luminance > 0.5): 4b %zu, 4c %zu, 4d %zu\n", hb.size(),
@@ -250,7 +250,7 @@ TEST(PaperFigure, Fig4BlendHasNoFirefliesAndNoHalfDarkSideWithAFarLackey) {
     auto renderAs = [&](const std::string& shot, const std::string& mode) {
       auto edits = lackey;
       edits.emplace_back("\nillumination: blend", "\nillumination: " + mode);
-      return readCoordinateFrame(
+      return readRenderedFrame(
           render(variantShot(shot, tag + "-" + mode, edits).string(), tag + "-" + mode)
               .exr.string());
     };
@@ -288,8 +288,8 @@ TEST(PaperFigure, Fig4BlendHasNoFirefliesAndNoHalfDarkSideWithAFarLackey) {
 TEST(PaperFigure, Fig10MirrorSphereShowsTheFigureTwice) {
   const float sphere = float(objectId("scenes/paper/fig10/fig10.glb", "Sphere"));
   const std::string shot = "scenes/paper/fig10/shot.yaml";
-  const Frame boss = readCoordinateFrame(render(shot, "paper-fig10").exr.string());
-  const Frame linear = readCoordinateFrame(
+  const Frame boss = readRenderedFrame(render(shot, "paper-fig10").exr.string());
+  const Frame linear = readRenderedFrame(
       render(shot, "paper-fig10-linear", ryan::ViewSpec::Kind::Linear).exr.string());
   const auto twice = orangeRuns(boss, sphere), once = orangeRuns(linear, sphere);
   std::printf("fig10: reflected shirt in %zu column runs (linear view: %zu)\n", twice.size(),
@@ -304,10 +304,10 @@ TEST(PaperFigure, Fig10MirrorSphereShowsTheFigureTwice) {
 TEST(PaperFigure, Fig9DeformedShadowsMoveUndeformedOnesStay) {
   const float floor = float(objectId("scenes/paper/fig9/fig9.glb", "Floor"));
   const Frame def =
-      readCoordinateFrame(render("scenes/paper/fig9/deformed.yaml", "paper-fig9d").exr.string());
+      readRenderedFrame(render("scenes/paper/fig9/deformed.yaml", "paper-fig9d").exr.string());
   const Frame und =
-      readCoordinateFrame(render("scenes/paper/fig9/undeformed.yaml", "paper-fig9u").exr.string());
-  const Frame lin = readCoordinateFrame(
+      readRenderedFrame(render("scenes/paper/fig9/undeformed.yaml", "paper-fig9u").exr.string());
+  const Frame lin = readRenderedFrame(
       render("scenes/paper/fig9/undeformed.yaml", "paper-fig9l", ryan::ViewSpec::Kind::Linear)
           .exr.string());
   const auto sd = shadowOn(def, floor, 0.1f), su = shadowOn(und, floor, 0.1f),
@@ -329,9 +329,9 @@ TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
   const std::string glb = "scenes/paper/fig8/fig8.glb";
   const float floor = float(objectId(glb, "Floor"));
   const Frame boss =
-      readCoordinateFrame(render("scenes/paper/fig8/boss.yaml", "paper-fig8b").exr.string());
+      readRenderedFrame(render("scenes/paper/fig8/boss.yaml", "paper-fig8b").exr.string());
   const Frame rim =
-      readCoordinateFrame(render("scenes/paper/fig8/rim.yaml", "paper-fig8r").exr.string());
+      readRenderedFrame(render("scenes/paper/fig8/rim.yaml", "paper-fig8r").exr.string());
   ASSERT_EQ(boss.r.size(), rim.r.size());
   ASSERT_FALSE(boss.r.empty());
   long moved = 0, figure = 0, brighter = 0, darker = 0, edge = 0;
@@ -370,10 +370,10 @@ TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
 TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallsInPlace) {
   const std::string glb = "scenes/paper/fig5/fig5.glb";
   const Frame pinned =
-      readCoordinateFrame(render("scenes/paper/fig5/constrained.yaml", "paper-fig5c").exr.string());
-  const Frame loose = readCoordinateFrame(
-      render("scenes/paper/fig5/unconstrained.yaml", "paper-fig5u").exr.string());
-  const Frame linear = readCoordinateFrame(
+      readRenderedFrame(render("scenes/paper/fig5/constrained.yaml", "paper-fig5c").exr.string());
+  const Frame loose =
+      readRenderedFrame(render("scenes/paper/fig5/unconstrained.yaml", "paper-fig5u").exr.string());
+  const Frame linear = readRenderedFrame(
       render("scenes/paper/fig5/constrained.yaml", "paper-fig5l", ryan::ViewSpec::Kind::Linear)
           .exr.string());
   // The pixels of node `name`, or of its two triangles `nameA` and `nameB`.
@@ -427,9 +427,9 @@ TEST(PaperFigure, Fig5ConstraintsKeepTheTableAndTheWallsInPlace) {
 
 // Where the view camera of an EXR (its worldToNDC metadata) puts world point `p`, in pixels.
 glm::dvec2 pixelOf(const fs::path& exr, const glm::dvec3& p) {
-  const glm::dmat4 clip(ryan::test::readExrMatrix(exr.string(), "worldToNDC"));
+  const glm::dmat4 clip(ryan::test::readExrMatrix(exr.string(), "ryanrender:worldToClip"));
   const glm::dvec4 q = clip * glm::dvec4(p, 1.0);
-  const ryan::test::ExrFrame size = readCoordinateFrame(exr.string());
+  const ryan::test::ExrFrame size = readRenderedFrame(exr.string());
   return {(0.5 * q.x / q.w + 0.5) * size.w, (0.5 - 0.5 * q.y / q.w) * size.h};
 }
 
@@ -446,10 +446,10 @@ TEST(PaperFigure, Fig6PillarKeepsTheLackeysLookMovedOverToTheTargetFrame) {
   const Rendered bossR = render(shot, "paper-fig6");
   const Rendered lackeyR = render(shot, "paper-fig6-lackey", ryan::ViewSpec::Kind::Lackey, "high");
   const Rendered linearR = render(shot, "paper-fig6-linear", ryan::ViewSpec::Kind::Linear);
-  const Frame boss = readCoordinateFrame(bossR.exr.string());
-  const Frame lackey = readCoordinateFrame(lackeyR.exr.string());
-  const Frame linear = readCoordinateFrame(linearR.exr.string());
-  const Frame overview = readCoordinateFrame(
+  const Frame boss = readRenderedFrame(bossR.exr.string());
+  const Frame lackey = readRenderedFrame(lackeyR.exr.string());
+  const Frame linear = readRenderedFrame(linearR.exr.string());
+  const Frame overview = readRenderedFrame(
       render(shot, "paper-fig6-overview", ryan::ViewSpec::Kind::Overview).exr.string());
   const ryan::Scene scene = ryan::loadScene(fs::path(RYAN_SOURCE_DIR) / glb);
   glm::dvec3 from(0.0), to(0.0);
@@ -552,8 +552,8 @@ double runnerX(double frame) { return -3.0 + 6.0 * (0.6 + (frame - 1.0) / 24.0);
 TEST(PaperFigure, Fig3GhostsTrailAtTheEarlierPositionsFadingWithTheirOpacity) {
   const float runner = float(objectId("scenes/paper/fig3/fig3.glb", "Runner"));
   const Frame ghosts =
-      readCoordinateFrame(render("scenes/paper/fig3/shot.yaml", "paper-fig3").exr.string());
-  const Frame plain = readCoordinateFrame(renderFig3WithoutGhosts("paper-fig3-plain").exr.string());
+      readRenderedFrame(render("scenes/paper/fig3/shot.yaml", "paper-fig3").exr.string());
+  const Frame plain = readRenderedFrame(renderFig3WithoutGhosts("paper-fig3-plain").exr.string());
   ASSERT_EQ(ghosts.w, 320);
   ASSERT_EQ(plain.w, 320);
   const ryan::Shot shot = fig3Shot();
@@ -622,11 +622,10 @@ TEST(PaperFigure, Fig3ParameterGhostDrawsTheUnbentRunnerOverTheBentOne) {
            "objects: [Runner]}\n";
   }
   const float runner = float(objectId("scenes/paper/fig3/fig3.glb", "Runner"));
-  const Frame ghost =
-      readCoordinateFrame(render(shotFile.string(), "paper-fig3-param").exr.string());
+  const Frame ghost = readRenderedFrame(render(shotFile.string(), "paper-fig3-param").exr.string());
   const Frame boss =
-      readCoordinateFrame(renderFig3WithoutGhosts("paper-fig3-param-boss").exr.string());
-  const Frame linear = readCoordinateFrame(
+      readRenderedFrame(renderFig3WithoutGhosts("paper-fig3-param-boss").exr.string());
+  const Frame linear = readRenderedFrame(
       render("scenes/paper/fig3/shot.yaml", "paper-fig3-param-linear", ryan::ViewSpec::Kind::Linear)
           .exr.string());
   ASSERT_EQ(ghost.id.size(), boss.id.size());

@@ -153,7 +153,7 @@ std::set<std::string> documentedKeys() {
 // frame) has exactly the keys docs/output.md lists, and says its schema.
 TEST(FrameWriter, StatisticsKeysAreTheDocumentedOnes) {
   ScratchDir dir;
-  const FrameWriter writer(dir.path(), dir / "export", dir / "stats.json");
+  FrameWriter writer(dir.path(), dir / "export", dir / "stats.json");
   RunReport report;
   report.shot = "demo";
   FrameReport f;

@@ -15,6 +15,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+LoadOptions radiometricOptions() {
+  LoadOptions o;
+  o.lightUnits = LightUnits::Radiometric;
+  return o;
+}
+
 TEST(LightUnits, PhotometricAsBlendersImporter) {
   // Blender's importer: P = cd × 4π / 683 watts; Cycles' point light of P watts has the
   // radiant intensity P / 4π. A 100 W Blender point light is exported as 100 × 683 / 4π cd.
@@ -68,13 +74,12 @@ TEST(LightUnits, LoaderConvertsAsTheOptionsSay) {
   EXPECT_FLOAT_EQ(photometric.lights[0].intensity, 10.0f);  // W/sr
   EXPECT_FLOAT_EQ(photometric.lights[1].intensity, 2.0f);   // W/m²
 
-  const Scene radiometric = loadScene(file, LoadOptions{.lightUnits = LightUnits::Radiometric});
+  const Scene radiometric = loadScene(file, radiometricOptions());
   ASSERT_EQ(radiometric.lights.size(), 2u);
   EXPECT_NEAR(radiometric.lights[0].intensity, 6830.0 / (4.0 * kPi), 1e-3);
   EXPECT_FLOAT_EQ(radiometric.lights[1].intensity, 1366.0f);
 
-  const AnimatedScene anim =
-      loadAnimatedScene(file, LoadOptions{.lightUnits = LightUnits::Radiometric});
+  const AnimatedScene anim = loadAnimatedScene(file, radiometricOptions());
   ASSERT_EQ(anim.scene.lights.size(), 2u);
   EXPECT_FLOAT_EQ(anim.scene.lights[1].intensity, 1366.0f);
 }
