@@ -90,7 +90,8 @@ def main():
     for threads in sorted(ratio):
         sp = split.get(threads, {})
         rb = ratio[threads]
-        print(f"{threads:>8} {sp.get('primary_Mrays/s', 0):>25.1f} {sp.get('shadow_Mrays/s', 0):>24.1f} "
+        print(f"{threads:>8} {sp.get('primary_Mrays/s', 0):>25.1f} "
+              f"{sp.get('shadow_Mrays/s', 0):>24.1f} "
               f"{rb['render_s']:>11.3f} {rb['baseline_s']:>11.3f} {rb['ratio']:>6.2f}")
     print("\ntargets: ratio >= 0.8; trace+shade <= 0.5 s with 2 threads")
 

@@ -47,7 +47,8 @@ def find_frames(folder, prefix):
         if n is not None:
             frames.append((n, name))
     if not frames:
-        raise InputError(f"{folder}: no numbered PNG frames" + (f" starting '{prefix}'" if prefix else ""))
+        starting = f" starting '{prefix}'" if prefix else ""
+        raise InputError(f"{folder}: no numbered PNG frames{starting}")
     frames.sort()
     return [os.path.join(folder, name) for _, name in frames]
 
@@ -62,7 +63,8 @@ def need_tool(name, hint):
 def run(cmd):
     done = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if done.returncode != 0:
-        raise RuntimeError(f"{os.path.basename(cmd[0])} failed ({done.returncode}):\n{done.stdout.strip()}")
+        raise RuntimeError(f"{os.path.basename(cmd[0])} failed ({done.returncode}):\n"
+                           f"{done.stdout.strip()}")
     return done.stdout
 
 
@@ -106,7 +108,8 @@ def contact_sheet(frames, out, columns, width, labels):
             cmd += [f"--text:x={x}:y={y}:size={size}:font={LABEL_FONT}:color=1,1,1,1",
                     str(frame_number(os.path.basename(path)))]
     # Written to a temporary and renamed, as ryanrender writes frames.
-    tmp = os.path.join(os.path.dirname(os.path.abspath(out)), f".{os.path.basename(out)}.tmp-{os.getpid()}.png")
+    tmp = os.path.join(os.path.dirname(os.path.abspath(out)),
+                       f".{os.path.basename(out)}.tmp-{os.getpid()}.png")
     try:
         run(cmd + ["-d", "uint8", "-o", tmp])
         os.replace(tmp, out)
@@ -139,18 +142,23 @@ def mp4(frames, out, fps):
     with tempfile.TemporaryDirectory(prefix="ryan-mp4-") as tmp:
         for i, path in enumerate(frames):
             os.symlink(os.path.abspath(path), os.path.join(tmp, f"{i:06d}.png"))
-        run([ffmpeg, "-y", "-loglevel", "error", "-framerate", str(fps), "-i", os.path.join(tmp, "%06d.png"),
+        run([ffmpeg, "-y", "-loglevel", "error", "-framerate", str(fps), "-i",
+             os.path.join(tmp, "%06d.png"),
              "-vf", MP4_FILTER, *MP4_COLOUR_TAGS, "-c:v", "libx264", out])
 
 
 def main(argv):
-    p = argparse.ArgumentParser(description="Contact sheet (oiiotool) and MP4 preview (ffmpeg) of a frames folder")
+    p = argparse.ArgumentParser(
+        description="Contact sheet (oiiotool) and MP4 preview (ffmpeg) of a frames folder")
     p.add_argument("frames_dir", help="folder of PNG frames (ryanrender -o DIR)")
     p.add_argument("out", nargs="?", help="contact sheet to write (PNG)")
     p.add_argument("--columns", type=int, default=6, help="tiles per row (default 6)")
-    p.add_argument("--width", type=int, default=0, help="tile width in pixels (default: the frames' width)")
-    p.add_argument("--labels", action="store_true", help="print the frame number on each tile (needs a font)")
-    p.add_argument("--prefix", default="", help="only frames whose name starts so, e.g. the shot name")
+    p.add_argument("--width", type=int, default=0,
+                   help="tile width in pixels (default: the frames' width)")
+    p.add_argument("--labels", action="store_true",
+                   help="print the frame number on each tile (needs a font)")
+    p.add_argument("--prefix", default="",
+                   help="only frames whose name starts so, e.g. the shot name")
     p.add_argument("--mp4", help="also write an MP4 preview with ffmpeg")
     p.add_argument("--fps", type=float, default=24, help="MP4 frame rate (default 24)")
     try:

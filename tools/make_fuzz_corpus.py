@@ -171,7 +171,8 @@ def models():
     g = Gltf()
     img_view = g.view(png(2, 2))
     g.add("images", {"bufferView": img_view, "mimeType": "image/png"})
-    g.add("images", {"uri": "data:image/png;base64," + base64.b64encode(png(1, 1, 2, b"\x10\x20\x30")).decode()})
+    tiny = base64.b64encode(png(1, 1, 2, b"\x10\x20\x30")).decode()
+    g.add("images", {"uri": "data:image/png;base64," + tiny})
     g.add("samplers", {"wrapS": 33071, "wrapT": 33648, "magFilter": 9728, "minFilter": 9987})
     g.add("textures", {"source": 0, "sampler": 0})
     g.add("textures", {"source": 1})
@@ -182,7 +183,8 @@ def models():
             "baseColorFactor": [1, 0.5, 0.5, 1], "baseColorTexture": {"index": 0, "extensions": tt},
             "metallicFactor": 0.2, "roughnessFactor": 0.7,
             "metallicRoughnessTexture": {"index": 1}},
-        "normalTexture": {"index": 1, "scale": 0.5}, "occlusionTexture": {"index": 0, "strength": 0.8},
+        "normalTexture": {"index": 1, "scale": 0.5}, "occlusionTexture": {"index": 0,
+                                                                          "strength": 0.8},
         "emissiveTexture": {"index": 0}, "emissiveFactor": [1, 1, 0],
         "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 3}},
         "alphaMode": "MASK", "alphaCutoff": 0.3, "doubleSided": True})
@@ -283,7 +285,8 @@ def shots():
         ("keyed_all", """scene: scene.gltf
 frames: {start: 1, end: 10, fps: 24}
 camera:
-  eye: {keys: [[1, [0, 1, 5]], [5, [1, 1, 5], {in: [0, 0, 0], out: [1, 0, 0]}], [10, [2, 1, 4]]], interp: bezier}
+  eye: {keys: [[1, [0, 1, 5]], [5, [1, 1, 5], {in: [0, 0, 0], out: [1, 0, 0]}], [10, [2, 1, 4]]],
+        interp: bezier}
   target: {keys: [[1, [0, 0, 0]], [10, [0, 1, 0]]], interp: step}
   fov: {keys: [[1, 30], [10, 60]], interp: smooth}
 ghosts:

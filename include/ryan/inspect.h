@@ -33,15 +33,15 @@ struct InspectedNode {
   int index = -1;
   std::string name;
   int parent = -1;
-  int depth = 0;                 // 0 for a root
-  int mesh = -1;                 // glTF mesh index, -1: none
-  std::size_t triangles = 0;     // of this node's own primitives (after subdivision)
+  int depth = 0;              // 0 for a root
+  int mesh = -1;              // glTF mesh index, -1: none
+  std::size_t triangles = 0;  // of this node's own primitives (after subdivision)
   std::size_t vertices = 0;
-  Bounds bounds;                 // world space, of this node's own primitives; empty: none
+  Bounds bounds;                       // world space, of this node's own primitives; empty: none
   std::vector<std::string> materials;  // per primitive ("" for the default material)
-  int camera = -1;               // index into Inspection::cameras
-  int light = -1;                // index into Inspection::lights
-  bool joint = false;            // some skin's joint
+  int camera = -1;                     // index into Inspection::cameras
+  int light = -1;                      // index into Inspection::lights
+  bool joint = false;                  // some skin's joint
 };
 
 struct InspectedLight {
@@ -60,7 +60,7 @@ struct InspectedAnimation {
 struct InspectedJoint {
   std::string name;
   int node = -1;
-  std::string parent;  // the parent joint's name ("" for the skin's root joints)
+  std::string parent;        // the parent joint's name ("" for the skin's root joints)
   glm::vec3 position{0.0f};  // world space, at the shot's first frame
 };
 
@@ -88,7 +88,7 @@ struct TermCount {
 
 struct InspectedLackey {
   std::string name;
-  std::string parent;      // "" = the boss
+  std::string parent;  // "" = the boss
   bool deform = true;
   bool pathOnly = false;   // a point on another lackey's chain: it has no weight of its own
   InspectedCamera camera;  // as resolved at the frame (node, orbit, keys)

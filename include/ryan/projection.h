@@ -127,8 +127,7 @@ struct MeshView {
 
 // The painted weight's values on `mesh` (§2.2): a COLOR_0 channel or the first component of a
 // custom attribute, vertex v's at result[v * stride]; null where the mesh does not have it.
-const float* paintedValues(const PaintedWeight& painted, const MeshView& mesh,
-                           std::size_t& stride);
+const float* paintedValues(const PaintedWeight& painted, const MeshView& mesh, std::size_t& stride);
 
 struct DeformStats {
   std::size_t skippedInvalid = 0;  // (vertex, term) pairs skipped by the validity rule

@@ -156,7 +156,8 @@ struct OrbitSpec {
   glm::vec3 pivot{0.0f};  // at the shot's frame, when no node
   Orbit orbit;            // at the shot's frame, radians
   SourceLocation where;
-  SourceLocation nodeWhere;};
+  SourceLocation nodeWhere;
+};
 
 // A lackey as the shot gives it: the projection's description plus what can only be checked
 // against the scene (camera node, node names, painted attributes).

@@ -283,9 +283,10 @@ int render(const Arguments& args) {
 // `ryanrender inspect INPUT [--json]` (docs/cli.md "inspect"): the scene and the shot's
 // projection at its first frame, on stdout.
 int inspectCommand(int argc, char** argv) {
-  CLI::App app{"ryanrender inspect: what a shot can name in a scene (nodes, cameras, joints, "
-               "attributes) and what its lackeys select",
-               "ryanrender inspect"};
+  CLI::App app{
+      "ryanrender inspect: what a shot can name in a scene (nodes, cameras, joints, "
+      "attributes) and what its lackeys select",
+      "ryanrender inspect"};
   std::string input;
   bool json = false;
   app.add_option("input", input, "Shot file (.yaml) or glTF scene (.gltf, .glb)")->required();

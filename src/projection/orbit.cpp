@@ -13,8 +13,9 @@ namespace ryan {
 void orbitLackey(const Camera& boss, const glm::vec3& pivot, const Orbit& orbit, Lackey& lackey,
                  const std::string& what) {
   if (boss.type() != CameraType::Perspective)
-    throw InputError(what + ": an orbit turns a perspective boss camera; this boss is "
-                            "orthographic");
+    throw InputError(what +
+                     ": an orbit turns a perspective boss camera; this boss is "
+                     "orthographic");
   const glm::dvec3 eye(boss.eye()), p(pivot), forward(boss.forward());
   const glm::dmat4 toWorld = glm::inverse(glm::dmat4(boss.view()));
   const glm::dvec3 right(toWorld[0]), up(toWorld[1]);

@@ -57,9 +57,8 @@ bool globMatch(std::string_view pattern, std::string_view name) {
 namespace {
 
 bool anyMatch(const std::vector<std::string>& patterns, std::string_view name) {
-  return patterns.empty() || std::any_of(patterns.begin(), patterns.end(), [&](const std::string& p) {
-           return globMatch(p, name);
-         });
+  return patterns.empty() || std::any_of(patterns.begin(), patterns.end(),
+                                         [&](const std::string& p) { return globMatch(p, name); });
 }
 
 }  // namespace

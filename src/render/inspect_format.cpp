@@ -23,25 +23,26 @@ json boundsJson(const Bounds& b) {
 }
 
 json cameraJson(const InspectedCamera& c) {
-  return {{"name", c.name},          {"type", c.type},     {"eye", vec(c.eye)},
-          {"target", vec(c.target)}, {"up", vec(c.up)},    {"forward", vec(c.forward)},
-          {"fov", c.fovDegrees},     {"near", c.near},     {"far", c.far},
-          {"filmbox", vec(c.filmbox)}, {"depth_range", vec(c.depthRange)}};
+  return {{"name", c.name},
+          {"type", c.type},
+          {"eye", vec(c.eye)},
+          {"target", vec(c.target)},
+          {"up", vec(c.up)},
+          {"forward", vec(c.forward)},
+          {"fov", c.fovDegrees},
+          {"near", c.near},
+          {"far", c.far},
+          {"filmbox", vec(c.filmbox)},
+          {"depth_range", vec(c.depthRange)}};
 }
 
 json nodeJson(const InspectedNode& n) {
-  json j = {{"index", n.index},
-            {"name", n.name},
-            {"parent", n.parent},
-            {"depth", n.depth},
-            {"mesh", n.mesh},
-            {"triangles", n.triangles},
-            {"vertices", n.vertices},
-            {"bounds", boundsJson(n.bounds)},
-            {"materials", n.materials},
-            {"camera", n.camera},
-            {"light", n.light},
-            {"joint", n.joint}};
+  json j = {{"index", n.index},         {"name", n.name},
+            {"parent", n.parent},       {"depth", n.depth},
+            {"mesh", n.mesh},           {"triangles", n.triangles},
+            {"vertices", n.vertices},   {"bounds", boundsJson(n.bounds)},
+            {"materials", n.materials}, {"camera", n.camera},
+            {"light", n.light},         {"joint", n.joint}};
   return j;
 }
 
@@ -66,7 +67,9 @@ json lackeyJson(const InspectedLackey& l) {
           {"vertices", terms}};
 }
 
-std::string v3(const glm::vec3& v) { return fmt::format("({:.4g}, {:.4g}, {:.4g})", v.x, v.y, v.z); }
+std::string v3(const glm::vec3& v) {
+  return fmt::format("({:.4g}, {:.4g}, {:.4g})", v.x, v.y, v.z);
+}
 
 std::string cameraLine(const InspectedCamera& c) {
   std::string s = fmt::format("eye {} target {} up {}", v3(c.eye), v3(c.target), v3(c.up));
@@ -87,7 +90,8 @@ std::string nodeLine(const InspectedNode& n) {
   if (n.mesh >= 0) {
     s += fmt::format("  mesh {}, {} triangles", n.mesh, n.triangles);
     std::string mats;
-    for (const std::string& m : n.materials) mats += (mats.empty() ? "" : ", ") + (m.empty() ? "(default)" : m);
+    for (const std::string& m : n.materials)
+      mats += (mats.empty() ? "" : ", ") + (m.empty() ? "(default)" : m);
     if (!mats.empty()) s += ", material " + mats;
     if (!n.bounds.empty())
       s += fmt::format("; bounds {} .. {}, centre {}", v3(n.bounds.min), v3(n.bounds.max),
@@ -173,7 +177,8 @@ std::string inspectionText(const Inspection& in) {
     s += fmt::format("lackey '{}'{}{}: {}\n", l.name, l.deform ? "" : " (shade only)",
                      l.pathOnly ? " (path only)" : "", cameraLine(l.camera));
     std::string terms;
-    for (const TermCount& t : l.terms) terms += fmt::format("{}{} {}", terms.empty() ? "" : ", ", t.term, t.vertices);
+    for (const TermCount& t : l.terms)
+      terms += fmt::format("{}{} {}", terms.empty() ? "" : ", ", t.term, t.vertices);
     s += "  vertices: " + terms + "\n";
   }
   return s;

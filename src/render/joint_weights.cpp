@@ -35,9 +35,9 @@ std::vector<bool> namedJoints(const JointWeight& term, const AnimatedScene& anim
     for (std::size_t n = 0; n < scene.nodes.size(); ++n)
       if (isJoint[n] && globMatch(pattern, scene.nodes[n].name)) found = named[n] = true;
     if (!found)
-      throw InputError(where, fmt::format("'{}' matches no joint in {} (joints: {}{})", pattern,
-                                          scene.source.filename().string(), all,
-                                          listed == 12 ? ", ..." : ""));
+      throw InputError(
+          where, fmt::format("'{}' matches no joint in {} (joints: {}{})", pattern,
+                             scene.source.filename().string(), all, listed == 12 ? ", ..." : ""));
   }
   if (term.children)  // parents come before children in no guaranteed order: walk up instead
     for (std::size_t n = 0; n < scene.nodes.size(); ++n) {

@@ -75,10 +75,10 @@ void requireMaterialMatches(const std::vector<std::string>& patterns, const Scen
   for (const std::string& p : patterns)
     if (std::none_of(scene.meshes.begin(), scene.meshes.end(),
                      [&](const Mesh& m) { return globMatch(p, scene.materialName(m)); }))
-      throw InputError(where, fmt::format("'{}' matches no mesh's material in {} (materials: {})",
-                                          p, scene.source.filename().string(),
-                                          listNames(scene.materials,
-                                                    [](const Material& m) { return m.name; })));
+      throw InputError(
+          where, fmt::format("'{}' matches no mesh's material in {} (materials: {})", p,
+                             scene.source.filename().string(),
+                             listNames(scene.materials, [](const Material& m) { return m.name; })));
 }
 
 // An orbit lackey's pose at this frame: the boss turned about the pivot, which is a point or a
@@ -132,13 +132,15 @@ ProjectionSetup resolveProjection(const Shot& shot, const Scene& scene, const Ca
       lackey.pose = lackeyPoseFromNode(spec, *it);  // the shot's lens overrides the node's
     }
 
-    if (spec.orbit) resolveOrbit(*spec.orbit, scene, boss, lackey, orDescribed(spec.orbit->where, what));
+    if (spec.orbit)
+      resolveOrbit(*spec.orbit, scene, boss, lackey, orDescribed(spec.orbit->where, what));
     requireMeshMatches(lackey.selection, scene, spec.selectionWhere, what + " weights.select");
     requireMaterialMatches(lackey.materials, scene, orDescribed(spec.materialsWhere, what));
 
     if (lackey.painted) {
       const bool found = std::any_of(scene.meshes.begin(), scene.meshes.end(), [&](const Mesh& m) {
-        return selected(lackey, m.name, scene.materialName(m)) && meshHasPainted(m, *lackey.painted);
+        return selected(lackey, m.name, scene.materialName(m)) &&
+               meshHasPainted(m, *lackey.painted);
       });
       if (!found)
         throw InputError(

@@ -41,6 +41,7 @@ class GltfFile {
   std::string name;  // as the user named the file
   tinygltf::Model model;
   ImageLog images;
+  LightUnits lightUnits = LightUnits::Photometric;  // LoadOptions::lightUnits
 
   [[noreturn]] void fail(const std::string& what) const;  // InputError "name: what"
   void warn(const std::string& what) const;               // "name: what"

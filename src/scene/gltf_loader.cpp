@@ -82,7 +82,7 @@ class Loader {
         node.camera = int(scene_.cameras.size());
         scene_.cameras.push_back(*camera);
       }
-      if (auto light = readLight(file_, i, node.world, options_.lightUnits)) {
+      if (auto light = readLight(file_, i, node.world, file_.lightUnits)) {
         node.light = int(scene_.lights.size());
         scene_.lights.push_back(*light);
       }
@@ -135,7 +135,6 @@ class Loader {
   }
 
   GltfFile file_;
-  LoadOptions options_;
   AnimatedScene* keep_ = nullptr;  // loadAnimatedScene: also keep what posing needs
   Scene scene_;
   int nextObjectId_ = 1;

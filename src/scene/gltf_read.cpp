@@ -124,6 +124,7 @@ std::pair<std::size_t, std::size_t> jsonRange(const std::vector<unsigned char>& 
 GltfFile::GltfFile(const fs::path& file, const LoadOptions& options)
     : path(file), name(file.string()) {
   images.budget = options.textureBytes;
+  lightUnits = options.lightUnits;
   std::error_code ec;
   if (!fs::exists(path, ec)) fail("cannot open file (not found)");
   std::vector<unsigned char> bytes;
@@ -137,6 +138,7 @@ GltfFile::GltfFile(std::string fileName, const std::vector<unsigned char>& bytes
                    const fs::path& folder, const LoadOptions& options)
     : path(fileName), name(std::move(fileName)) {
   images.budget = options.textureBytes;
+  lightUnits = options.lightUnits;
   parse(bytes, folder, options.read);
 }
 

@@ -85,8 +85,8 @@ ConstraintSpec readConstraint(const Field& item) {
   c.where = item.where();
   if (const Field v = m["name"]) c.name = v.asString();
   if (const Field v = m["kind"])
-    c.kind = v.asChoice({"frame", "position"}) == 0 ? ConstraintKind::Frame
-                                                    : ConstraintKind::Position;
+    c.kind =
+        v.asChoice({"frame", "position"}) == 0 ? ConstraintKind::Frame : ConstraintKind::Position;
   const Field objects = m["objects"];
   c.objects = readNames(objects);
   c.objectsWhere = objects ? objects.where() : item.where();

@@ -17,9 +17,10 @@ void readOrbit(const Field& f, const Map& lackey, LackeySpec& spec) {
   // The pose, lens and image rectangle come from the boss: the pivot would move otherwise.
   for (const char* key : {"node", "eye", "target", "up", "fov", "aspect", "filmbox"})
     if (const Field v = lackey[key])
-      v.failAtKey(fmt::format("an orbit lackey takes its pose, fov, aspect and filmbox from the "
-                              "boss (turned about the pivot); leave '{}' out or drop 'orbit'",
-                              key));
+      v.failAtKey(
+          fmt::format("an orbit lackey takes its pose, fov, aspect and filmbox from the "
+                      "boss (turned about the pivot); leave '{}' out or drop 'orbit'",
+                      key));
   const Map m = f.asMap(lackeyKeys("orbit"));
   OrbitSpec o;
   o.where = f.where();

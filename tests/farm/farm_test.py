@@ -33,7 +33,8 @@ def check(cond, what):
 def run(cmd, env=None, timeout=300):
     print("+", " ".join(str(c) for c in cmd), flush=True)
     full_env = dict(os.environ, **(env or {}))
-    return subprocess.run([str(c) for c in cmd], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+    return subprocess.run([str(c) for c in cmd], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True,
                           env=full_env, timeout=timeout)
 
 
@@ -91,7 +92,8 @@ def same_frames(a, b):
         # Rendering is deterministic: the farm's frame is the direct frame, byte for byte.
         check(filecmp.cmp(os.path.join(a, name), os.path.join(b, name), shallow=False),
               f"{name} differs between {a} and {b}")
-        check(image_size(os.path.join(b, name)) == (64, 36), f"{b}/{name}: --resolution did not reach ryanrender")
+        check(image_size(os.path.join(b, name)) == (64, 36),
+              f"{b}/{name}: --resolution did not reach ryanrender")
 
 
 def mtimes(folder):
@@ -107,8 +109,10 @@ def openjd_exe(work):
     shutil.rmtree(venv, ignore_errors=True)
     r = run([sys.executable, "-m", "venv", venv])
     if r.returncode != 0:
-        raise Skip(f"cannot make a venv for {OPENJD_CLI} (Debian: apt-get install python3-venv):\n{r.stdout}")
-    r = run([os.path.join(venv, "bin", "pip"), "install", "--disable-pip-version-check", "-q", OPENJD_CLI],
+        raise Skip(f"cannot make a venv for {OPENJD_CLI} "
+                   f"(Debian: apt-get install python3-venv):\n{r.stdout}")
+    r = run([os.path.join(venv, "bin", "pip"), "install", "--disable-pip-version-check", "-q",
+             OPENJD_CLI],
             timeout=600)
     if r.returncode != 0:
         shutil.rmtree(venv, ignore_errors=True)
@@ -152,20 +156,23 @@ def case_openjd(work):
     template = os.path.join(A.source, "tools", "farm", "ryanrender.openjd.yaml")
     openjd = openjd_exe(work)
     r = run([openjd, "check", template])
-    check(r.returncode == 0 and "passes validation" in r.stdout, f"openjd check failed:\n{r.stdout}")
+    check(r.returncode == 0 and "passes validation" in r.stdout,
+          f"openjd check failed:\n{r.stdout}")
     check_openjd_ui(openjd)
 
     shot = write_shot(work)
     direct = direct_render(work, shot)
     farm = os.path.join(work, "openjd-out")
     shutil.rmtree(farm, ignore_errors=True)  # ryanrender creates it
-    job = [openjd, "run", template, "-p", f"ShotFile={shot}", "-p", f"OutputDir={farm}", "-p", "Frames=1-3",
+    job = [openjd, "run", template, "-p", f"ShotFile={shot}", "-p", f"OutputDir={farm}", "-p",
+           "Frames=1-3",
            "-p", "ChunkSize=2", "-p", f"Executable={A.cli}", "-p", "ExtraArgs=" + " ".join(EXTRA)]
     r = run(job)
     print(r.stdout)
     check(r.returncode == 0, "openjd run failed")
     # ChunkSize 2 over 3 frames: two tasks, frames 1-2 and 3-3.
-    check(re.findall(r"Frame\(CHUNK\[INT\]\) = (\S+)", r.stdout) == ["1-2", "3-3"], "expected chunks 1-2 and 3-3")
+    check(re.findall(r"Frame\(CHUNK\[INT\]\) = (\S+)", r.stdout) == ["1-2", "3-3"],
+          "expected chunks 1-2 and 3-3")
     check("Chunks run: 2" in r.stdout, "expected two chunks run")
     same_frames(direct, farm)
     check_openjd_progress(r.stdout, [["1 (1/2)", "2 (2/2)"], ["3 (1/1)"]])
@@ -174,7 +181,8 @@ def case_openjd(work):
     before = mtimes(farm)
     r = run(job)
     check(r.returncode == 0, f"openjd run (retry) failed:\n{r.stdout}")
-    check(r.stdout.count("0 frame(s) rendered, 2 skipped") == 1 and r.stdout.count("0 frame(s) rendered, 1 skipped") == 1,
+    check(r.stdout.count("0 frame(s) rendered, 2 skipped") == 1
+          and r.stdout.count("0 frame(s) rendered, 1 skipped") == 1,
           f"the retry should skip every frame:\n{r.stdout}")
     check(mtimes(farm) == before, "the retry rewrote frames")
     # Skipped frames count as done: the retry's tasks report 0 to 100 too.
@@ -183,9 +191,11 @@ def case_openjd(work):
     # Bad input fails the task with ryanrender's exit code 2 and writes nothing.
     bad = os.path.join(work, "openjd-bad")
     r = run([openjd, "run", template, "-p", f"ShotFile={os.path.join(work, 'missing.yaml')}", "-p",
-             f"OutputDir={bad}", "-p", "Frames=1-3", "-p", "ChunkSize=3", "-p", f"Executable={A.cli}"])
+             f"OutputDir={bad}", "-p", "Frames=1-3", "-p", "ChunkSize=3", "-p",
+             f"Executable={A.cli}"])
     check(r.returncode != 0, "a job on a missing shot must fail")
-    check("exited with code: 2 " in r.stdout and "missing.yaml" in r.stdout, f"expected exit code 2:\n{r.stdout}")
+    check("exited with code: 2 " in r.stdout and "missing.yaml" in r.stdout,
+          f"expected exit code 2:\n{r.stdout}")
     check(not os.path.exists(bad) or not pngs(bad), "a failed job wrote frames")
 
 
@@ -195,7 +205,8 @@ def case_slurm(work):
     check(r.returncode == 0, f"bash -n {script}:\n{r.stdout}")
     with open(script) as f:
         text = f.read()
-    check(re.search(r"^#SBATCH --array=\d+-\d+:\d+$", text, re.M), "no #SBATCH --array=A-B:CHUNK line")
+    check(re.search(r"^#SBATCH --array=\d+-\d+:\d+$", text, re.M),
+          "no #SBATCH --array=A-B:CHUNK line")
 
     # No Slurm here: run the array's tasks as sbatch would, with its variables set.
     # --array=1-3:2 gives tasks 1 (frames 1-2) and 3 (frame 3, clipped by LAST_FRAME).
@@ -220,7 +231,8 @@ def case_slurm(work):
     r = run(["bash", script, os.path.join(work, "missing.yaml"), farm], env=env)
     check(r.returncode == 2, f"a missing shot must exit 2:\n{r.stdout}")
     r = run(["bash", script, shot, farm], env={"SLURM_ARRAY_TASK_ID": ""})
-    check(r.returncode != 0 and "sbatch --array" in r.stdout, f"expected a complaint about sbatch:\n{r.stdout}")
+    check(r.returncode != 0 and "sbatch --array" in r.stdout,
+          f"expected a complaint about sbatch:\n{r.stdout}")
 
 
 def image_channels(path):
@@ -258,7 +270,8 @@ def case_contact_sheet(work):
     # Frames 1, 2, 3, 10, unpadded so name order differs from frame order, each its own red.
     numbers = [10, 2, 1, 3]
     for n in numbers:
-        r = run(["oiiotool", "--pattern", f"constant:color={n * 20 / 255:.6f},0,0,1", "8x4", "4", "-d", "uint8", "-o",
+        r = run(["oiiotool", "--pattern", f"constant:color={n * 20 / 255:.6f},0,0,1", "8x4", "4",
+                 "-d", "uint8", "-o",
                  os.path.join(frames, f"s.{n}.png")])
         check(r.returncode == 0, r.stdout)
     # Neither a temporary of a killed render nor a non-PNG is a frame.
@@ -271,9 +284,11 @@ def case_contact_sheet(work):
     check(image_size(sheet) == (24, 8), f"3 columns x 2 rows of 8x4 tiles, got {image_size(sheet)}")
     for i, n in enumerate([1, 2, 3, 10]):
         x, y = (i % 3) * 8, (i // 3) * 4
-        check(stats_colour(sheet, x, y, 8, 4) == (n * 20, 0, 0, 255), f"tile {i} should be frame {n}")
+        check(stats_colour(sheet, x, y, 8, 4) == (n * 20, 0, 0, 255),
+              f"tile {i} should be frame {n}")
     for x in (8, 16):
-        check(stats_colour(sheet, x, 4, 8, 4) == (0, 0, 0, 0), "the empty tiles should be transparent")
+        check(stats_colour(sheet, x, 4, 8, 4) == (0, 0, 0, 0),
+              "the empty tiles should be transparent")
     check(not [n for n in os.listdir(work) if n.startswith(".sheet")], "temporary left behind")
 
     # --width scales the tiles, keeping the aspect: 4x2 tiles, same colours.
@@ -318,12 +333,14 @@ def case_contact_sheet(work):
     # Bad input exits 2 with a message.
     empty = fresh(os.path.join(work, "sheet-empty"))
     r = run([sys.executable, tool, empty, sheet])
-    check(r.returncode == 2 and "no numbered PNG frames" in r.stdout, f"expected exit 2:\n{r.stdout}")
+    check(r.returncode == 2 and "no numbered PNG frames" in r.stdout,
+          f"expected exit 2:\n{r.stdout}")
     r = run([sys.executable, tool, frames])
     check(r.returncode == 2 and "nothing to do" in r.stdout, f"expected exit 2:\n{r.stdout}")
     if not shutil.which("ffmpeg"):
         r = run([sys.executable, tool, frames, "--mp4", os.path.join(work, "x.mp4")])
-        check(r.returncode == 2 and "apt-get install ffmpeg" in r.stdout, f"expected exit 2:\n{r.stdout}")
+        check(r.returncode == 2 and "apt-get install ffmpeg" in r.stdout,
+              f"expected exit 2:\n{r.stdout}")
 
 
 def decoded_colour(movie, width, height, matrix):
@@ -348,7 +365,8 @@ def case_mp4(work):
     r = run([sys.executable, tool, direct, "--mp4", movie, "--fps", "12"])
     check(r.returncode == 0, f"--mp4 failed:\n{r.stdout}")
     r = run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
-             "stream=width,height,nb_read_frames,r_frame_rate", "-of", "default=noprint_wrappers=1", movie])
+             "stream=width,height,nb_read_frames,r_frame_rate", "-of",
+             "default=noprint_wrappers=1", movie])
     info = dict(line.split("=", 1) for line in r.stdout.split())
     check(info.get("width") == "64" and info.get("height") == "36", f"size: {info}")
     check(info.get("nb_read_frames") == "3", f"frames: {info}")
@@ -376,7 +394,8 @@ def case_mp4(work):
     check(all(abs(g - w) <= 2 for g, w in zip(got, (204, 51, 26))), f"decoded as BT.709: {got}")
 
 
-CASES = {"openjd": case_openjd, "slurm": case_slurm, "contact-sheet": case_contact_sheet, "mp4": case_mp4}
+CASES = {"openjd": case_openjd, "slurm": case_slurm, "contact-sheet": case_contact_sheet,
+         "mp4": case_mp4}
 
 
 def main():

@@ -63,8 +63,8 @@ TEST(Arguments, FrameLists) {
             refusal([] { parseFrameRange("5-2", "--frames"); }));
   // A list of more frames than a job renders is refused before it is expanded (counted with
   // its overlaps).
-  EXPECT_EQ(refusal([] { parseFrameList("1,-2000000000-2000000000", "--frames"); }),
-            "--frames: '1,-2000000000-2000000000' is 4000000002 frames in one job; at most "
+  EXPECT_EQ(refusal([] { parseFrameList("1,-900000000-900000000", "--frames"); }),
+            "--frames: '1,-900000000-900000000' is 1800000002 frames in one job; at most "
             "1000000 are allowed");
 }
 

@@ -27,8 +27,9 @@ std::set<std::string> keysOf(const json& j) {
   return out;
 }
 
-const std::set<std::string> kCameraKeys = {"name", "type", "eye", "target", "up", "forward",
-                                           "fov",  "near", "far", "filmbox", "depth_range"};
+const std::set<std::string> kCameraKeys = {"name", "type",    "eye",        "target",
+                                           "up",   "forward", "fov",        "near",
+                                           "far",  "filmbox", "depth_range"};
 
 TEST(Inspect, RiggedSimpleReportsTheSkinTheTreeAndTheAnimation) {
   const fs::path file = sample("RiggedSimple/glTF-Binary/RiggedSimple.glb");
@@ -79,29 +80,26 @@ TEST(Inspect, JsonSchemaKeys) {
   const Inspection in = inspect(bundled("scenes/projection/painted.yaml"));
   const json j = json::parse(inspectionJson(in));
   EXPECT_EQ(j.at("schema"), 1);
-  EXPECT_EQ(keysOf(j), (std::set<std::string>{"schema", "input", "scene", "frame", "time",
-                                               "bounds", "triangles", "vertices", "nodes",
-                                               "cameras", "lights", "animations", "skins",
-                                               "attributes", "boss", "lackeys"}));
+  EXPECT_EQ(keysOf(j),
+            (std::set<std::string>{"schema", "input", "scene", "frame", "time", "bounds",
+                                   "triangles", "vertices", "nodes", "cameras", "lights",
+                                   "animations", "skins", "attributes", "boss", "lackeys"}));
   EXPECT_EQ(keysOf(j.at("bounds")), (std::set<std::string>{"min", "max", "center"}));
   ASSERT_FALSE(j.at("nodes").empty());
   EXPECT_EQ(keysOf(j.at("nodes")[0]),
             (std::set<std::string>{"index", "name", "parent", "depth", "mesh", "triangles",
-                                   "vertices", "bounds", "materials", "camera", "light",
-                                   "joint"}));
+                                   "vertices", "bounds", "materials", "camera", "light", "joint"}));
   EXPECT_EQ(keysOf(j.at("boss")), kCameraKeys);
   ASSERT_FALSE(j.at("lights").empty());
   EXPECT_EQ(keysOf(j.at("lights")[0]),
-            (std::set<std::string>{"name", "type", "position", "direction", "color",
-                                   "intensity"}));
+            (std::set<std::string>{"name", "type", "position", "direction", "color", "intensity"}));
   ASSERT_EQ(j.at("attributes").size(), 1u);
   EXPECT_EQ(j.at("attributes")[0].at("name"), "_WEIGHT_PAINT");
-  EXPECT_EQ(keysOf(j.at("attributes")[0]),
-            (std::set<std::string>{"name", "components", "meshes"}));
+  EXPECT_EQ(keysOf(j.at("attributes")[0]), (std::set<std::string>{"name", "components", "meshes"}));
   ASSERT_EQ(j.at("lackeys").size(), 1u);
   const json& l = j.at("lackeys")[0];
-  EXPECT_EQ(keysOf(l), (std::set<std::string>{"name", "parent", "deform", "path_only", "camera",
-                                               "vertices"}));
+  EXPECT_EQ(keysOf(l),
+            (std::set<std::string>{"name", "parent", "deform", "path_only", "camera", "vertices"}));
   EXPECT_EQ(keysOf(l.at("camera")), kCameraKeys);
   // A term selects at most what the selection takes; the weight at most what each term does.
   const json& v = l.at("vertices");

@@ -49,7 +49,8 @@ std::vector<float> weightsAt(const Shot& shot, ScenePoser& poser, double t) {
 }
 
 TEST(JointWeights, TheChildBoneSelectsTheUpperCylinderAndFollowsTheSkin) {
-  if (!fs::exists(rigged())) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
+  if (!fs::exists(rigged()))
+    GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
   const Shot shot = loadShot(writeShot("child", "{joints: [Bone.001]}"));
   ScenePoser poser(shot);
   ASSERT_TRUE(poser.animated());
@@ -79,7 +80,8 @@ TEST(JointWeights, TheChildBoneSelectsTheUpperCylinderAndFollowsTheSkin) {
 }
 
 TEST(JointWeights, ChildrenAndTheBandWidenAndNarrowTheSelection) {
-  if (!fs::exists(rigged())) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
+  if (!fs::exists(rigged()))
+    GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
   auto count = [](const std::string& name, const std::string& weights, const char* term) {
     const Inspection in = inspect(writeShot(name, weights));
     for (const TermCount& t : in.lackeys.at(0).terms)
@@ -100,7 +102,8 @@ TEST(JointWeights, ChildrenAndTheBandWidenAndNarrowTheSelection) {
 }
 
 TEST(JointWeights, AnUnknownJointNamesTheLineAndListsTheJoints) {
-  if (!fs::exists(rigged())) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
+  if (!fs::exists(rigged()))
+    GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
   try {
     (void)inspect(writeShot("bad", "{joints: [Head]}"));
     FAIL() << "no error";
@@ -113,7 +116,8 @@ TEST(JointWeights, AnUnknownJointNamesTheLineAndListsTheJoints) {
 }
 
 TEST(MaterialWeights, AMaterialSelectsItsMeshesAndATypoFails) {
-  if (!fs::exists(rigged())) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
+  if (!fs::exists(rigged()))
+    GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
   const Inspection in = inspect(writeShot("mat", "{materials: [Material_001*]}"));
   EXPECT_EQ(in.lackeys.at(0).terms.at(1).term, "materials");
   EXPECT_EQ(in.lackeys.at(0).terms.at(1).vertices, 160u);

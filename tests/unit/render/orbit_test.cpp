@@ -55,9 +55,9 @@ Resolved resolve(const Shot& shot, ScenePoser& poser, double t) {
 
 TEST(Orbit, ThePivotStaysWhereTheBossSeesItThroughTurnDollyAndZoom) {
   const glm::vec3 pivot(0.4f, 0.6f, -0.3f);
-  const Shot shot = loadShot(writeShot(
-      "point", projectionScene(),
-      "    orbit: {pivot: [0.4, 0.6, -0.3], yaw: 30, pitch: -10, roll: 5, dolly: 0.7, zoom: 1.5}\n"));
+  const Shot shot = loadShot(writeShot("point", projectionScene(),
+                                       "    orbit: {pivot: [0.4, 0.6, -0.3], yaw: 30, pitch: -10, "
+                                       "roll: 5, dolly: 0.7, zoom: 1.5}\n"));
   ScenePoser poser(shot);
   const Resolved r = resolve(shot, poser, 0.0);
   const Camera lackey = lackeyCamera(r.lackey, r.boss);
@@ -80,19 +80,19 @@ TEST(Orbit, AYawAloneTurnsAboutTheBossUpAxisByTheAngle) {
   ScenePoser poser(shot);
   const Resolved r = resolve(shot, poser, 0.0);
   const Camera lackey = lackeyCamera(r.lackey, r.boss);
-  const glm::vec3 a = glm::normalize(r.boss.eye() - pivot), c = glm::normalize(lackey.eye() - pivot);
+  const glm::vec3 a = glm::normalize(r.boss.eye() - pivot),
+                  c = glm::normalize(lackey.eye() - pivot);
   EXPECT_NEAR(std::acos(glm::clamp(glm::dot(a, c), -1.0f, 1.0f)), glm::radians(30.0f), 1e-4f);
   EXPECT_NEAR(lackey.yfov(), r.boss.yfov(), 1e-6f);
   EXPECT_EQ(r.lackey.filmbox, glm::vec4(0, 0, 1, 1));
 }
 
 TEST(Orbit, KeyedYawAndAJointPivotFollowTheFrame) {
-  const fs::path rigged =
-      fs::path(RYAN_GLTF_SAMPLES) / "RiggedSimple/glTF-Binary/RiggedSimple.glb";
+  const fs::path rigged = fs::path(RYAN_GLTF_SAMPLES) / "RiggedSimple/glTF-Binary/RiggedSimple.glb";
   if (!fs::exists(rigged)) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
-  const Shot shot = loadShot(writeShot(
-      "joint", rigged.string(),
-      "    orbit: {joint: Bone.001, yaw: {keys: [[1, 0], [24, 40]]}, dolly: 0.8}\n"));
+  const Shot shot = loadShot(
+      writeShot("joint", rigged.string(),
+                "    orbit: {joint: Bone.001, yaw: {keys: [[1, 0], [24, 40]]}, dolly: 0.8}\n"));
   ScenePoser poser(shot);
   for (int frame : {1, 12, 24}) {
     const Shot at = shot.at(frame);
@@ -127,9 +127,10 @@ TEST(Orbit, ShotErrorsNameTheKey) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("e1", "    eye: [1, 1, 1]\n    target: [0, 0, 0]\n    orbit: {pivot: [0, 0, 0]}\n")
-                .find("key 'lackeys[0].eye': an orbit lackey takes its pose"),
-            std::string::npos);
+  EXPECT_NE(
+      message("e1", "    eye: [1, 1, 1]\n    target: [0, 0, 0]\n    orbit: {pivot: [0, 0, 0]}\n")
+          .find("key 'lackeys[0].eye': an orbit lackey takes its pose"),
+      std::string::npos);
   EXPECT_NE(message("e2", "    orbit: {yaw: 10}\n").find("expected the pivot"), std::string::npos);
   EXPECT_NE(message("e3", "    orbit: {node: Nope}\n").find("shot.yaml:6:"), std::string::npos);
   EXPECT_NE(message("e4", "    orbit: {pivot: [0, 0, 30]}\n").find("not in front of the boss"),
