@@ -1,6 +1,8 @@
 // Cryptomatte ids, manifests and pixels (cryptomatte.h).
 #include "io/cryptomatte.h"
 
+#include <ryan/hash.h>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -23,13 +25,7 @@ std::uint32_t murmurHash3(std::string_view text, std::uint32_t seed) {
     tail = (tail << 8) | std::uint8_t(text[blocks * 4 + i - 1]);
   if (text.size() & 3) h ^= mixBlock(tail);
   h ^= std::uint32_t(text.size());
-  // The finaliser: every input bit reaches every output bit.
-  h ^= h >> 16;
-  h *= 0x85ebca6bu;
-  h ^= h >> 13;
-  h *= 0xc2b2ae35u;
-  h ^= h >> 16;
-  return h;
+  return finalise(h, kMurmur3Finaliser);  // every input bit reaches every output bit
 }
 
 std::uint32_t cryptomatteId(std::string_view name) {

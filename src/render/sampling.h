@@ -5,21 +5,16 @@
 
 #include <glm/glm.hpp>
 
+#include <ryan/hash.h>
 #include <algorithm>
 #include <cmath>
+
 #include <cstdint>
 
 namespace ryan::render {
 
 // A 32-bit integer mix (the "lowbias32" finaliser: good avalanche for adjacent inputs).
-inline std::uint32_t mix32(std::uint32_t h) {
-  h ^= h >> 16;
-  h *= 0x7feb352du;
-  h ^= h >> 15;
-  h *= 0x846ca68bu;
-  h ^= h >> 16;
-  return h;
-}
+inline std::uint32_t mix32(std::uint32_t h) { return finalise(h, kLowbias32Finaliser); }
 
 inline std::uint32_t hashPixelSample(std::uint32_t x, std::uint32_t y, std::uint32_t s,
                                      std::uint32_t salt) {

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <map>
 #include <string>
+#include <type_traits>
 
 namespace ryan::shot {
 
@@ -32,54 +33,73 @@ Keyed<T> value(Components&& c, const SourceLocation& where) {
   return Keyed<T>(std::move(c), where, false);
 }
 
+// The LackeyKeys value type T of a member std::optional<Keyed<T>>, and how many numbers a
+// ghost gives for it (a vector's components).
+template <class M>
+struct KeyedValue;
+template <class T>
+struct KeyedValue<std::optional<Keyed<T>>> {
+  using Type = T;
+  static constexpr std::size_t size() {
+    if constexpr (std::is_arithmetic_v<T>)
+      return 1;
+    else
+      return std::size_t(T::length());
+  }
+};
+
+// The class a member pointer belongs to.
+template <class Owner, class Field>
+Owner ownerOf(Field Owner::*);
+
+// A numeric key that sets the member *M: of LackeyKeys, or of its pose (CameraKeys).
+template <auto M>
+Key number(std::string_view path) {
+  using Owner = decltype(ownerOf(M));
+  using V = KeyedValue<std::remove_cvref_t<decltype(std::declval<Owner&>().*M)>>;
+  return {path, Kind::Number, V::size(),
+          [](LackeyKeys& k, Components&& c, const SourceLocation& w) {
+            Owner& owner = [&]() -> Owner& {
+              if constexpr (std::is_same_v<Owner, CameraKeys>)
+                return k.pose;
+              else
+                return k;
+            }();
+            owner.*M = value<typename V::Type>(std::move(c), w);
+          }};
+}
+
 // Every key of a lackey that holds a value, each map's keys in the order its messages list
 // them. A map ("weights", "weights.facing") is not listed: it is the section of its keys.
 const std::vector<Key>& allKeys() {
-  using K = LackeyKeys;
-  using C = Components&&;
-  using W = const SourceLocation&;
   static const std::vector<Key> keys = {
       // The camera's keys (cameraKeys()), then the lackey's own.
       {"node", Kind::Name},
-      {"eye", Kind::Number, 3,
-       [](K& k, C c, W w) { k.pose.eye = value<glm::vec3>(std::move(c), w); }},
-      {"target", Kind::Number, 3,
-       [](K& k, C c, W w) { k.pose.target = value<glm::vec3>(std::move(c), w); }},
-      {"up", Kind::Number, 3,
-       [](K& k, C c, W w) { k.pose.up = value<glm::vec3>(std::move(c), w); }},
-      {"fov", Kind::Number, 1, [](K& k, C c, W w) { k.pose.fov = value<float>(std::move(c), w); }},
-      {"near", Kind::Number, 1,
-       [](K& k, C c, W w) { k.pose.near = value<float>(std::move(c), w); }},
-      {"far", Kind::Number, 1, [](K& k, C c, W w) { k.pose.far = value<float>(std::move(c), w); }},
+      number<&CameraKeys::eye>("eye"),
+      number<&CameraKeys::target>("target"),
+      number<&CameraKeys::up>("up"),
+      number<&CameraKeys::fov>("fov"),
+      number<&CameraKeys::near>("near"),
+      number<&CameraKeys::far>("far"),
       {"name", Kind::Name},
-      {"aspect", Kind::Number, 1, [](K& k, C c, W w) { k.aspect = value<float>(std::move(c), w); }},
-      {"filmbox", Kind::Number, 4,
-       [](K& k, C c, W w) { k.filmbox = value<glm::vec4>(std::move(c), w); }},
-      {"depth_range", Kind::Number, 2,
-       [](K& k, C c, W w) { k.depthRange = value<glm::vec2>(std::move(c), w); }},
+      number<&LackeyKeys::aspect>("aspect"),
+      number<&LackeyKeys::filmbox>("filmbox"),
+      number<&LackeyKeys::depthRange>("depth_range"),
       {"deform", Kind::Bool},
       {"blend", Kind::Choice},
       {"parent", Kind::Name},
       {"inbetweens", Kind::Integer},
-      {"weights.gain", Kind::Number, 1,
-       [](K& k, C c, W w) { k.gain = value<float>(std::move(c), w); }},
+      number<&LackeyKeys::gain>("weights.gain"),
       {"weights.select", Kind::Name},
-      {"weights.centre_of_interest.point", Kind::Number, 3,
-       [](K& k, C c, W w) { k.coiPoint = value<glm::vec3>(std::move(c), w); }},
-      {"weights.centre_of_interest.inner", Kind::Number, 1,
-       [](K& k, C c, W w) { k.coiInner = value<double>(std::move(c), w); }},
-      {"weights.centre_of_interest.outer", Kind::Number, 1,
-       [](K& k, C c, W w) { k.coiOuter = value<double>(std::move(c), w); }},
+      number<&LackeyKeys::coiPoint>("weights.centre_of_interest.point"),
+      number<&LackeyKeys::coiInner>("weights.centre_of_interest.inner"),
+      number<&LackeyKeys::coiOuter>("weights.centre_of_interest.outer"),
       {"weights.centre_of_interest.falloff", Kind::Choice},
-      {"weights.direction.inner", Kind::Number, 1,
-       [](K& k, C c, W w) { k.directionInner = value<double>(std::move(c), w); }},
-      {"weights.direction.outer", Kind::Number, 1,
-       [](K& k, C c, W w) { k.directionOuter = value<double>(std::move(c), w); }},
+      number<&LackeyKeys::directionInner>("weights.direction.inner"),
+      number<&LackeyKeys::directionOuter>("weights.direction.outer"),
       {"weights.direction.falloff", Kind::Choice},
-      {"weights.facing.low", Kind::Number, 1,
-       [](K& k, C c, W w) { k.facingLow = value<double>(std::move(c), w); }},
-      {"weights.facing.high", Kind::Number, 1,
-       [](K& k, C c, W w) { k.facingHigh = value<double>(std::move(c), w); }},
+      number<&LackeyKeys::facingLow>("weights.facing.low"),
+      number<&LackeyKeys::facingHigh>("weights.facing.high"),
       {"weights.facing.relative_to", Kind::Choice},
       {"weights.facing.falloff", Kind::Choice},
       {"weights.painted.attribute", Kind::Name},
@@ -87,27 +107,18 @@ const std::vector<Key>& allKeys() {
       {"weights.materials", Kind::Name},
       {"weights.joints.names", Kind::Name},
       {"weights.joints.children", Kind::Bool},
-      {"weights.joints.low", Kind::Number, 1,
-       [](K& k, C c, W w) { k.jointsLow = value<double>(std::move(c), w); }},
-      {"weights.joints.high", Kind::Number, 1,
-       [](K& k, C c, W w) { k.jointsHigh = value<double>(std::move(c), w); }},
+      number<&LackeyKeys::jointsLow>("weights.joints.low"),
+      number<&LackeyKeys::jointsHigh>("weights.joints.high"),
       {"weights.joints.falloff", Kind::Choice},
-      {"orbit.pivot", Kind::Number, 3,
-       [](K& k, C c, W w) { k.orbitPivot = value<glm::vec3>(std::move(c), w); }},
+      number<&LackeyKeys::orbitPivot>("orbit.pivot"),
       {"orbit.node", Kind::Name},
       {"orbit.joint", Kind::Name},
-      {"orbit.yaw", Kind::Number, 1,
-       [](K& k, C c, W w) { k.orbitYaw = value<double>(std::move(c), w); }},
-      {"orbit.pitch", Kind::Number, 1,
-       [](K& k, C c, W w) { k.orbitPitch = value<double>(std::move(c), w); }},
-      {"orbit.roll", Kind::Number, 1,
-       [](K& k, C c, W w) { k.orbitRoll = value<double>(std::move(c), w); }},
-      {"orbit.dolly", Kind::Number, 1,
-       [](K& k, C c, W w) { k.orbitDolly = value<double>(std::move(c), w); }},
-      {"orbit.zoom", Kind::Number, 1,
-       [](K& k, C c, W w) { k.orbitZoom = value<double>(std::move(c), w); }},
-      {"constraints", Kind::List},
-  };
+      number<&LackeyKeys::orbitYaw>("orbit.yaw"),
+      number<&LackeyKeys::orbitPitch>("orbit.pitch"),
+      number<&LackeyKeys::orbitRoll>("orbit.roll"),
+      number<&LackeyKeys::orbitDolly>("orbit.dolly"),
+      number<&LackeyKeys::orbitZoom>("orbit.zoom"),
+      {"constraints", Kind::List}};
   return keys;
 }
 
