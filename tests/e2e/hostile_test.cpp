@@ -23,18 +23,8 @@ namespace {
 // ryanrender ARGS under `timeout` (in the folder `cwd` when given): a run past `seconds` is
 // killed and reported as exit 124.
 RunResult runWithin(int seconds, const std::string& args, const fs::path& cwd = {}) {
-  const std::string cmd = (cwd.empty() ? "" : "cd " + q(cwd) + " && ") + "timeout -k 2 " +
-                          std::to_string(seconds) + " " + quote(RYAN_CLI) + " " + args +
-                          " 2>&1 </dev/null";
-  RunResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  return runCommand((cwd.empty() ? "" : "cd " + q(cwd) + " && ") + "timeout -k 2 " +
+                    std::to_string(seconds) + " " + quote(RYAN_CLI) + " " + args);
 }
 
 const std::string kSmall = " -q --resolution 16x16 --spp 1 ";
