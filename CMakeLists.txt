@@ -20,6 +20,11 @@ target_compile_options(ryan_warnings INTERFACE -Wall -Wextra $<$<BOOL:${RYAN_WER
 if(RYAN_SANITIZE)
   target_compile_options(ryan_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                  -fno-sanitize-recover=undefined)
+  # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s std::regex/std::function once the
+  # sanitizers instrument them (GCC bug 105562); the release build keeps the warning as an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(ryan_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   target_link_options(ryan_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 if(RYAN_FUZZ)
