@@ -17,6 +17,9 @@ include(cmake/Dependencies.cmake)
 
 add_library(ryan_warnings INTERFACE)
 target_compile_options(ryan_warnings INTERFACE -Wall -Wextra $<$<BOOL:${RYAN_WERROR}>:-Werror>)
+# The vector loops combine boolean masks with `&` on purpose (no branch, so they vectorise).
+target_compile_options(ryan_warnings INTERFACE
+                       $<$<CXX_COMPILER_ID:Clang>:-Wno-bitwise-instead-of-logical>)
 if(RYAN_SANITIZE)
   target_compile_options(ryan_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                  -fno-sanitize-recover=undefined)

@@ -9,10 +9,11 @@
 #include <cstddef>
 
 // The vectorised loops are compiled twice, for AVX2 and for the baseline x86-64 (SSE2), and
-// the loader picks one for the machine (GCC's and Clang's function multi-versioning). Neither
+// the loader picks one for the machine (GCC's function multi-versioning; Clang's does not take
+// function templates, so a Clang build - the fuzz targets - has the baseline alone). Neither
 // may fuse a multiply and an add (AVX2 alone has no FMA), so both give the same bits.
 #ifndef RYAN_VECTOR_LOOP  // -DRYAN_VECTOR_LOOP= builds the baseline alone (to compare)
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
 #define RYAN_VECTOR_LOOP __attribute__((target_clones("avx2", "default")))
 #else
 #define RYAN_VECTOR_LOOP
