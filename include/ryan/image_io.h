@@ -22,6 +22,9 @@ struct FrameMetadata {
   double fps = 24.0;            // the shot's frames.fps (EXR framesPerSecond)
   std::string shot;
   int frame = 0;
+  // The weights view's legend (docs/output.md): the `ryanrender:weightLegend` attribute's
+  // JSON; empty: none.
+  std::string weightLegend;
 };
 
 // Linear half RGBA plus the AOV channels asked for, every AOV named `pass.channel` so that

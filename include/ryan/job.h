@@ -39,10 +39,13 @@ struct FrameList {
 // What the job renders (docs/views.md): the non-linear projection through the boss (default),
 // the boss camera with the projection off, one lackey's camera alone, over the whole image, or
 // the overview: a third-person camera on the undeformed scene with every camera drawn.
+// `weights` (boss and overview only: `--view weights`, `--view overview:weights`) false-colours
+// the image by each lackey's weight (docs/views.md "Weights").
 struct ViewSpec {
   enum class Kind { Boss, Linear, Lackey, Overview };
   Kind kind = Kind::Boss;
-  std::string lackey;  // Kind::Lackey: the lackey's name
+  std::string lackey;    // Kind::Lackey: the lackey's name
+  bool weights = false;  // tinted by the lackeys' weights
 };
 
 struct RunOptions {

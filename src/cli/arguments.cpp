@@ -115,8 +115,13 @@ ViewSpec parseView(const std::string& text, const std::string& what) {
     v.kind = ViewSpec::Kind::Linear;
     return v;
   }
-  if (text == "overview") {
+  if (text == "overview" || text == "overview:weights") {
     v.kind = ViewSpec::Kind::Overview;
+    v.weights = text != "overview";
+    return v;
+  }
+  if (text == "weights") {
+    v.weights = true;
     return v;
   }
   if (text.rfind("lackey:", 0) == 0 && text.size() > 7) {
@@ -125,7 +130,9 @@ ViewSpec parseView(const std::string& text, const std::string& what) {
     return v;
   }
   throw InputError(
-      fmt::format("{}: expected boss, linear, overview or lackey:NAME, got '{}'", what, text));
+      fmt::format("{}: expected boss, weights, linear, overview, overview:weights or lackey:NAME, "
+                  "got '{}'",
+                  what, text));
 }
 
 Resolution parseResolution(const std::string& text, const std::string& what) {

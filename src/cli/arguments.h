@@ -21,7 +21,7 @@ FrameList parseFrameList(const std::string& text, const std::string& what);
 // order given.
 std::vector<Aov> parseAovList(const std::string& text, const std::string& what);
 
-// "boss", "linear", "overview" or "lackey:NAME".
+// "boss", "weights", "linear", "overview", "overview:weights" or "lackey:NAME".
 ViewSpec parseView(const std::string& text, const std::string& what);
 
 inline constexpr int kMaxResolution = 65536;

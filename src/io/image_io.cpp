@@ -223,6 +223,7 @@ void setExrAttributes(OIIO::ImageSpec& spec, const FrameMetadata& meta) {
   spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), chromaticities);
   spec.attribute("ryanrender:shot", meta.shot);
   spec.attribute("ryanrender:frame", meta.frame);
+  if (!meta.weightLegend.empty()) spec.attribute("ryanrender:weightLegend", meta.weightLegend);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "io/host_memory.h"
 #include "render/overview.h"
+#include "render/weight_view.h"
 
 #include <ryan/animation.h>
 #include <ryan/boss_camera.h>
@@ -308,8 +309,14 @@ bool Job::outputsExist() const {
 
 void Job::deformFrame() {
   const auto td = Clock::now();
-  if (projecting_ && (deformView_ || writer_.exporting()))
+  if (projecting_ && (deformView_ || writer_.exporting() || options_.view.weights))
     frame_.deformation = deformScene(frame_.projection, poser_->scene());
+  if (projecting_ && options_.view.weights && !deformView_) {
+    frame_.weightsOnly = Deformation{};
+    frame_.weightsOnly.lackeys = frame_.deformation.lackeys;
+    frame_.weightsOnly.weights = frame_.deformation.weights;
+    frame_.weightsOnly.terms = frame_.deformation.terms;  // the legend's order
+  }
   frame_.report.stages.deform = secondsSince(td);
 }
 
@@ -330,10 +337,13 @@ void Job::buildFrameGhosts() {
 }
 
 void Job::renderFrame() {
+  const bool weightsOnly = projecting_ && options_.view.weights && !deformView_;
   FrameInput in{.camera = viewCamera_,
                 .lights = lights_,
                 .posed = poser_->animated(),
-                .deformation = deformView_ ? &frame_.deformation : nullptr,
+                .deformation = deformView_   ? &frame_.deformation
+                               : weightsOnly ? &frame_.weightsOnly
+                                             : nullptr,
                 .ghosts = ghosting() ? &frame_.ghosts : nullptr,
                 .options = {}};
   updateRenderer(in);
@@ -353,7 +363,12 @@ void Job::renderFrame() {
   // The overview's lines are depth-tested against the scene (docs/views.md).
   if (overview && std::find(rs.aovs.begin(), rs.aovs.end(), Aov::Depth) == rs.aovs.end())
     ro.settings.aovs.push_back(Aov::Depth);
+  // The weights view reads the weights AOV (the EXR still holds only the AOVs asked for).
+  if (options_.view.weights &&
+      std::find(rs.aovs.begin(), rs.aovs.end(), Aov::Weights) == rs.aovs.end())
+    ro.settings.aovs.push_back(Aov::Weights);
   frame_.film = renderer_->render(in, fr.stats);
+  tintFrame();
   if (overview)
     drawLines(frame_.film, viewCamera_, overviewLines(frame_.projection, poser_->scene().bounds));
   if (deformView_ && shot_.overlayFrames) {
@@ -368,6 +383,16 @@ void Job::renderFrame() {
   fr.stages.render = fr.stats.renderSeconds;
 }
 
+void Job::tintFrame() {
+  if (!options_.view.weights) return;
+  const std::vector<WeightLegendEntry> legend = weightLegend(frame_.deformation);
+  tintByWeights(frame_.film, legend);
+  if (const std::string text = weightLegendText(legend); text != weightLegend_) {
+    weightLegend_ = text;
+    info(text);
+  }
+}
+
 void Job::writeFrame() {
   FrameReport& fr = frame_.report;
   const auto tw = Clock::now();
@@ -377,6 +402,7 @@ void Job::writeFrame() {
   meta.fps = shot_.fps;
   meta.shot = shot_.name;
   meta.frame = fr.frame;
+  if (options_.view.weights) meta.weightLegend = weightLegendJson(weightLegend(frame_.deformation));
   writer_.writeImages(fr.files, frame_.film, shot_.render, meta);
   if (writer_.exporting()) {
     const Deformation& d = frame_.deformation;
@@ -477,7 +503,9 @@ std::vector<Light> Job::frameLights() const {
 }
 
 bool Job::ghosting() const {
-  return !shot_.ghosts.empty() && options_.view.kind == ViewSpec::Kind::Boss;
+  // Not in the weights view: a ghost has no weights of the frame (it would show grey).
+  return !shot_.ghosts.empty() && options_.view.kind == ViewSpec::Kind::Boss &&
+         !options_.view.weights;
 }
 
 }  // namespace ryan

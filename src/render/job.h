@@ -63,6 +63,9 @@ class Job {
     FrameReport report;
     FrameProjection projection;
     Deformation deformation;
+    // --view overview:weights: the deformation's lackeys and weights only (the geometry stays
+    // as it is; the weights AOV reads them).
+    Deformation weightsOnly;
     GhostSet ghosts;
     Film film;
   };
@@ -81,6 +84,8 @@ class Job {
   void deformFrame();
   void buildFrameGhosts();
   void renderFrame();
+  // --view weights, overview:weights: the film false-coloured, the legend logged once.
+  void tintFrame();
   void writeFrame();
   void finishFrame();
   // Throws JobStopped when the callbacks ask the job to stop.
@@ -121,6 +126,7 @@ class Job {
 
   std::unique_ptr<Renderer> renderer_;  // built on the first frame that is not skipped
   bool warned_ = false;                 // the projection's warnings: on the first frame set up
+  std::string weightLegend_;            // the weights view's, as logged (once per change)
   Frame frame_;
 };
 

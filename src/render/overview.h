@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include <iterator>
 #include <span>
 #include <vector>
 
@@ -26,13 +27,23 @@ struct OverviewLine {
 // The legend of docs/views.md (linear RGB).
 namespace overview_colors {
 inline constexpr glm::vec3 kBoss{1.0f, 0.8f, 0.0f};  // yellow
-// Lackeys, by term (the shot's lackey order, path-only lackeys skipped), cycling.
+// Lackeys, by term (the shot's lackey order, path-only lackeys skipped), cycling; the weights
+// view tints each lackey's surfaces with the same colour (render/weight_view.h). Eight hues at
+// least 30° apart (HSV hue 192, 308, 128, 251, 27, 160, 346, 78), the first four the most
+// distinct; the names are the legend's (docs/views.md).
 inline constexpr glm::vec3 kLackeys[] = {
-    {0.0f, 0.8f, 1.0f},   // cyan
-    {1.0f, 0.2f, 0.9f},   // magenta
-    {0.2f, 1.0f, 0.3f},   // green
-    {0.55f, 0.45f, 1.0f}  // violet
+    {0.0f, 0.8f, 1.0f},    // cyan
+    {1.0f, 0.2f, 0.9f},    // magenta
+    {0.2f, 1.0f, 0.3f},    // green
+    {0.55f, 0.45f, 1.0f},  // violet
+    {1.0f, 0.45f, 0.0f},   // orange
+    {0.0f, 1.0f, 0.67f},   // teal
+    {1.0f, 0.15f, 0.35f},  // rose
+    {0.7f, 1.0f, 0.0f},    // lime
 };
+inline constexpr const char* kLackeyNames[] = {"cyan",   "magenta", "green", "violet",
+                                               "orange", "teal",    "rose",  "lime"};
+static_assert(std::size(kLackeys) == std::size(kLackeyNames));
 inline constexpr float kInbetween = 0.4f;      // chain in-betweens: the lackey's colour times this
 inline constexpr float kFromAxesScale = 0.5f;  // F_f axes: RGB times this (F_t: full RGB)
 }  // namespace overview_colors

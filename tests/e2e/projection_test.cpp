@@ -221,7 +221,9 @@ TEST(Projection, BadLackeyInputIsAnErrorWithLineAndKey) {
   EXPECT_THAT(r.output, HasSubstr("'side'"));
   RunResult bad = runCli(q(sceneDir() / "full.yaml") + " -o " + q(dir / "out") + " -q --view top");
   EXPECT_EQ(bad.exitCode, 2) << bad.output;
-  EXPECT_THAT(bad.output, HasSubstr("expected boss, linear, overview or lackey:NAME"));
+  EXPECT_THAT(
+      bad.output,
+      HasSubstr("expected boss, weights, linear, overview, overview:weights or lackey:NAME"));
 }
 
 // --view lackey:NAME renders the lackey over the whole image: its filmbox is reset, so a

@@ -84,7 +84,8 @@ TEST(Arguments, Views) {
   EXPECT_EQ(v.kind, ViewSpec::Kind::Lackey);
   EXPECT_EQ(v.lackey, "side");
   EXPECT_EQ(refusal([] { parseView("lackey:", "--view"); }),
-            "--view: expected boss, linear, overview or lackey:NAME, got 'lackey:'");
+            "--view: expected boss, weights, linear, overview, overview:weights or lackey:NAME, "
+            "got 'lackey:'");
 }
 
 TEST(Arguments, Resolutions) {
