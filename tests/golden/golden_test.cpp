@@ -21,6 +21,7 @@ struct GoldenCase {
   int width = 160, height = 90, samples = 16;
   // Projection shots: the `weights` channels to compare ("weight_close.V"), with displacement.
   std::string weightChannels = "";
+  ryan::ViewSpec view = {};  // --view
 };
 
 fs::path resolveInput(const std::string& input) {
@@ -54,6 +55,7 @@ TEST_P(Golden, MatchesReference) {
     opt.aovs->push_back(ryan::Aov::Weights);
     opt.aovs->push_back(ryan::Aov::Displacement);
   }
+  opt.view = c.view;
   ryan::RunReport report = ryan::runJob(opt);
   ASSERT_EQ(report.frames.size(), 1u);
   fs::path png, exr;
@@ -80,7 +82,12 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"projection_chain", "scenes/projection/chain.yaml", 320, 180, 16,
                    "weight_side.V,weight_close.V"},
         GoldenCase{"projection_painted", "scenes/projection/painted.yaml", 320, 180, 16,
-                   "weight_close.V"}),
+                   "weight_close.V"},
+        // --view weights (docs/views.md "Weights"): the crate cyan, the ball magenta fading to
+        // grey across the table, the rest grey.
+        GoldenCase{"weights_view", "scenes/projection/weights.yaml", 160, 90, 16,
+                   "weight_crate.V,weight_ball.V",
+                   ryan::ViewSpec{ryan::ViewSpec::Kind::Boss, "", true}}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

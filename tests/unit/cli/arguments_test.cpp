@@ -80,6 +80,16 @@ TEST(Arguments, AovLists) {
 TEST(Arguments, Views) {
   EXPECT_EQ(parseView("boss", "--view").kind, ViewSpec::Kind::Boss);
   EXPECT_EQ(parseView("linear", "--view").kind, ViewSpec::Kind::Linear);
+  EXPECT_FALSE(parseView("boss", "--view").weights);
+  EXPECT_FALSE(parseView("overview", "--view").weights);
+  const ViewSpec weights = parseView("weights", "--view");
+  EXPECT_EQ(weights.kind, ViewSpec::Kind::Boss);
+  EXPECT_TRUE(weights.weights);
+  const ViewSpec overviewWeights = parseView("overview:weights", "--view");
+  EXPECT_EQ(overviewWeights.kind, ViewSpec::Kind::Overview);
+  EXPECT_TRUE(overviewWeights.weights);
+  for (const char* bad : {"weights:overview", "overview:weight", "linear:weights"})
+    EXPECT_THROW(parseView(bad, "--view"), InputError) << bad;
   const ViewSpec v = parseView("lackey:side", "--view");
   EXPECT_EQ(v.kind, ViewSpec::Kind::Lackey);
   EXPECT_EQ(v.lackey, "side");
