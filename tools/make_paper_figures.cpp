@@ -1,6 +1,6 @@
 // make_paper_figures [ROOT]   (default scenes/paper)
 //
-// The small scenes of the paper's figures 3, 4, 5, 6, 8, 9 and 10 (Coleman & Singh, RYAN;
+// The small scenes of the paper's figures 3 to 10 (Coleman & Singh, RYAN;
 // scenes/paper/figN/README.md), one .glb per figure, written as ROOT/figN/figN.glb. Only
 // geometry and materials: the cameras and lights of each figure are in its shot files, so
 // they can be read beside the figure's README. Metres, +Y up.
@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace {
@@ -23,8 +24,20 @@ void report(const fs::path& out, const GltfBuilder& b) {
               b.model().meshes.size());
 }
 
-// A character-like figure of capsules and spheres, standing on y = 0, facing +Z.
-void addFigure(GltfBuilder& b, const std::string& prefix, glm::vec3 at, int bodyMat, int headMat) {
+// `paint(world position)` per vertex of `m` (node at `at`, no rotation) as the attribute
+// `_WEIGHT`; none without `paint`.
+std::vector<CustomAttribute> painted(const MeshData& m, glm::vec3 at,
+                                     const std::function<float(glm::vec3)>& paint) {
+  if (!paint) return {};
+  CustomAttribute a{"_WEIGHT", 1, {}};
+  for (const glm::vec3& p : m.positions) a.values.push_back(paint(at + p));
+  return {a};
+}
+
+// A character-like figure of capsules and spheres, standing on y = 0, facing +Z; with
+// `paint`, its meshes carry that painted weight.
+void addFigure(GltfBuilder& b, const std::string& prefix, glm::vec3 at, int bodyMat, int headMat,
+               const std::function<float(glm::vec3)>& paint = {}) {
   MeshData body;
   appendMesh(body, makeCapsule(0.16f, 0.35f, 12, 24), trs({0.0f, 0.85f, 0.0f}));
   for (float s : {-1.0f, 1.0f}) {
@@ -33,9 +46,12 @@ void addFigure(GltfBuilder& b, const std::string& prefix, glm::vec3 at, int body
         body, makeCapsule(0.05f, 0.4f, 8, 16),
         trs({s * 0.24f, 0.85f, 0.0f}, glm::angleAxis(glm::radians(s * 15.0f), glm::vec3(0, 0, 1))));
   }
-  b.addNode(prefix + "Body", b.addMesh(prefix + "Body", body, bodyMat), at);
-  b.addNode(prefix + "Head", b.addMesh(prefix + "Head", makeUvSphere(0.13f, 16, 32), headMat),
-            at + glm::vec3(0.0f, 1.33f, 0.0f));
+  b.addNode(prefix + "Body", b.addMesh(prefix + "Body", body, bodyMat, painted(body, at, paint)),
+            at);
+  const MeshData head = makeUvSphere(0.13f, 16, 32);
+  const glm::vec3 headAt = at + glm::vec3(0.0f, 1.33f, 0.0f);
+  b.addNode(prefix + "Head", b.addMesh(prefix + "Head", head, headMat, painted(head, headAt, paint)),
+            headAt);
 }
 
 // Appends `n` elements of `components` floats to buffer 0 as an accessor (animation data:
@@ -144,6 +160,30 @@ void fig8(const fs::path& root) {
   report(out, b);
 }
 
+// Fig. 7: the three weight terms (direction, centre of interest, painted) on one scene: a
+// figure in front of a wall on a floor, both tessellated at 0.1 m so that the per-vertex
+// weights are smooth across them. The figure's painted weight rises across its width,
+// smoothstep from x = -0.25 (0) to x = 0.25 (1): 0 on the left arm, 1 on the right one in the
+// boss image
+// (tests/golden/fig7_test.cpp measures the weight against this formula).
+void fig7(const fs::path& root) {
+  GltfBuilder b;
+  const int floorMat = b.addMaterial("Floor", {0.5f, 0.5f, 0.52f, 1}, 0.0f, 0.9f);
+  const int wallMat = b.addMaterial("Wall", {0.6f, 0.62f, 0.65f, 1}, 0.0f, 0.9f);
+  const int bodyMat = b.addMaterial("Shirt", {0.3f, 0.5f, 0.8f, 1}, 0.0f, 0.5f);
+  const int headMat = b.addMaterial("Skin", {0.85f, 0.6f, 0.45f, 1}, 0.0f, 0.5f);
+  b.addNode("Floor", b.addMesh("Floor", makePlane({6.0f, 4.0f}, 60), floorMat), {0.0f, 0.0f, 1.0f});
+  b.addNode("Wall", b.addMesh("Wall", makePlane({6.0f, 3.0f}, 60), wallMat), {0.0f, 1.5f, -1.0f},
+            glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0)));  // facing +Z
+  addFigure(b, "Fig", {0.0f, 0.0f, 0.0f}, bodyMat, headMat, [](glm::vec3 p) {
+    const float t = std::clamp((p.x + 0.25f) / 0.5f, 0.0f, 1.0f);
+    return t * t * (3.0f - 2.0f * t);
+  });
+  const fs::path out = root / "fig7/fig7.glb";
+  b.write(out);
+  report(out, b);
+}
+
 // A right triangle in its node's XY plane facing +Z: the right angle at the origin, legs
 // `a` along +X and `b` along +Y, `n` × `n` steps along each leg (so a lackey can bend it).
 MeshData rightTriangle(float a, float b, int n) {
@@ -246,6 +286,7 @@ int main(int argc, char** argv) {
     fig10(root);
     fig9(root);
     fig8(root);
+    fig7(root);
     fig5(root);
     fig6(root);
   } catch (const std::exception& e) {
