@@ -158,9 +158,10 @@ struct Arguments {
                    "AOVs for the EXR: depth,normal,albedo,object_id,weights,displacement,"
                    "cryptomatte");
     app.add_option("--view", view,
-                   "boss (the non-linear projection), linear (projection off), lackey:NAME "
-                   "(that lackey's camera alone) or overview (a third-person view of every "
-                   "camera's frustum and filmbox)");
+                   "boss (the non-linear projection), weights (the boss view coloured by "
+                   "each lackey's weight), linear (projection off), lackey:NAME (that "
+                   "lackey's camera alone), overview (a third-person view of every camera's "
+                   "frustum and filmbox) or overview:weights (its geometry coloured so)");
     app.add_option("--export-deformed", exportDir,
                    "Write each frame's deformed scene as DIR/NAME.glb (positions, weights)");
     app.add_flag("--skip-existing", skipExisting, "Skip frames whose every output file exists");
