@@ -137,3 +137,72 @@ TEST(PaperFigure, Fig4BlendHasNoFirefliesAndNoHalfDarkSideWithAFarLackey) {
     }
   }
 }
+
+namespace {
+
+// The 99.9th percentile of `l` (sorted copy).
+float percentile999(std::vector<float> l) {
+  std::sort(l.begin(), l.end());
+  return l.empty() ? 0.0f : l[std::size_t(0.999 * double(l.size() - 1))];
+}
+
+// Per pixel, the larger linear luminance of `a` and `b`.
+std::vector<float> brighterOf(const Frame& a, const Frame& b) {
+  std::vector<float> m(a.r.size());
+  for (std::size_t i = 0; i < m.size(); ++i) m[i] = std::max(a.lum(i), b.lum(i));
+  return m;
+}
+
+}  // namespace
+
+// §3.3's blend against the views it blends, per pixel, on Fig. 4 and with the 100-degree
+// lackey (docs/projection-model.md "Blended illumination: how bright"). "Lackey-lit" is the
+// same deformed ball shaded from the lackey's eye alone: a shade-only lackey at that eye takes
+// the boss's share (weights 0.5 + 0.5), so nothing moves and every point sees only that eye.
+// - The strict reading, p99.9(blend) <= p99.9 of the per-pixel max of the boss-lit and
+//   virtual-eye renders, holds with the far lackey. On Fig. 4 it cannot: the lackey sees the
+//   front of the ball at 78 degrees from its normal, where GGX's grazing peak (Smith's
+//   1 / (4 N.L N.V) and Schlick's Fresnel) is 14x the boss's; neither the boss nor the virtual
+//   eye has a highlight there. Measured, not asserted (printed).
+// - On both: the blend's bright tail is the views' own. p99.9(blend) <= p99.9 of the per-pixel
+//   max of boss-lit and lackey-lit, and at most 0.1 % of the pixels exceed that max by more
+//   than 1 % + 0.01 (a convex blend of two shadings exceeds neither, but for antialiasing
+//   where their order swaps inside a pixel).
+TEST(PaperFigure, Fig4BlendIsNoBrighterThanTheViewsItBlends) {
+  for (const bool farLackey : {false, true}) {
+    SCOPED_TRACE(farLackey ? "100-degree lackey" : "Fig. 4");
+    const std::string eye = farLackey ? "eye: [3.94, 0, -0.69]" : "eye: [3.76, 0, 1.37]";
+    const std::string tag = farLackey ? "paper-fig4-far-max" : "paper-fig4-max";
+    auto renderAs = [&](const std::string& mode, const std::string& extraLackey) {
+      std::vector<std::pair<std::string, std::string>> edits;
+      if (farLackey) edits.emplace_back("eye: [3.76, 0, 1.37]", eye);
+      edits.emplace_back("\nillumination: blend", extraLackey + "\nillumination: " + mode);
+      const std::string t = tag + "-" + mode + (extraLackey.empty() ? "" : "-lackey-lit");
+      return readRenderedFrame(
+          render(variantShot("scenes/paper/fig4/4d.yaml", t, edits).string(), t).exr.string());
+    };
+    const std::string shadeOnly = "\n  - {name: lackey_lit, " + eye +
+                                  ", target: [0, 0, 0], deform: false, weights: {gain: 0.5}}";
+    const Frame blend = renderAs("blend", ""), boss = renderAs("boss", ""),
+                virt = renderAs("virtual", ""), lit = renderAs("blend", shadeOnly);
+    ASSERT_EQ(blend.z, lit.z);  // the shade-only lackey moves nothing
+    std::vector<float> b(blend.r.size());
+    for (std::size_t i = 0; i < b.size(); ++i) b[i] = blend.lum(i);
+    const std::vector<float> eyes = brighterOf(boss, virt), views = brighterOf(boss, lit);
+    long over = 0, overEyes = 0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      over += b[i] > 1.01f * views[i] + 0.01f;
+      overEyes += b[i] > 1.01f * eyes[i] + 0.01f;
+    }
+    const float pd = percentile999(b), pe = percentile999(eyes), pv = percentile999(views);
+    std::printf(
+        "fig4%s: p99.9 luminance: blend %.3f; max(boss, virtual) %.3f (%ld px above it); "
+        "max(boss, lackey-lit) %.3f (%ld px above it, of %zu)\n",
+        farLackey ? " (100-degree lackey)" : "", pd, pe, overEyes, pv, over, b.size());
+    if (farLackey) {
+      EXPECT_LE(pd, pe);
+    }
+    EXPECT_LE(pd, pv);
+    EXPECT_LE(double(over), 0.001 * double(b.size()));
+  }
+}
