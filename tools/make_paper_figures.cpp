@@ -131,12 +131,14 @@ void fig9(const fs::path& root) {
   report(out, b);
 }
 
-// Fig. 8: a figure on a floor, for rim lighting by shade-only lackeys.
+// Fig. 8: a figure on a floor, for rim lighting by shade-only lackeys. Glossy (roughness 0.4)
+// and dark, so that the specular highlight each lackey sees near the figure's edges stands out
+// against the diffuse shading the boss sees there (scenes/paper/fig8/README.md).
 void fig8(const fs::path& root) {
   GltfBuilder b;
   const int floorMat = b.addMaterial("Floor", {0.3f, 0.3f, 0.32f, 1}, 0.0f, 0.9f);
-  const int bodyMat = b.addMaterial("Shirt", {0.3f, 0.5f, 0.8f, 1}, 0.0f, 0.35f);
-  const int headMat = b.addMaterial("Skin", {0.85f, 0.6f, 0.45f, 1}, 0.0f, 0.35f);
+  const int bodyMat = b.addMaterial("Shirt", {0.06f, 0.12f, 0.3f, 1}, 0.0f, 0.4f);
+  const int headMat = b.addMaterial("Skin", {0.5f, 0.3f, 0.2f, 1}, 0.0f, 0.4f);
   b.addNode("Floor", b.addMesh("Floor", makePlane({8.0f, 8.0f}, 8), floorMat));
   addFigure(b, "Fig", {0.0f, 0.0f, 0.0f}, bodyMat, headMat);
   const fs::path out = root / "fig8/fig8.glb";

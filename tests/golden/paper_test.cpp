@@ -12,6 +12,7 @@
 
 #include <ryan/boss_camera.h>
 #include <ryan/job.h>
+#include <ryan/srgb.h>
 
 #include <gtest/gtest.h>
 
@@ -83,6 +84,27 @@ SetCompare compareSets(const std::vector<char>& a, const std::vector<char>& b) {
     c.both += a[i] && b[i];
   }
   return c;
+}
+
+// The figure's silhouette band in `f`: pixels of an object other than `floor` (and not the
+// background, id 0) with a pixel of the floor, the background or the image border within
+// `radius` pixels (Chebyshev).
+std::vector<char> silhouetteBand(const Frame& f, float floor, int radius) {
+  auto figure = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= f.w || y >= f.h) return false;
+    const float id = f.id[std::size_t(y) * std::size_t(f.w) + std::size_t(x)];
+    return id != 0.0f && id != floor;
+  };
+  std::vector<char> band(f.id.size(), 0);
+  for (int y = 0; y < f.h; ++y)
+    for (int x = 0; x < f.w; ++x) {
+      if (!figure(x, y)) continue;
+      bool edge = false;
+      for (int dy = -radius; dy <= radius && !edge; ++dy)
+        for (int dx = -radius; dx <= radius && !edge; ++dx) edge = !figure(x + dx, y + dy);
+      band[std::size_t(y) * std::size_t(f.w) + std::size_t(x)] = edge;
+    }
+  return band;
 }
 
 }  // namespace
@@ -157,7 +179,12 @@ TEST(PaperFigure, Fig9DeformedShadowsMoveUndeformedOnesStay) {
 }
 
 // Fig. 8: shade-only lackeys move nothing (depth and object id equal without them), and the
-// surfaces facing them, the figure's edges as the boss sees it, get brighter: a rim light.
+// surfaces facing them, the figure's edges as the boss sees it, get brighter: a rim light,
+// visible at a glance. Measured in 8-bit sRGB of the linear luminance against the boss-lit
+// shot: at least 25 % of the silhouette band's pixels (3 px deep) brighten by 30/255 or more,
+// by 20/255 on average, and the rest of the figure at most a third as often (the light is at
+// the rim). Measured when written: 38.2 %, +34.6 / 255, the rest 5.5 % (before the glossy
+// figure and the lackeys behind it: 0.5 %, +2.3 / 255).
 TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
   const std::string glb = "scenes/paper/fig8/fig8.glb";
   const float floor = float(objectId(glb, "Floor"));
@@ -167,8 +194,10 @@ TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
       readRenderedFrame(render("scenes/paper/fig8/rim.yaml", "paper-fig8r").exr.string());
   ASSERT_EQ(boss.r.size(), rim.r.size());
   ASSERT_FALSE(boss.r.empty());
+  const std::vector<char> band = silhouetteBand(boss, floor, 3);
   long moved = 0, figure = 0, brighter = 0, darker = 0, edge = 0;
-  double edgeBoss = 0, edgeRim = 0;
+  long inBand = 0, bandLit = 0, inner = 0, innerLit = 0;
+  double edgeBoss = 0, edgeRim = 0, bandGain = 0;
   for (std::size_t i = 0; i < boss.r.size(); ++i) {
     moved += boss.z[i] != rim.z[i] || boss.id[i] != rim.id[i];
     if (boss.id[i] == 0.0f || boss.id[i] == floor) continue;
@@ -180,18 +209,35 @@ TEST(PaperFigure, Fig8ShadeOnlyLackeysBrightenTheRimAndMoveNothing) {
       edgeBoss += std::min(boss.lum(i), 1.0f);
       edgeRim += std::min(rim.lum(i), 1.0f);
     }
+    const int gain = int(ryan::encodeSrgb8(rim.lum(i))) - int(ryan::encodeSrgb8(boss.lum(i)));
+    if (band[i]) {
+      ++inBand;
+      bandLit += gain >= 30;
+      bandGain += gain;
+    } else {
+      ++inner;
+      innerLit += gain >= 30;
+    }
   }
+  const double bandShare = double(bandLit) / double(std::max(inBand, 1L));
+  const double innerShare = double(innerLit) / double(std::max(inner, 1L));
   std::printf(
       "fig8: %ld px moved; figure %ld px, %ld brighter, %ld darker; edges %ld px, "
-      "mean luminance %.4f -> %.4f\n",
+      "mean luminance %.4f -> %.4f; silhouette band %ld px, %.1f %% brighter by >= 30/255 "
+      "(mean %+.1f / 255), the rest %ld px, %.1f %%\n",
       moved, figure, brighter, darker, edge, edgeBoss / double(std::max(edge, 1L)),
-      edgeRim / double(std::max(edge, 1L)));
+      edgeRim / double(std::max(edge, 1L)), inBand, 100.0 * bandShare,
+      bandGain / double(std::max(inBand, 1L)), inner, 100.0 * innerShare);
   EXPECT_EQ(moved, 0);
   EXPECT_GT(figure, 2000);
   EXPECT_GT(brighter, 200);
   EXPECT_LT(darker, brighter / 10);
   EXPECT_GT(edge, 300);
   EXPECT_GT(edgeRim, 1.08 * edgeBoss);
+  EXPECT_GT(inBand, 1000);
+  EXPECT_GE(bandShare, 0.25);
+  EXPECT_GE(bandGain / double(std::max(inBand, 1L)), 20.0);
+  EXPECT_LE(innerShare, bandShare / 3.0);
 }
 
 // Fig. 5: under a strong lackey acting on the table, back wall and ceiling (the floor is the

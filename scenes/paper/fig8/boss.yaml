@@ -8,10 +8,11 @@ render:
   ambient: 0.02
 camera: {eye: [0, 1.1, 4], target: [0, 0.85, 0], fov: 22}
 default_lights: off
-# A dim key from the front, and a light in front of each side lackey (45° off the axis): from
-# the boss their highlights sit near the middle of the body, from the lackeys near its edges.
+# A dim key from above the boss, and two level directional lights from 20° either side of
+# the boss's axis: the boss sees their highlights near the middle of the body; a lackey behind
+# the figure on the same side sees the edges they light, against the light: a rim.
 lights:
   - {name: key, type: point, position: [0.5, 2, 3], intensity: 2049}
-  - {name: side_left, type: point, position: [-2.5, 1.6, 2.5], intensity: 17075}
-  - {name: side_right, type: point, position: [2.5, 1.6, 2.5], intensity: 17075}
+  - {name: front_left, type: directional, direction: [0.342, 0, -0.94], intensity: 1500}
+  - {name: front_right, type: directional, direction: [-0.342, 0, -0.94], intensity: 1500}
 illumination: blend

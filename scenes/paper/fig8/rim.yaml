@@ -8,27 +8,29 @@ render:
   ambient: 0.02
 camera: {eye: [0, 1.1, 4], target: [0, 0.85, 0], fov: 22}
 default_lights: off
-# A dim key from the front, and a light in front of each side lackey (45° off the axis): from
-# the boss their highlights sit near the middle of the body, from the lackeys near its edges.
+# A dim key from above the boss, and two level directional lights from 20° either side of
+# the boss's axis: the boss sees their highlights near the middle of the body; a lackey behind
+# the figure on the same side sees the edges they light, against the light: a rim.
 lights:
   - {name: key, type: point, position: [0.5, 2, 3], intensity: 2049}
-  - {name: side_left, type: point, position: [-2.5, 1.6, 2.5], intensity: 17075}
-  - {name: side_right, type: point, position: [2.5, 1.6, 2.5], intensity: 17075}
+  - {name: front_left, type: directional, direction: [0.342, 0, -0.94], intensity: 1500}
+  - {name: front_right, type: directional, direction: [-0.342, 0, -0.94], intensity: 1500}
 illumination: blend
-# Two shade-only lackeys (deform: false: no geometry moves) at the figure's sides. A point's
-# weight for a lackey rises with how squarely its normal faces that lackey's eye, so the
-# figure's silhouette edges (as the boss sees them) are shaded from the side eyes, which see
-# the side lights' highlights there: a rim light.
+# Two shade-only lackeys (deform: false: no geometry moves) behind the figure, 130° round
+# from the boss on either side, level with its middle. A point's weight for a lackey rises
+# with how squarely its normal faces that lackey's eye (N.V from 0.1 to 0.6), so the surfaces
+# the boss sees edge-on, the figure's silhouette, are shaded from the lackey behind them,
+# which sees the front light's highlight there: a rim light.
 lackeys:
   - name: left
-    eye: [-3.5, 1, 0]
-    target: [0, 0.9, 0]
+    eye: [-4.6, 0.85, -3.86]
+    target: [0, 0.85, 0]
     deform: false
     weights:
-      facing: {low: 0.5, high: 0.9, relative_to: eye}
+      facing: {low: 0.1, high: 0.6, relative_to: eye}
   - name: right
-    eye: [3.5, 1, 0]
-    target: [0, 0.9, 0]
+    eye: [4.6, 0.85, -3.86]
+    target: [0, 0.85, 0]
     deform: false
     weights:
-      facing: {low: 0.5, high: 0.9, relative_to: eye}
+      facing: {low: 0.1, high: 0.6, relative_to: eye}
