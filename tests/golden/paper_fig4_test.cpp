@@ -168,6 +168,8 @@ std::vector<float> brighterOf(const Frame& a, const Frame& b) {
 //   max of boss-lit and lackey-lit, and at most 0.1 % of the pixels exceed that max by more
 //   than 1 % + 0.01 (a convex blend of two shadings exceeds neither, but for antialiasing
 //   where their order swaps inside a pixel).
+// Measured when written (p99.9 of blend; of max(boss, virtual); of max(boss, lackey-lit), pixels
+// above it): Fig. 4 2.79; 1.65; 5.46, 0. 100-degree lackey 0.50; 1.13; 0.62, 0.
 TEST(PaperFigure, Fig4BlendIsNoBrighterThanTheViewsItBlends) {
   for (const bool farLackey : {false, true}) {
     SCOPED_TRACE(farLackey ? "100-degree lackey" : "Fig. 4");
