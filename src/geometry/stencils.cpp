@@ -34,7 +34,7 @@ Stencils Stencils::from(const osd::Far::StencilTableReal<float>& t,
 template <std::size_t Stride>
 void Stencils::applyFixed(const float* src, float* dst) const {
   const auto n = std::ptrdiff_t(count());
-#pragma omp parallel for schedule(static) if (n > 8192)
+#pragma omp parallel for schedule(static) if (worthThreads(std::size_t(n)))
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     float acc[Stride] = {};
     for (std::uint32_t k = offsets[std::size_t(i)]; k < offsets[std::size_t(i) + 1]; ++k) {
@@ -56,7 +56,7 @@ void Stencils::apply(const float* src, float* dst, std::size_t stride) const {
   // The strides the attribute layouts give most often get their own unrolled loop.
   if (applyAnyFixed<2, 3, 4, 6, 8, 10, 12>(src, dst, stride)) return;
   const auto n = std::ptrdiff_t(count());
-#pragma omp parallel for schedule(static) if (n > 8192)
+#pragma omp parallel for schedule(static) if (worthThreads(std::size_t(n)))
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     float* out = dst + std::size_t(i) * stride;
     std::fill(out, out + stride, 0.0f);

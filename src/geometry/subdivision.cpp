@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
+#include <numeric>
 #include <utility>
 
 #include "geometry/subdivision_detail.h"
@@ -249,7 +251,7 @@ void Subdivider::Impl::smoothNormals(const std::vector<glm::vec3>& p,
   const auto n = std::ptrdiff_t(out.size());
   face.resize(std::size_t(nt));
   vertex.resize(std::size_t(nv));
-#pragma omp parallel
+#pragma omp parallel if (geometry_detail::worthThreads(std::size_t(nt)))
   {
 #pragma omp for schedule(static)
     for (std::ptrdiff_t t = 0; t < nt; ++t) {
@@ -306,7 +308,7 @@ void Subdivider::Impl::refinePositions(const Mesh& posed, std::vector<glm::vec3>
   out.positions.resize(n);
   const glm::vec3* src = refined.data();
   glm::vec3* dst = out.positions.data();
-#pragma omp parallel for schedule(static) if (n > 8192)
+#pragma omp parallel for schedule(static) if (geometry_detail::worthThreads(n))
   for (std::size_t i = 0; i < n; ++i) dst[i] = src[outToVertex[i]];
 }
 
@@ -334,7 +336,7 @@ void Subdivider::Impl::unpack(const std::vector<float>& values, std::size_t at, 
                               std::size_t comps) const {
   const std::size_t n = outToFvar.size();
   const float* src = values.data() + at;
-#pragma omp parallel for schedule(static) if (n > 8192)
+#pragma omp parallel for schedule(static) if (geometry_detail::worthThreads(n))
   for (std::size_t i = 0; i < n; ++i)
     std::copy_n(src + outToFvar[i] * stride, comps, dst + i * comps);
 }
@@ -448,13 +450,41 @@ Scene refineScene(const Scene& posed, std::span<const std::optional<Subdivider>>
             .lights = posed.lights,
             .cameras = posed.cameras,
             .bounds = {}};
-  for (std::size_t i = 0; i < posed.meshes.size(); ++i) {
-    if (i < subdividers.size() && subdividers[i])
-      subdividers[i]->refine(posed.meshes[i], out.meshes[i]);
-    else
-      out.meshes[i] = posed.meshes[i];
-    for (const auto& p : out.meshes[i].positions) out.bounds.extend(p);
+  const std::size_t nm = posed.meshes.size();
+  auto subdivided = [&](std::size_t i) { return i < subdividers.size() && subdividers[i]; };
+  // Largest refinement first, so the dynamic schedule below ends with the small ones.
+  std::vector<std::size_t> order(nm);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  auto cost = [&](std::size_t i) {
+    return subdivided(i) ? subdividers[i]->refinedVertexCount() : std::size_t(0);
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  // Two or more meshes to refine: one task per mesh, shared out between the threads in a
+  // single region, each mesh refined whole by the thread that took it (its own loops then
+  // run on that thread alone). The per-mesh loops each end in a barrier, and a barrier waits
+  // for a descheduled thread: on a machine where another process holds a core, a region per
+  // loop per mesh made two threads slower than one (issue 10). One mesh alone keeps its
+  // loops over every thread. Each value is computed the same way on any thread: the result
+  // does not depend on the schedule.
+  const auto refining = std::count_if(order.begin(), order.end(), subdivided);
+  std::vector<std::exception_ptr> failures(nm);  // the first mesh's is rethrown, as serially
+#pragma omp parallel for schedule(dynamic, 1) if (refining > 1)
+  for (std::size_t k = 0; k < nm; ++k) {
+    const std::size_t i = order[k];
+    try {
+      if (subdivided(i))
+        subdividers[i]->refine(posed.meshes[i], out.meshes[i]);
+      else
+        out.meshes[i] = posed.meshes[i];
+    } catch (...) {
+      failures[i] = std::current_exception();
+    }
   }
+  for (const auto& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+  for (const Mesh& m : out.meshes)
+    for (const auto& p : m.positions) out.bounds.extend(p);
   return out;
 }
 

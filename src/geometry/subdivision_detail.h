@@ -3,6 +3,7 @@
 // OpenSubdiv, flatten the stencil tables.
 #pragma once
 
+#include <omp.h>
 #include <opensubdiv/far/stencilTable.h>
 #include <opensubdiv/far/topologyRefiner.h>
 
@@ -15,6 +16,11 @@
 #include "ryan/subdivision.h"
 
 namespace ryan::geometry_detail {
+
+// Whether a loop over `n` elements of one mesh runs over every thread: not for a small mesh
+// (a region's start and barrier cost more), nor inside a parallel region already (refineScene
+// refines several meshes at once, one thread each).
+inline bool worthThreads(std::size_t n) { return n > 8192 && !omp_in_parallel(); }
 
 // A flattened stencil table: out[i] = sum_k weights[k] * src[indices[k]] over
 // k in [offsets[i], offsets[i + 1]). Kept ourselves so the refiner can be freed and the
