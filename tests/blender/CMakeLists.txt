@@ -7,7 +7,7 @@ if(NOT Python3_Interpreter_FOUND)
   message(STATUS "blender tests: no Python 3 interpreter, skipped")
   return()
 endif()
-foreach(_case shot-writer export render lackey-view roundtrip zip-install light-units spot-cone)
+foreach(_case shot-writer export render lackey-view roundtrip zip-install light-units spot-cone exposure)
   add_test(NAME blender.${_case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender_test.py ${_case}
       --cli $<TARGET_FILE:ryanrender> --source ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/work)

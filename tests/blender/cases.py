@@ -488,7 +488,7 @@ def case_zip_install() -> None:
 CASES = {"export": case_export, "render": case_render, "lackey-view": case_lackey_view,
          "roundtrip": case_roundtrip, "zip-install": case_zip_install,
          "light-units": light_cases.case_light_units,
-         "spot-cone": light_cases.case_spot_cone}
+         "spot-cone": light_cases.case_spot_cone, "exposure": light_cases.case_exposure}
 
 
 def main() -> None:

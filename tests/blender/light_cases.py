@@ -1,7 +1,8 @@
 """Light cases of the add-on's tests (cases.py runs them): Blender lights against Cycles.
 
-``light-units``: a point, a spot and a sun as bright as in Cycles; ``spot-cone``: a spot's
-cone ring by ring. They use cases.py's helpers, bound by :func:`bind`.
+``light-units``: a point, a spot, a sun and emissive quads as bright as in Cycles;
+``spot-cone``: a spot's cone ring by ring; ``exposure``: Film and Color Management's
+exposure and view transform, and the Cryptomatte AOV, in the shot and the frame. They use cases.py's helpers, bound by :func:`bind`.
 """
 
 import math
@@ -56,12 +57,53 @@ def grey_ground_scene(width: int, height: int) -> bpy.types.Scene:
     return scene
 
 
+def _ratio(scene: bpy.types.Scene, kind: str) -> float:
+    """ryanrender / Cycles mean luminance of ``scene`` as it is (printed)."""
+    import ryanrender_blender as rb
+    cycles = cycles_luminance(scene, os.path.join(A.work, f"cycles-{kind}.exr"))
+    files = rb.render(scene, os.path.join(A.work, kind), frames=1)
+    ryan = luminance(image_pixels(files[0]))
+    print(f"{kind}: mean luminance ryanrender {ryan:.6g}, Cycles {cycles:.6g}, "
+          f"ratio {ryan / cycles:.4g}")
+    return ryan / cycles
+
+
+def _light(scene: bpy.types.Scene, kind: str, type_: str, power: float, location: tuple,
+           rotation: tuple = (0, 0, 0)) -> bpy.types.Object:
+    """A Blender light of ``power`` W (sun: W/m²), sharp as glTF's: a point source, a
+    sun of no angle, a spot with a hard edge."""
+    data = bpy.data.lights.new(kind, type_)
+    data.energy = power
+    if type_ != "SUN":
+        data.shadow_soft_size = 0.0  # a point, as glTF's
+    else:
+        data.angle = 0.0
+    if type_ == "SPOT":
+        data.spot_size = math.radians(70)
+        data.spot_blend = 0.0  # glTF inner = outer: a hard edge in both
+    light = link(scene, bpy.data.objects.new(kind, data))
+    light.location, light.rotation_euler = location, rotation
+    return light
+
+
+def _emissive_quad(name: str, colour: tuple, strength: float, location: tuple):
+    """A 0.8 m quad lying just above the ground, facing up (so it lights the ground at
+    grazing angles only, where ryanrender, whose emission lights nothing, and Cycles,
+    whose emissive meshes are lights, differ), with a black base colour: it shows its
+    emission alone. The exporter writes emissiveFactor × KHR_materials_emissive_strength."""
+    quad = mesh("plane", name, (0.0, 0.0, 0.0), size=0.8, location=location)
+    bsdf = quad.data.materials[0].node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Emission"].default_value = (*colour, 1.0)
+    bsdf.inputs["Emission Strength"].default_value = strength
+    return quad
+
+
 def case_light_units() -> None:
     """A Blender light of P watts renders as bright in ryanrender as in Cycles (mean
     luminance within 10 %, direct light only): point, spot and sun, one at a time, over a
-    grey diffuse plane seen from above. Needs the light-unit conversion of issue 11 (glTF's
-    candela and lux back to Blender's watts); prints the ratios either way."""
-    import ryanrender_blender as rb
+    grey diffuse plane seen from above, and emissive quads lit by a point light (issue
+    11's fourth scene). Needs the light-unit conversion of issue 11 (glTF's candela and lux
+    back to Blender's watts); prints the ratios either way."""
     scene = grey_ground_scene(64, 36)
     cam = camera(scene, "Cam", (0, -1.5, 4), (0, 0, 0))
     cam.ryanrender.role = "BOSS"
@@ -73,24 +115,15 @@ def case_light_units() -> None:
     }
     ratios = {}
     for kind, (type_, power, location, rotation) in lights.items():
-        data = bpy.data.lights.new(kind, type_)
-        data.energy = power
-        if type_ != "SUN":
-            data.shadow_soft_size = 0.0  # a point, as glTF's
-        else:
-            data.angle = 0.0
-        if type_ == "SPOT":
-            data.spot_size = math.radians(70)
-            data.spot_blend = 0.0  # glTF inner = outer: a hard edge in both
-        light = link(scene, bpy.data.objects.new(kind, data))
-        light.location, light.rotation_euler = location, rotation
-        cycles = cycles_luminance(scene, os.path.join(A.work, f"cycles-{kind}.exr"))
-        files = rb.render(scene, os.path.join(A.work, kind), frames=1)
-        ryan = luminance(image_pixels(files[0]))
-        ratios[kind] = ryan / cycles
-        print(f"{kind} light of {power} {'W/m2' if type_ == 'SUN' else 'W'}: mean luminance "
-              f"ryanrender {ryan:.6g}, Cycles {cycles:.6g}, ratio {ratios[kind]:.4g}")
+        light = _light(scene, kind, type_, power, location, rotation)
+        ratios[kind] = _ratio(scene, kind)
         bpy.data.objects.remove(light)
+    quads = [_emissive_quad("Warm", (1.0, 0.35, 0.1), 3.0, (-0.9, 0.2, 0.01)),
+             _emissive_quad("Cool", (0.2, 0.5, 1.0), 2.0, (0.8, -0.3, 0.01))]
+    _light(scene, "point", "POINT", 60.0, (0.0, 0.5, 1.8))
+    ratios["emissive quads + point"] = _ratio(scene, "quads")
+    for quad in quads:
+        bpy.data.objects.remove(quad)
     bad = {k: r for k, r in ratios.items() if not 0.9 <= r <= 1.1}
     check(not bad, "ryanrender / Cycles mean luminance outside [0.9, 1.1]: " +
           ", ".join(f"{k} {r:.4g}" for k, r in bad.items()))
@@ -152,3 +185,74 @@ def case_spot_cone() -> None:
            > 0.05]
     check(not bad, "spot_falloff: blender is more than 5 % off Cycles' cone on rings " +
           ", ".join(bad))
+
+
+def case_exposure() -> None:
+    """Blender's exposure (Color Management's, in stops, plus Cycles' Film Exposure, a
+    factor) becomes ``render.exposure`` and its Filmic view (a new scene's)
+    ``render.view_transform: filmic``, Standard none; keyed exposure becomes keys; the frame is 2^exposure as bright; a view or
+    look the renderer lacks is a warning; the Cryptomatte AOV writes its layers."""
+    import ryanrender_blender as rb
+    scene = grey_ground_scene(64, 36)
+    cam = camera(scene, "Cam", (0, -1.5, 4), (0, 0, 0))
+    cam.ryanrender.role = "BOSS"
+    _light(scene, "point", "POINT", 100.0, (0.5, 0.3, 2.0))
+    scene.ryanrender.write_png = True
+
+    def shot_text(tag: str, warnings: list = None) -> str:
+        _, shot = rb.export_shot(scene, os.path.join(A.work, tag), warnings)
+        return open(shot).read()
+
+    check(scene.view_settings.view_transform == "Filmic" and
+          "view_transform: filmic" in shot_text("default"),
+          "a new scene (Blender's default view, Filmic) did not write view_transform: filmic")
+    scene.view_settings.view_transform = "Standard"
+    plain = shot_text("plain")
+    check("exposure" not in plain and "view_transform" not in plain,
+          f"a scene at exposure 0, Standard, wrote exposure or a view transform:\n{plain}")
+    before = luminance(image_pixels(rb.render(scene, os.path.join(A.work, "plain"),
+                                              frames=1)[0]))
+
+    scene.view_settings.exposure = -1.5
+    scene.cycles.film_exposure = 0.5  # -1 stop
+    scene.view_settings.view_transform = "Filmic"
+    scene.ryanrender.aovs = {"cryptomatte"}
+    warnings: list = []
+    text = shot_text("exposed", warnings)
+    print(text)
+    for line in ("exposure: -2.5", "view_transform: filmic", "aovs: [cryptomatte]"):
+        check(line in text, f"the shot lacks '{line}'")
+    check(warnings == [], f"unexpected warnings {warnings}")
+    files = rb.render(scene, os.path.join(A.work, "exposed"), frames=1)
+    # (Blender's Python gives no pixels of a multi-layer EXR: the colour alone, by oiiotool.)
+    colour = os.path.join(A.work, "exposed-rgba.exr")
+    r = run(["oiiotool", files[0], "--ch", "R,G,B,A", "-o", colour])
+    check(r.returncode == 0, r.stderr)
+    after = luminance(image_pixels(colour))
+    print(f"mean luminance at exposure 0: {before:.6g}, at -2.5: {after:.6g}, "
+          f"ratio {after / before:.5g} (2^-2.5 = {2 ** -2.5:.5g})")
+    check(abs(after / before / 2 ** -2.5 - 1) < 1e-3, "the frame is not 2^-2.5 as bright")
+    r = run(["oiiotool", "--info", "-v", files[0]])
+    for token in ("CryptoObject00.R", "CryptoMaterial00.R", "cryptomatte/"):
+        check(token in r.stdout, f"the EXR lacks {token}:\n{r.stdout}")
+
+    # Keyed: Color Management's exposure from -1.5 at frame 1 to 0.5 at frame 3.
+    scene.frame_start, scene.frame_end = 1, 3
+    scene.view_settings.keyframe_insert("exposure", frame=1)
+    scene.view_settings.exposure = 0.5
+    scene.view_settings.keyframe_insert("exposure", frame=3)
+    for fc in scene.animation_data.action.fcurves:
+        for k in fc.keyframe_points:
+            k.interpolation = "LINEAR"
+    text = shot_text("keyed")
+    check("exposure: {keys: [[1, -2.5], [3, -0.5]], interp: linear}" in text,
+          f"the keyed exposure was not written as keys:\n{text}")
+
+    # What the renderer has no counterpart for is said, not silently dropped.
+    scene.view_settings.look = "High Contrast"
+    scene.view_settings.view_transform = "Filmic Log"
+    warnings = []
+    text = shot_text("other", warnings)
+    check("view_transform" not in text, f"Filmic Log wrote a view transform:\n{text}")
+    check(any("Filmic Log" in w for w in warnings) and any("look" in w for w in warnings),
+          f"warnings {warnings}")

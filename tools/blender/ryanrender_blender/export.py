@@ -94,6 +94,12 @@ def _warnings(scene: bpy.types.Scene, cams: gather.Cameras) -> list:
     for obj in [cams.boss] + [lk.obj for lk in cams.lackeys]:
         if obj.data.shift_x or obj.data.shift_y:
             out.append(f"camera '{obj.name}': lens shift is not exported by glTF")
+    view = scene.view_settings
+    if view.view_transform not in ("Standard", *gather.VIEW_TRANSFORMS):
+        out.append(f"view transform '{view.view_transform}' is not ryanrender's: the PNG "
+                   "preview uses standard")
+    if view.look != "None":
+        out.append(f"look '{view.look}' is not exported: the PNG preview has none")
     return out
 
 

@@ -376,7 +376,27 @@ def _illumination(scene: bpy.types.Scene) -> Any:
     return mode if mode != "blend" else _OMIT
 
 
-def _render(scene: bpy.types.Scene) -> dict:
+# Blender's view transforms that the renderer has (render.view_transform); the default,
+# Standard, is left out of the shot.
+VIEW_TRANSFORMS = {"Filmic": "filmic"}
+
+
+def exposure_stops(scene: bpy.types.Scene) -> float:
+    """The exposure Blender applies before the view transform, in stops: Color Management's
+    Exposure (stops) plus Cycles' Film Exposure (a linear factor; 1 without Cycles)."""
+    stops = float(scene.view_settings.exposure)
+    film = getattr(getattr(scene, "cycles", None), "film_exposure", 1.0)
+    return stops + math.log2(film) if film > 0 else stops
+
+
+def _exposure(sampler: Sampler, scene: bpy.types.Scene) -> Track:
+    """``render.exposure`` (keyed when either exposure is animated; left out at 0)."""
+    animated = _animated(scene, "view_settings.exposure") or \
+        _animated(scene, "cycles.film_exposure")
+    return sampler.track(lambda: round(exposure_stops(scene), 6), animated, default=0.0)
+
+
+def _render(scene: bpy.types.Scene, sampler: Sampler) -> dict:
     r, s = scene.render, scene.ryanrender
     formats = [f for f, on in (("exr", s.write_exr), ("png", s.write_png)) if on]
     if not formats:
@@ -387,8 +407,8 @@ def _render(scene: bpy.types.Scene) -> dict:
         "samples": s.samples,
         "formats": formats,
     }
-    aovs = [a for a in ("depth", "normal", "albedo", "object_id", "weights", "displacement")
-            if a in s.aovs]
+    aovs = [a for a in ("depth", "normal", "albedo", "object_id", "weights", "displacement",
+                        "cryptomatte") if a in s.aovs]
     if aovs:
         render["aovs"] = aovs
     if s.world_ambient:
@@ -396,6 +416,12 @@ def _render(scene: bpy.types.Scene) -> dict:
         render["ambient"] = list(world_colour(scene))
     if s.max_bounces != 1:
         render["max_bounces"] = s.max_bounces
+    # Film and Color Management, as Cycles applies them: the exposure scales the linear
+    # colour (EXR and PNG), the view transform maps only the PNG preview.
+    render["exposure"] = _exposure(sampler, scene)
+    view = VIEW_TRANSFORMS.get(scene.view_settings.view_transform)
+    if view is not None:
+        render["view_transform"] = view
     return render
 
 
@@ -409,7 +435,7 @@ def gather_shot(scene: bpy.types.Scene, cams: Cameras, glb_name: str, name: str)
         # The exporter writes frame f at f / fps seconds: frame `start` is time start / fps.
         "frames": {"start": scene.frame_start, "end": scene.frame_end, "fps": fps,
                    "time_offset": scene.frame_start / fps},
-        "render": _render(scene),
+        "render": _render(scene, sampler),
         "camera": {"node": cams.boss.name, **_lens(sampler, cams.boss, boss_aspect(scene))},
     }
     if scene.ryanrender.overview_camera is not None:

@@ -37,6 +37,8 @@ AOVS = [
     ("object_id", "Object ID", "1-based object id"),
     ("weights", "Weights", "Each lackey's weight"),
     ("displacement", "Displacement", "How far the projection moved the point"),
+    ("cryptomatte", "Cryptomatte", "CryptoObject and CryptoMaterial layers with their "
+     "manifests, for the compositor's Cryptomatte node"),
 ]
 
 
