@@ -2,7 +2,8 @@
 
 ``light-units``: a point, a spot, a sun and emissive quads as bright as in Cycles;
 ``spot-cone``: a spot's cone ring by ring; ``exposure``: Film and Color Management's
-exposure and view transform, and the Cryptomatte AOV, in the shot and the frame. They use cases.py's helpers, bound by :func:`bind`.
+exposure and view transform, and the Cryptomatte AOV, in the shot and the frame. They use
+cases.py's helpers, bound by :func:`bind`.
 """
 
 import math
@@ -190,8 +191,9 @@ def case_spot_cone() -> None:
 def case_exposure() -> None:
     """Blender's exposure (Color Management's, in stops, plus Cycles' Film Exposure, a
     factor) becomes ``render.exposure`` and its Filmic view (a new scene's)
-    ``render.view_transform: filmic``, Standard none; keyed exposure becomes keys; the frame is 2^exposure as bright; a view or
-    look the renderer lacks is a warning; the Cryptomatte AOV writes its layers."""
+    ``render.view_transform: filmic``, Standard none; keyed exposure becomes keys; the
+    frame is 2^exposure as bright; a view or look the renderer lacks is a warning; the
+    Cryptomatte AOV writes its layers."""
     import ryanrender_blender as rb
     scene = grey_ground_scene(64, 36)
     cam = camera(scene, "Cam", (0, -1.5, 4), (0, 0, 0))

@@ -13,32 +13,18 @@ import sys
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_compositor import compositor  # noqa: E402
+
 args = sys.argv[sys.argv.index("--") + 1:]
 frame, width, height, out_dir = args[:4]
 mattes = [a.split(":", 1) for a in args[4:]]
 
-scene = bpy.context.scene
-scene.use_nodes = True
-tree = scene.node_tree
-for node in list(tree.nodes):
-    tree.nodes.remove(node)
+tree, composite, render = compositor(width, height, "RGB")
 crypto = tree.nodes.new("CompositorNodeCryptomatteV2")
 crypto.source = "IMAGE"
 crypto.image = bpy.data.images.load(frame)
-composite = tree.nodes.new("CompositorNodeComposite")
-composite.use_alpha = False
 tree.links.new(crypto.outputs["Matte"], composite.inputs["Image"])
-
-render = scene.render
-render.resolution_x, render.resolution_y = int(width), int(height)
-render.resolution_percentage = 100
-settings = render.image_settings
-settings.file_format = "OPEN_EXR"
-settings.color_depth = "32"
-settings.color_mode = "RGB"
-settings.exr_codec = "NONE"
-scene.view_settings.view_transform = "Standard"
-scene.view_settings.look = "None"
 
 layers = [i.identifier for i in crypto.bl_rna.properties["layer_name"].enum_items]
 print("LAYERS " + " ".join(layers), flush=True)

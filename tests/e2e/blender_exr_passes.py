@@ -13,29 +13,15 @@ import sys
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_compositor import compositor  # noqa: E402
+
 frame, width, height, out_dir = sys.argv[sys.argv.index("--") + 1:]
 
-scene = bpy.context.scene
-scene.use_nodes = True
-tree = scene.node_tree
-for node in list(tree.nodes):
-    tree.nodes.remove(node)
+# Linear in, linear out: no view transform or look between the pass and the file.
+tree, composite, render = compositor(width, height, "RGBA")
 image = tree.nodes.new("CompositorNodeImage")
 image.image = bpy.data.images.load(frame)
-composite = tree.nodes.new("CompositorNodeComposite")
-composite.use_alpha = True
-
-render = scene.render
-render.resolution_x, render.resolution_y = int(width), int(height)
-render.resolution_percentage = 100
-settings = render.image_settings
-settings.file_format = "OPEN_EXR"
-settings.color_depth = "32"
-settings.color_mode = "RGBA"
-settings.exr_codec = "NONE"
-# Linear in, linear out: no view transform or look between the pass and the file.
-scene.view_settings.view_transform = "Standard"
-scene.view_settings.look = "None"
 
 # With no Render Layers node the compositor runs alone: nothing of the 3D scene is rendered.
 for output in image.outputs:

@@ -11,7 +11,7 @@
 
 #include "support/cli.h"
 #include "support/folder_watch.h"
-#include "unit/scene/gltf_fixture.h"
+#include "support/gltf_builder.h"
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -28,14 +28,6 @@ RunResult runWithin(int seconds, const std::string& args, const fs::path& cwd = 
 }
 
 const std::string kSmall = " -q --resolution 16x16 --spp 1 ";
-
-GltfBuilder triangle() {
-  GltfBuilder b;
-  const int pos = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-  b.mesh({{"POSITION", pos}});
-  b.node({{"mesh", 0}});
-  return b;
-}
 
 // A job folder: job/shot.yaml naming job/scene.gltf, an output folder, and a folder beside
 // the job that the job must not touch.
@@ -56,7 +48,7 @@ struct Job {
 
 TEST(HostileCli, BufferOutsideTheJobFolderIsRefusedUnlessAllowed) {
   Job j;
-  const GltfBuilder b = triangle();
+  const GltfBuilder b = oneTriangle();
   writeFile(j.outside / "x.bin", b.bin);
   for (const std::string uri : {"../outside/x.bin", "..%2Foutside%2Fx.bin"}) {
     SCOPED_TRACE(uri);
@@ -85,7 +77,7 @@ TEST(HostileCli, AbsoluteAndPasswdUrisSayNothingAboutTheFile) {
   Job j;
   for (const std::string uri : {"/etc/passwd", "../../../../../../../../../../etc/passwd"}) {
     SCOPED_TRACE(uri);
-    j.gltf(triangle().text(uri));
+    j.gltf(oneTriangle().text(uri));
     const RunResult r = runWithin(60, j.args());
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_THAT(r.output, HasSubstr("URI '" + uri + "' is outside the folder"));
@@ -95,7 +87,7 @@ TEST(HostileCli, AbsoluteAndPasswdUrisSayNothingAboutTheFile) {
 
 TEST(HostileCli, MissingUriIsNotSearchedForInTheWorkingFolder) {
   Job j;
-  const GltfBuilder b = triangle();
+  const GltfBuilder b = oneTriangle();
   writeFile(j.outside / "x.bin", b.bin);
   j.gltf(b.text("x.bin"));
   FolderWatch watch(j.outside);
@@ -107,11 +99,11 @@ TEST(HostileCli, MissingUriIsNotSearchedForInTheWorkingFolder) {
 
 TEST(HostileCli, DotAndDotDotBuffersAreClearRefusals) {
   Job j;
-  j.gltf(triangle().text("."));
+  j.gltf(oneTriangle().text("."));
   RunResult r = runWithin(60, j.args());
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_THAT(r.output, HasSubstr("URI '.' is a folder, not a regular file"));
-  j.gltf(triangle().text(".."));
+  j.gltf(oneTriangle().text(".."));
   r = runWithin(60, j.args());
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_THAT(r.output, HasSubstr("URI '..' is outside the folder"));
@@ -136,12 +128,12 @@ TEST(HostileCli, FifosAndDevicesNeverHang) {
 
   writeFile(j.job / "shot.yaml", "scene: scene.gltf\n");
   ASSERT_EQ(::mkfifo((j.job / "pipe.bin").c_str(), 0600), 0);
-  j.gltf(triangle().text("pipe.bin"));
+  j.gltf(oneTriangle().text("pipe.bin"));
   r = runWithin(20, j.args());
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_THAT(r.output, HasSubstr("URI 'pipe.bin' is a FIFO, not a regular file"));
 
-  GltfBuilder img = triangle();
+  GltfBuilder img = oneTriangle();
   img.add("images", {{"uri", "pipe.png"}});
   ASSERT_EQ(::mkfifo((j.job / "pipe.png").c_str(), 0600), 0);
   j.gltf(img.text());
@@ -158,7 +150,7 @@ TEST(HostileCli, FifosAndDevicesNeverHang) {
 
 TEST(HostileCli, DeeplyNestedGltfIsRefusedNotACrash) {
   Job j;
-  const std::string text = triangle().text();
+  const std::string text = oneTriangle().text();
   j.gltf(R"({"extras":)" + std::string(15000, '[') + std::string(15000, ']') + "," +
          text.substr(1));
   const RunResult r = runWithin(60, j.args());
@@ -175,7 +167,7 @@ TEST(HostileCli, TextureMemoryBudget) {
   big[18] = big[22] = 0x40;
   big[19] = big[23] = 0;
   writeFile(j.job / "big.png", big);
-  GltfBuilder b = triangle();
+  GltfBuilder b = oneTriangle();
   b.add("images", {{"uri", "big.png"}});
   j.gltf(b.text());
   RunResult r = runWithin(60, j.args());
@@ -233,7 +225,7 @@ TEST(HostileCli, FrameNumbersOutsideTheirRangeAreExit2) {
   // A shot's own frames are checked the same way, with the line and key.
   Job j;
   writeFile(j.job / "shot.yaml", "scene: scene.gltf\nframes: {start: 2147483647}\n");
-  j.gltf(triangle().text());
+  j.gltf(oneTriangle().text());
   const RunResult s = runWithin(20, j.args());
   EXPECT_EQ(s.exitCode, 2) << s.output;
   EXPECT_THAT(s.output, HasSubstr("shot.yaml:2:"));
@@ -242,7 +234,7 @@ TEST(HostileCli, FrameNumbersOutsideTheirRangeAreExit2) {
 
 TEST(HostileCli, OutputPatternsStayUnderTheOutputFolder) {
   Job j;
-  j.gltf(triangle().text());
+  j.gltf(oneTriangle().text());
   for (const std::string pattern :
        {"../outside/x.{frame:04d}", "../../x", "/tmp/ryan-abs-{frame}", "a/../../x"}) {
     SCOPED_TRACE(pattern);
@@ -267,7 +259,7 @@ TEST(HostileCli, OutputPatternsStayUnderTheOutputFolder) {
 
 TEST(HostileCli, StatsPathIsCheckedBeforeAnyFrame) {
   Job j;
-  j.gltf(triangle().text());
+  j.gltf(oneTriangle().text());
   fs::create_directories(j.root / "folder.json");
   RunResult r = runWithin(20, j.args() + "--stats " + q(j.root / "folder.json"));
   EXPECT_EQ(r.exitCode, 2) << r.output;

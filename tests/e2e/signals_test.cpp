@@ -23,7 +23,7 @@
 
 #include "support/cli.h"
 #include "support/files.h"
-#include "unit/scene/gltf_fixture.h"
+#include "support/gltf_builder.h"
 
 extern char** environ;
 

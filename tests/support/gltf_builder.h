@@ -1,6 +1,7 @@
-// Builds small glTF files inside the tests: JSON via nlohmann, one binary buffer written as a
-// base64 data URI, an external .bin, or the BIN chunk of a .glb. Also a minimal PNG encoder
-// (stored deflate blocks) so image tests know every pixel.
+// Builds small glTF files inside the tests (the scene unit tests and the end-to-end runs):
+// JSON via nlohmann, one binary buffer written as a base64 data URI, an external .bin, or the
+// BIN chunk of a .glb. Also a minimal PNG encoder (stored deflate blocks) so image tests know
+// every pixel.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -238,6 +239,16 @@ class GltfBuilder {
     return p;
   }
 };
+
+// The smallest scene that loads: one triangle, (0,0,0) (1,0,0) (0,1,0), positions only, its
+// mesh on node 0 (the hostile-input tests change it one way at a time).
+inline GltfBuilder oneTriangle() {
+  GltfBuilder b;
+  const int pos = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+  b.mesh({{"POSITION", pos}});
+  b.node({{"mesh", 0}});
+  return b;
+}
 
 // A fresh folder per test under the build tree.
 inline fs::path testDir() {

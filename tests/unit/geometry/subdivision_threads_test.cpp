@@ -37,7 +37,8 @@ std::vector<std::optional<Subdivider>> subdividersOf(const Scene& s) {
   std::vector<std::optional<Subdivider>> subs(s.meshes.size());
   for (std::size_t i = 0; i < s.meshes.size(); ++i)
     if (i != 2)  // one mesh copied as it is, between refined ones
-      subs[i].emplace(s.meshes[i], 2, i == 0 ? SubdivisionScheme::Catmark : SubdivisionScheme::Loop);
+      subs[i].emplace(s.meshes[i], 2,
+                      i == 0 ? SubdivisionScheme::Catmark : SubdivisionScheme::Loop);
   return subs;
 }
 

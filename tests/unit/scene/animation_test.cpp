@@ -11,8 +11,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <iterator>
 
-#include "gltf_fixture.h"
 #include "ryan/animation.h"
+#include "support/gltf_builder.h"
 
 namespace ryan {
 namespace {

@@ -15,10 +15,10 @@
 #include <future>
 #include <string>
 
-#include "gltf_fixture.h"
 #include "ryan/animation.h"
 #include "scene/gltf_detail.h"
 #include "support/folder_watch.h"
+#include "support/gltf_builder.h"
 
 namespace ryan::test {
 namespace {
@@ -27,15 +27,6 @@ using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 using ::testing::Not;
 using ::testing::StartsWith;
-
-// The triangle, its positions in an external buffer named `uri`.
-GltfBuilder triangle() {
-  GltfBuilder b;
-  const int pos = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-  b.mesh({{"POSITION", pos}});
-  b.node({{"mesh", 0}});
-  return b;
-}
 
 std::string errorOf(const fs::path& file, const LoadOptions& options = {}) {
   try {
@@ -51,7 +42,7 @@ std::string errorOf(const fs::path& file, const LoadOptions& options = {}) {
 struct Layout {
   fs::path dir, scene, outside, gltf;
   Layout(const fs::path& root, const std::string& tag, const std::string& uri,
-         const GltfBuilder& b = triangle()) {
+         const GltfBuilder& b = oneTriangle()) {
     dir = root / tag;
     scene = dir / "scene";
     outside = dir / "outside";
@@ -97,7 +88,7 @@ TEST(HostileGltf, AbsoluteUriIsRefusedWithoutFactsAboutTheFile) {
   EXPECT_THAT(errorOf(m.gltf), Not(HasSubstr(std::to_string(fs::file_size("/etc/passwd")))));
   // An absolute path inside the folder is fine.
   Layout in(root, "in", (root / "in" / "scene" / "in.bin").string());
-  writeFile(in.scene / "in.bin", triangle().bin);
+  writeFile(in.scene / "in.bin", oneTriangle().bin);
   EXPECT_EQ(errorOf(in.gltf), "");
 }
 
@@ -111,8 +102,8 @@ TEST(HostileGltf, AllowReadLetsAFolderBeRead) {
   EXPECT_EQ(s.meshes[0].positions[1], glm::vec3(1, 0, 0));
   // A sibling of the allowed folder is still refused ("outside" is not a prefix match).
   fs::create_directories(l.dir / "outside2");
-  writeFile(l.dir / "outside2" / "x.bin", triangle().bin);
-  writeFile(l.gltf, triangle().text("../outside2/x.bin"));
+  writeFile(l.dir / "outside2" / "x.bin", oneTriangle().bin);
+  writeFile(l.gltf, oneTriangle().text("../outside2/x.bin"));
   EXPECT_THAT(errorOf(l.gltf, o), HasSubstr("URI '../outside2/x.bin' is outside"));
 }
 
@@ -155,7 +146,7 @@ TEST(HostileGltf, SymlinkInsideLeadingOutIsRefused) {
   EXPECT_THAT(watchDir.events(), IsEmpty());
   // A link that stays inside is fine.
   Layout ok(root, "ok", "inside.bin");
-  writeFile(ok.scene / "real.bin", triangle().bin);
+  writeFile(ok.scene / "real.bin", oneTriangle().bin);
   fs::create_symlink(ok.scene / "real.bin", ok.scene / "inside.bin");
   EXPECT_EQ(errorOf(ok.gltf), "");
 }
@@ -180,7 +171,7 @@ TEST(HostileGltf, FifoOrDeviceIsNeverOpenedForReading) {
             l.gltf.string() + ": URI 'pipe.bin' is a FIFO, not a regular file");
 
   // The image, the same way.
-  GltfBuilder b = triangle();
+  GltfBuilder b = oneTriangle();
   b.add("images", {{"uri", "pipe.png"}});
   writeFile(l.gltf, b.text());
   ASSERT_EQ(::mkfifo((l.scene / "pipe.png").c_str(), 0600), 0);
@@ -222,7 +213,7 @@ std::string nested(int depth) {
 
 TEST(HostileGltf, DeeplyNestedJsonIsRefusedBeforeParsing) {
   // ~15,000 levels in a 32 KB file crashed tinygltf's recursive JSON value parser.
-  GltfBuilder b = triangle();
+  GltfBuilder b = oneTriangle();
   const std::string text = b.text();
   const std::string deep = R"({"extras":)" + nested(15000) + "," + text.substr(1);
   const fs::path dir = testDir();
@@ -231,17 +222,17 @@ TEST(HostileGltf, DeeplyNestedJsonIsRefusedBeforeParsing) {
   EXPECT_THAT(msg, StartsWith((dir / "deep.gltf").string() + ": JSON nested deeper than 128 "
                                                              "levels (at byte "));
   // Brackets inside strings do not count, and a depth of 100 is fine.
-  GltfBuilder ok = triangle();
+  GltfBuilder ok = oneTriangle();
   ok.j["extras"] = {{"s", std::string(1000, '[') + "\"\\\"{{{"}};
   ok.j["nodes"][0]["extras"] = json::parse(nested(100));
   writeFile(dir / "ok.gltf", ok.text());
   EXPECT_EQ(errorOf(dir / "ok.gltf"), "");
   // In a .glb the JSON chunk is scanned, not the binary one.
-  GltfBuilder g = triangle();
+  GltfBuilder g = oneTriangle();
   g.j["extensions"] = {{"X", json::parse(nested(200))}};
   const fs::path glb = g.writeGlb(dir, "deep.glb");
   EXPECT_THAT(errorOf(glb), HasSubstr("deep.glb: JSON nested deeper than 128 levels"));
-  GltfBuilder bin = triangle();
+  GltfBuilder bin = oneTriangle();
   bin.view(std::vector<std::uint8_t>(4096, '['));  // BIN chunk full of '['
   EXPECT_EQ(errorOf(bin.writeGlb(dir, "brackets.glb")), "");
 }
@@ -261,7 +252,7 @@ TEST(HostileGltf, TextureOverTheMemoryBudgetIsRefusedFromItsHeader) {
   // 16384 x 16384 RGBA is 1 GiB decoded: over the default 512 MiB, refused at once.
   for (bool inBufferView : {false, true}) {
     SCOPED_TRACE(inBufferView);
-    GltfBuilder b = triangle();
+    GltfBuilder b = oneTriangle();
     const auto png = pngHeader(16384, 16384);
     if (inBufferView)
       b.add("images", {{"bufferView", b.view(png)}, {"mimeType", "image/png"}});
@@ -277,7 +268,7 @@ TEST(HostileGltf, TextureOverTheMemoryBudgetIsRefusedFromItsHeader) {
 }
 
 TEST(HostileGltf, TextureBudgetCountsEveryImageAndIsSettable) {
-  GltfBuilder b = triangle();
+  GltfBuilder b = oneTriangle();
   const auto png = makePng(64, 64, 2, 8, std::vector<int>(64 * 64 * 3, 7));  // 16 KiB decoded
   b.add("images", {{"uri", "a.png"}});
   b.add("images", {{"uri", "b.png"}});
@@ -296,7 +287,7 @@ TEST(HostileGltf, TextureBudgetCountsEveryImageAndIsSettable) {
 
 // The error of a glTF whose only image is `bytes` as a data URI.
 std::string imageError(const std::vector<std::uint8_t>& bytes, const std::string& mime) {
-  GltfBuilder b = triangle();
+  GltfBuilder b = oneTriangle();
   b.add("images", {{"uri", "data:" + mime + ";base64," + base64(bytes)}});
   const fs::path dir = testDir();
   writeFile(dir / "image.gltf", b.text());
@@ -338,7 +329,7 @@ TEST(HostileGltf, OnlyPngAndJpegAreDecoded) {
                                    0,   0,   0,  1, 0, 0, 0, 1, 0, 0,   0,  1, 0, 24, 0,
                                    0,   0,   0,  0, 4, 0, 0, 0, 0, 0,   0,  0, 0, 0,  0,
                                    0,   0,   0,  0, 0, 0, 0, 0, 0, 255, 0,  0, 0};
-  GltfBuilder b = triangle();
+  GltfBuilder b = oneTriangle();
   b.add("images", {{"uri", "data:image/png;base64," + base64(bmp)}});
   const fs::path dir = testDir();
   writeFile(dir / "bmp.gltf", b.text());
@@ -350,7 +341,7 @@ TEST(HostileGltf, IndexAccessorWithoutABufferViewIsBounded) {
   // tinygltf 2.7 refuses a primitive's index accessor without a buffer view; the loader does
   // not rely on it (a later tinygltf accepts sparse-only ones), so its own bound is tested on
   // the model directly.
-  const std::string text = triangle().text();
+  const std::string text = oneTriangle().text();
   scene_detail::GltfFile file("mem.gltf", {text.begin(), text.end()}, testDir(), {});
   tinygltf::Accessor acc;
   acc.componentType = kUInt;
@@ -372,7 +363,7 @@ TEST(HostileGltf, IndexAccessorWithoutABufferViewIsBounded) {
 TEST(HostileGltf, InMemoryFileReadsNothingElsewhere) {
   // The fuzz targets' way in: bytes in memory, URIs resolved in a folder of our choosing.
   Layout l(testDir(), "a", "../outside/x.bin");
-  const std::string text = triangle().text("../outside/x.bin");
+  const std::string text = oneTriangle().text("../outside/x.bin");
   const std::vector<unsigned char> bytes(text.begin(), text.end());
   try {
     scene_detail::loadAnimatedGltf(scene_detail::GltfFile("mem.gltf", bytes, l.scene, {}));
@@ -380,7 +371,7 @@ TEST(HostileGltf, InMemoryFileReadsNothingElsewhere) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), StartsWith("mem.gltf: URI '../outside/x.bin' is outside"));
   }
-  const std::string ok = triangle().text();
+  const std::string ok = oneTriangle().text();
   EXPECT_EQ(scene_detail::loadAnimatedGltf(
                 scene_detail::GltfFile("mem.gltf", {ok.begin(), ok.end()}, l.scene, {}))
                 .scene.meshes.size(),

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "gltf_fixture.h"
+#include "support/gltf_builder.h"
 
 namespace ryan::test {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "gltf_fixture.h"
 #include "ryan/log.h"
+#include "support/gltf_builder.h"
 
 namespace ryan::test {
 namespace {

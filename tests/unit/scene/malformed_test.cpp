@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "gltf_fixture.h"
+#include "support/gltf_builder.h"
 
 namespace ryan::test {
 namespace {
