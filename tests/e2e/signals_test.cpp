@@ -176,14 +176,22 @@ TEST(Signals, StatsFileIsValidJsonAfterSigkill) {
   for (std::size_t k = 0; k < j["frames"].size(); ++k) EXPECT_EQ(j["frames"][k]["frame"], k + 1);
 }
 
-// Sets `file`'s modification time an hour back: a temporary of a run long gone.
-void makeOld(const fs::path& file) {
+// Moves `file`'s modification time `seconds` into the past (negative: into the future).
+void age(const fs::path& file, long seconds) {
   timeval times[2];
   ::gettimeofday(&times[0], nullptr);
-  times[0].tv_sec -= 3600;
+  times[0].tv_sec -= seconds;
   times[1] = times[0];
   ASSERT_EQ(::utimes(file.c_str(), times), 0);
 }
+
+// A temporary of a run long gone.
+void makeOld(const fs::path& file) { age(file, 3600); }
+
+// A temporary a writer may have created a moment ago and not locked yet. Its time is a
+// minute ahead so that it is still "young" when a loaded machine starts the run seconds later
+// (the rule: younger than 5 s is never removed).
+void makeYoung(const fs::path& file) { age(file, -60); }
 
 TEST(Signals, ALaterRunRemovesStaleTemporariesOfItsOwnFramesOnly) {
   LongJob job;
@@ -195,6 +203,7 @@ TEST(Signals, ALaterRunRemovesStaleTemporariesOfItsOwnFramesOnly) {
   const fs::path otherShot = job.out / ".other.0002.png.tmp-99999-deadbeef";
   for (const fs::path& f : {stale, young, locked, otherFrame, otherShot}) writeFile(f, "half");
   for (const fs::path& f : {stale, locked, otherFrame, otherShot}) makeOld(f);
+  makeYoung(young);
   // A live writer holds its temporary locked (as writeAtomically does).
   const int fd = ::open(locked.c_str(), O_RDONLY | O_CLOEXEC);
   ASSERT_GE(fd, 0);
