@@ -52,6 +52,11 @@ foreach(_kind golden e2e)
     gtest_discover_tests(ryan_${_kind}_tests PROPERTIES LABELS ${_kind} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+# The authoring walkthrough's character (tools/make_character.cpp): the bare-glTF and
+# docs/authoring.md tests generate it.
+target_compile_definitions(ryan_e2e_tests PRIVATE
+  RYAN_MAKE_CHARACTER="$<TARGET_FILE:make_character>")
+add_dependencies(ryan_e2e_tests make_character)
 
 # Farm templates and preview tools, driven from Python (tests/farm/).
 add_subdirectory(farm)

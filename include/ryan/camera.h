@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <span>
 #include <string>
 
 namespace ryan {
@@ -81,10 +82,31 @@ class Camera {
   glm::mat4 worldToScreen_{1.0f}, screenToWorld_{1.0f};
 };
 
-// A perspective camera that frames `bounds` (e.g. Scene::bounds) from the front-above
-// diagonal: the bounding sphere fits both the vertical and the horizontal fov with a 10%
-// margin. Throws InputError "<what>: scene has no geometry to frame" for empty bounds.
-Camera frameBounds(const Bounds& bounds, float aspect, float yfovRadians,
+// Directions frameBounds looks from (towards the bounds' centre, +Y up).
+namespace framing {
+// A glTF file's front: glTF's +Z faces the viewer (glTF 2.0 §3.4), so a bare model is seen
+// as its author modelled it.
+inline constexpr glm::vec3 kFront{0.0f, 0.0f, 1.0f};
+// Front and above, to the right: shows depth and the cameras' frusta (--view overview).
+inline constexpr glm::vec3 kFrontAbove{0.4f, 0.35f, 1.0f};
+}  // namespace framing
+
+// A perspective camera that looks at the centre of `bounds` (e.g. Scene::bounds) from
+// direction `from`, at the smallest distance that keeps every corner of the bounds inside
+// both the vertical and the horizontal fov with a 10% margin (the tightest corner lands at
+// 1 / 1.1 of the half-width or half-height from the centre). Near and far leave the bounds'
+// radius of slack. Throws InputError "<what>: scene has no geometry to frame" for empty
+// bounds.
+Camera frameBounds(const Bounds& bounds, float aspect, float yfovRadians, const glm::vec3& from,
                    const std::string& what = "camera");
+
+// The tightest view of `points` looking along -`from` (+Y up): the camera's left, right, top
+// and bottom planes, each inset by the same 10% margin as frameBounds, touch the outermost
+// points, and the eye is the nearest point where they all hold, so the points' projection is
+// centred in the image on its tighter axis (not the centre of their bounds, which a third-
+// person view of scattered cameras leaves mostly empty). Near and far as frameBounds. Throws
+// InputError "<what>: ..." for no points, a non-finite one or a zero `from`.
+Camera framePoints(std::span<const glm::vec3> points, float aspect, float yfovRadians,
+                   const glm::vec3& from, const std::string& what = "camera");
 
 }  // namespace ryan

@@ -3,6 +3,8 @@
 // boss (kind Frame), or only at the position of F_t's origin (kind Position, Fig. 6).
 #pragma once
 
+#include <ryan/error.h>
+
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -54,6 +56,9 @@ struct Constraint {
   CoordinateFrame to;                // F_t, seen through the boss
   std::vector<std::string> objects;  // glTF node names or glob patterns; empty: all objects
   ConstraintKind kind = ConstraintKind::Frame;
+  // Where the shot file gives it (empty when built in code): errors found as a frame is built
+  // (a frame behind a camera) name its line and key like the parser's do.
+  SourceLocation where;
 };
 
 // Cart(S F) (paper §2.1; docs/projection-model.md "Constraints"): the affine map sending the local

@@ -108,6 +108,11 @@ struct Lackey {
   std::string parent;
   int inbetweens = 0;  // cameras generated between the parent (or boss) and this one
   BlendMode blend = BlendMode::Linear;
+
+  // Where the shot file gives the lackey and its `blend` (empty when built in code): errors
+  // found as a frame is built (a camera degenerate at that frame, a log blend without a real
+  // logarithm) name the line and key like the parser's do.
+  SourceLocation where, blendWhere;
 };
 
 // A pose from a glTF camera node (perspective): eye at the node, looking down its -Z with its

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ryan {
 namespace {
@@ -199,24 +200,116 @@ Ray Camera::generateRay(float x, float y) const {
   return r;
 }
 
-Camera frameBounds(const Bounds& bounds, float aspect, float yfovRadians, const std::string& what) {
+namespace {
+
+// Framed points stay this factor inside the image's half-width and half-height.
+constexpr double kFrameMargin = 1.1;
+
+// A framing camera's axes: it looks along -from, +Y up (a view along Y is turned up by -Z, so
+// a top view still has an up).
+struct ViewAxes {
+  glm::dvec3 back, right, up;
+};
+
+ViewAxes viewAxes(const glm::vec3& from, const std::string& what) {
+  if (!finite(from) || !(glm::length(from) > 0.0f)) fail(what, "framing direction is zero");
+  ViewAxes a;
+  a.back = glm::normalize(glm::dvec3(from));
+  const glm::dvec3 worldUp =
+      std::abs(a.back.y) > 0.999 ? glm::dvec3(0, 0, -1) : glm::dvec3(0, 1, 0);
+  a.right = glm::normalize(glm::cross(worldUp, a.back));
+  a.up = glm::cross(a.back, a.right);
+  return a;
+}
+
+}  // namespace
+
+Camera frameBounds(const Bounds& bounds, float aspect, float yfovRadians, const glm::vec3& from,
+                   const std::string& what) {
   if (bounds.empty() || !finite(bounds.min) || !finite(bounds.max))
     fail(what, "scene has no geometry to frame");
   checkPerspective(yfovRadians, aspect, what);
-  const glm::vec3 centre = bounds.center();
-  float radius = 0.5f * glm::length(bounds.extent());
-  if (!(radius > 0.0f))  // a single point: frame a unit sphere around it
-    radius = std::max(1.0f, glm::length(centre)) * 1e-3f;
-  const double halfY = 0.5 * yfovRadians;
-  const double halfX = std::atan(aspect * std::tan(halfY));
-  // The sphere's tangent cone must fit inside the narrower of the two half-angles.
-  const double dist = 1.1 * radius / std::sin(std::min(halfX, halfY));
-  const glm::vec3 dir = glm::normalize(glm::vec3(0.4f, 0.35f, 1.0f));  // front-above diagonal
-  const float d = static_cast<float>(dist);
-  const float near = std::max(d - 1.5f * radius, d * 1e-3f);
-  const float far = d + 1.5f * radius;
-  return Camera::lookAt(centre + dir * d, centre, glm::vec3(0.0f, 1.0f, 0.0f), yfovRadians, aspect,
-                        near, far, what);
+  const glm::dvec3 centre(bounds.center());
+  glm::dvec3 half = 0.5 * glm::dvec3(bounds.extent());
+  if (!(glm::length(half) > 0.0))  // a single point: frame a small cube around it
+    half = glm::dvec3(std::max(1.0, glm::length(centre)) * 1e-3);
+  const double radius = glm::length(half);
+  const ViewAxes axes = viewAxes(from, what);
+  const glm::dvec3 &back = axes.back, &right = axes.right, &up = axes.up;
+  // Each corner at axis distance d + z (z its depth beyond the centre) is inside the fov with
+  // the margin when |x| <= tan(half x) / margin (d + z), same for y: d is the largest of those
+  // bounds, so the tightest corner touches the margin and the centre stays in the middle.
+  const double tanY = std::tan(0.5 * double(yfovRadians)) / kFrameMargin;
+  const double tanX = double(aspect) * std::tan(0.5 * double(yfovRadians)) / kFrameMargin;
+  double dist = 0.0, zMin = HUGE_VAL, zMax = -HUGE_VAL;
+  for (int i = 0; i < 8; ++i) {
+    const glm::dvec3 q((i & 1) ? half.x : -half.x, (i & 2) ? half.y : -half.y,
+                       (i & 4) ? half.z : -half.z);
+    const double x = glm::dot(q, right), y = glm::dot(q, up), z = -glm::dot(q, back);
+    dist = std::max({dist, std::abs(x) / tanX - z, std::abs(y) / tanY - z});
+    zMin = std::min(zMin, z);
+    zMax = std::max(zMax, z);
+  }
+  // Bounds thin across the view (a rod along the axis) still keep the eye outside them.
+  dist = std::max(dist, 0.1 * radius - zMin);
+  // Near and far leave the bounds' radius of slack on both sides (a moving scene stays in).
+  const double near = std::max(dist + zMin - radius, 1e-3 * dist);
+  const double far = dist + zMax + radius;
+  const glm::vec3 eye(centre + back * dist);
+  return Camera::lookAt(eye, glm::vec3(centre), glm::vec3(up), yfovRadians, aspect, float(near),
+                        float(far), what);
+}
+
+Camera framePoints(std::span<const glm::vec3> points, float aspect, float yfovRadians,
+                   const glm::vec3& from, const std::string& what) {
+  Bounds box;
+  for (const glm::vec3& p : points) {
+    if (!finite(p)) fail(what, "a point to frame is not finite");
+    box.extend(p);
+  }
+  if (box.empty()) fail(what, "scene has no geometry to frame");
+  checkPerspective(yfovRadians, aspect, what);
+  const ViewAxes axes = viewAxes(from, what);
+  const glm::dvec3 forward = -axes.back;
+  std::vector<glm::dvec3> pts(points.begin(), points.end());
+  double radius = 0.5 * glm::length(glm::dvec3(box.extent()));
+  if (!(radius > 0.0)) {  // a single point: frame a small cube around it
+    radius = std::max(1.0, glm::length(glm::dvec3(box.center()))) * 1e-3;
+    for (int i = 0; i < 8; ++i)
+      pts.push_back(glm::dvec3(box.center()) +
+                    radius * glm::dvec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
+  }
+  // In the view axes (x right, y up, z forward) a point is inside the right plane of an eye at
+  // (ex, ey, ez) when x - ex <= t (z - ez), i.e. ex - t ez >= x - t z: the planes through the
+  // outermost points are R = max(x - t z) and L = max(-x - t z); they meet at ex = (R - L) / 2,
+  // ez = -(R + L) / (2 t). The same for y; the eye takes the farther back of the two ez (the
+  // planes of the other axis then have room to spare).
+  const double tanY = std::tan(0.5 * double(yfovRadians)) / kFrameMargin;
+  const double tanX = double(aspect) * std::tan(0.5 * double(yfovRadians)) / kFrameMargin;
+  double r = -HUGE_VAL, l = -HUGE_VAL, u = -HUGE_VAL, d = -HUGE_VAL, zMin = HUGE_VAL;
+  for (const glm::dvec3& p : pts) {
+    const double x = glm::dot(p, axes.right), y = glm::dot(p, axes.up), z = glm::dot(p, forward);
+    r = std::max(r, x - tanX * z);
+    l = std::max(l, -x - tanX * z);
+    u = std::max(u, y - tanY * z);
+    d = std::max(d, -y - tanY * z);
+    zMin = std::min(zMin, z);
+  }
+  const double ex = 0.5 * (r - l), ey = 0.5 * (u - d);
+  // Points along the axis only (a rod seen end on) still leave the eye outside them.
+  const double ez =
+      std::min({-(r + l) / (2.0 * tanX), -(u + d) / (2.0 * tanY), zMin - 0.1 * radius});
+  const glm::dvec3 eye = ex * axes.right + ey * axes.up + ez * forward;
+  double nearest = HUGE_VAL, farthest = 0.0;
+  for (const glm::dvec3& p : pts) {
+    nearest = std::min(nearest, glm::dot(p - eye, forward));
+    farthest = std::max(farthest, glm::dot(p - eye, forward));
+  }
+  const double near = std::max(nearest - radius, 1e-3 * farthest);
+  const double far = farthest + radius;
+  const glm::dvec3 centre = eye + forward * (0.5 * (nearest + farthest));
+  return Camera::lookAt(glm::vec3(eye), glm::vec3(centre), glm::vec3(axes.up), yfovRadians, aspect,
+                        float(near), float(far), what);
 }
 
 }  // namespace ryan

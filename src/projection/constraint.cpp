@@ -122,7 +122,7 @@ bool tryConstraintMatrix(ConstraintKind kind, const glm::dmat4& sBoss, const glm
 
 glm::dmat4 constraintMatrix(const glm::dmat4& sBoss, const glm::dmat4& sLackey, const Constraint& c,
                             const std::string& what) {
-  const std::string who = what + ": constraint '" + c.name + "'";
+  const std::string who = detail::located(c.where, what + ": constraint '" + c.name + "'");
   for (const CoordinateFrame* f : {&c.from, &c.to})
     if (!detail::finite(f->translation) || !detail::finite(f->scale) ||
         !detail::finite(glm::dvec4(f->rotation.x, f->rotation.y, f->rotation.z, f->rotation.w)) ||

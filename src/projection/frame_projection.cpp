@@ -19,9 +19,14 @@
 namespace ryan {
 namespace {
 
-std::string lackeyWhat(const std::string& name, std::optional<int> frame) {
-  return frame ? fmt::format("lackey '{}' (frame {})", name, *frame)
-               : fmt::format("lackey '{}'", name);
+// "shot.yaml:12:5: key 'lackeys[0]': lackey 'head' (frame 3)": the file's line and key when the
+// shot file gave the lackey (`where`: the lackey's own, or one of its keys').
+std::string lackeyWhat(const Lackey& l, std::optional<int> frame, const SourceLocation& where) {
+  return detail::located(where, frame ? fmt::format("lackey '{}' (frame {})", l.name, *frame)
+                                      : fmt::format("lackey '{}'", l.name));
+}
+std::string lackeyWhat(const Lackey& l, std::optional<int> frame) {
+  return lackeyWhat(l, frame, l.where);
 }
 
 Eigen::Matrix4d toEigen(const glm::dmat4& m) {
@@ -150,7 +155,7 @@ std::map<std::string, int> lackeysByName(const std::vector<Lackey>& lackeys,
   std::map<std::string, int> byName;
   for (std::size_t i = 0; i < lackeys.size(); ++i)
     if (!byName.emplace(lackeys[i].name, int(i)).second)
-      throw InputError(lackeyWhat(lackeys[i].name, frame) + ": two lackeys have this name");
+      throw InputError(lackeyWhat(lackeys[i], frame) + ": two lackeys have this name");
   return byName;
 }
 
@@ -164,11 +169,12 @@ std::vector<Camera> lackeyCameras(const ProjectionSetup& setup, std::optional<in
     try {
       cams.push_back(lackeyCamera(l, setup.boss));
     } catch (const InputError& e) {
-      if (!frame) throw;
-      throw InputError(fmt::format("{} (frame {})", e.what(), *frame));
+      if (!frame && l.where.file.empty()) throw;
+      throw InputError(detail::located(
+          l.where, frame ? fmt::format("{} (frame {})", e.what(), *frame) : e.what()));
     }
-    checkTerms(l, lackeyWhat(l.name, frame));
-    if (warnings) warnSlab(cams.back(), setup.boss, lackeyWhat(l.name, frame));
+    checkTerms(l, lackeyWhat(l, frame));
+    if (warnings) warnSlab(cams.back(), setup.boss, lackeyWhat(l, frame));
   }
   return cams;
 }
@@ -184,17 +190,16 @@ std::vector<int> parentLinks(const std::vector<Lackey>& lackeys,
     if (p.empty()) continue;
     const auto it = byName.find(p);
     if (it == byName.end())
-      throw InputError(lackeyWhat(lackeys[i].name, frame) + ": no lackey named '" + p +
-                       "' (parent)");
+      throw InputError(lackeyWhat(lackeys[i], frame) + ": no lackey named '" + p + "' (parent)");
     parent[i] = it->second;
   }
   for (int i = 0; i < n; ++i) {
     int steps = 0;
     for (int j = parent[i]; j >= 0; j = parent[j])
       if (++steps > n)
-        throw InputError(lackeyWhat(lackeys[i].name, frame) + ": its parent chain is a cycle");
+        throw InputError(lackeyWhat(lackeys[i], frame) + ": its parent chain is a cycle");
     if (lackeys[i].inbetweens < 0)
-      throw InputError(lackeyWhat(lackeys[i].name, frame) + ": inbetweens must be >= 0");
+      throw InputError(lackeyWhat(lackeys[i], frame) + ": inbetweens must be >= 0");
   }
   return parent;
 }
@@ -222,7 +227,7 @@ std::vector<Camera> pathCameras(int i, const ProjectionSetup& setup, const std::
     const Camera& cam = cams[std::size_t(j)];
     for (int b = 1; b <= l.inbetweens; ++b)
       path.push_back(inbetweenCamera(*previous, cam, double(b) / (l.inbetweens + 1),
-                                     lackeyWhat(l.name, frame) + " in-between"));
+                                     lackeyWhat(l, frame) + " in-between"));
     path.push_back(cam);
     previous = &cam;
   }
@@ -238,8 +243,15 @@ struct ProjectionMatrices {
 
 // S, A = S_b^-1 S (Eq. 1 with Con = I) and A = S_b^-1 Con S for every constraint that can
 // apply to the term (Eq. 3), each checked; with the log blend also their logarithms.
+// How a term's errors name it: at the lackey's key, at its `blend` key (a log blend's errors
+// are about that choice), and without a key (a constraint's errors are at the constraint's).
+struct TermNames {
+  std::string what, logWhat, plain;
+};
+
 PathCamera pathCamera(const Camera& cam, const ProjectionTerm& term, const ProjectionMatrices& m,
-                      bool useLog, const std::string& what) {
+                      bool useLog, const TermNames& names) {
+  const std::string& what = names.what;
   PathCamera pc;
   pc.camera = cam;
   pc.s = cam.worldToScreenDouble();
@@ -247,17 +259,18 @@ PathCamera pathCamera(const Camera& cam, const ProjectionTerm& term, const Proje
   checkTransform(pc.a, what);
   pc.constrainedA.assign(m.constraints.size(), glm::dmat4(1.0));
   if (useLog) {
-    pc.logA = realLog(pc.a, what);
+    pc.logA = realLog(pc.a, names.logWhat);
     pc.constrainedLogA.assign(m.constraints.size(), glm::dmat4(0.0));
   }
   for (int k : term.constraints) {
     const Constraint& c = m.constraints[std::size_t(k)].constraint;
-    const glm::dmat4 con = constraintMatrix(m.sBoss, pc.s, c, what);
+    const glm::dmat4 con = constraintMatrix(m.sBoss, pc.s, c, names.plain);
     glm::dmat4& a = pc.constrainedA[std::size_t(k)];
     a = m.sBossInv * con * pc.s;
-    const std::string who = what + ": constraint '" + c.name + "'";
-    checkTransform(a, who);
-    if (useLog) pc.constrainedLogA[std::size_t(k)] = realLog(a, who);
+    checkTransform(a, detail::located(c.where, names.plain + ": constraint '" + c.name + "'"));
+    if (useLog)
+      pc.constrainedLogA[std::size_t(k)] =
+          realLog(a, names.logWhat + ": constraint '" + c.name + "'");
   }
   return pc;
 }
@@ -267,7 +280,9 @@ ProjectionTerm projectionTerm(int i, const ProjectionSetup& setup, const std::ve
                               const std::vector<Camera>& cams, const ProjectionMatrices& m,
                               std::optional<int> frame) {
   const Lackey& l = setup.lackeys[std::size_t(i)];
-  const std::string what = lackeyWhat(l.name, frame);
+  const TermNames names{lackeyWhat(l, frame),
+                        lackeyWhat(l, frame, l.blendWhere.file.empty() ? l.where : l.blendWhere),
+                        lackeyWhat(l, frame, {})};
   ProjectionTerm term;
   term.lackey = i;
   for (std::size_t k = 0; k < m.constraints.size(); ++k)
@@ -276,8 +291,9 @@ ProjectionTerm projectionTerm(int i, const ProjectionSetup& setup, const std::ve
   const std::vector<Camera> path = pathCameras(i, setup, parent, cams, frame);
   const bool useLog = l.blend == BlendMode::Log && l.deform;
   if (useLog && path.size() > 1)
-    throw InputError(what + ": log blend and chains (parent, inbetweens) are alternatives");
-  for (const Camera& cam : path) term.path.push_back(pathCamera(cam, term, m, useLog, what));
+    throw InputError(names.logWhat +
+                     ": log blend and chains (parent, inbetweens) are alternatives");
+  for (const Camera& cam : path) term.path.push_back(pathCamera(cam, term, m, useLog, names));
   return term;
 }
 

@@ -12,4 +12,8 @@ namespace ryan {
 // `weights.joints` for a name or glob that matches no joint, or a scene without skins.
 void addJointWeights(const Shot& shot, AnimatedScene& anim);
 
+// An orbit lackey's `joint:` pivot must name a joint of some skin (a node that is not one takes
+// `node:`): throws InputError at the orbit's `joint` value otherwise, listing the joints.
+void requireOrbitJoints(const Shot& shot, const AnimatedScene& anim);
+
 }  // namespace ryan

@@ -1,6 +1,7 @@
 #include "render/overview.h"
 
 #include <ryan/boss_camera.h>
+#include <ryan/error.h>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -14,16 +15,25 @@ namespace {
 
 glm::dvec3 dvec(const glm::vec3& v) { return glm::dvec3(v); }
 
-// Axis distance of the bounds' far side from the camera, or -inf for empty bounds.
-double farSide(const Camera& camera, const Bounds& b) {
-  double d = -INFINITY;
-  if (b.empty()) return d;
-  for (int i = 0; i < 8; ++i) {
-    glm::vec3 c((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
-                (i & 4) ? b.max.z : b.min.z);
-    d = std::max(d, double(glm::dot(c - camera.eye(), camera.forward())));
+// The part [t0, t1] of the camera's optical axis (t >= 0 from the eye) inside the bounds;
+// false when the axis misses them (slab test).
+bool axisInBounds(const Camera& camera, const Bounds& b, double& t0, double& t1) {
+  if (b.empty()) return false;
+  const glm::dvec3 o = dvec(camera.eye()), d = dvec(camera.forward());
+  t0 = 0.0;
+  t1 = HUGE_VAL;
+  for (int k = 0; k < 3; ++k) {
+    const double lo = double(b.min[k]), hi = double(b.max[k]);
+    if (std::abs(d[k]) < 1e-12) {
+      if (o[k] < lo || o[k] > hi) return false;
+      continue;
+    }
+    double a = (lo - o[k]) / d[k], c = (hi - o[k]) / d[k];
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
   }
-  return d;
+  return t0 <= t1;
 }
 
 void addRect(std::vector<OverviewLine>& out, const glm::vec3 (&c)[4], const glm::vec3& color) {
@@ -49,8 +59,14 @@ constexpr float kMinCoverage = 1.0f / 512.0f;
 }  // namespace
 
 float frustumDisplayDistance(const Camera& camera, const Bounds& bounds) {
-  const double side = farSide(camera, bounds);
-  const double want = std::max(1.2 * side, 2.0 * double(camera.near()));
+  // The subject: the middle of what the optical axis crosses of the scene, else the axis
+  // distance of the scene's centre (a camera aimed past the scene).
+  double subject = 0.0, t0 = 0.0, t1 = 0.0;
+  if (axisInBounds(camera, bounds, t0, t1))
+    subject = 0.5 * (t0 + t1);
+  else if (!bounds.empty())
+    subject = glm::dot(dvec(bounds.center()) - dvec(camera.eye()), dvec(camera.forward()));
+  const double want = std::max(subject, 2.0 * double(camera.near()));
   return float(std::min(double(camera.far()), want));
 }
 
@@ -168,12 +184,26 @@ Camera overviewCamera(const Shot& shot, const Scene& scene, const ProjectionSetu
     return resolveBossCamera(s, scene);
   }
   const float aspect = float(shot.render.width) / float(shot.render.height);
-  Bounds b = scene.bounds;
-  b.extend(setup.boss.eye());
-  for (const Lackey& l : setup.lackeys) b.extend(l.pose.eye);
+  // Everything the overview draws: the scene, every camera's eye and frustum (each drawn to
+  // its subject), the filmboxes and the constraint frames.
+  std::vector<glm::vec3> points = {setup.boss.eye()};
+  const Bounds& b = scene.bounds;
+  if (!b.empty())
+    for (int i = 0; i < 8; ++i)
+      points.emplace_back((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                          (i & 4) ? b.max.z : b.min.z);
+  for (const Lackey& l : setup.lackeys) points.push_back(l.pose.eye);
+  try {
+    for (const OverviewLine& l : overviewLines(FrameProjection::build(setup, {}, false), b))
+      points.insert(points.end(), {l.a, l.b});
+  } catch (const InputError&) {
+    // A projection that cannot be built fails the frame that needs it, with its frame
+    // number; the overview is framed on the scene and the eyes until then.
+  }
   const CameraSpec spec = shot.overview.value_or(CameraSpec{});
   const std::string what = spec.where.file.empty() ? "overview camera" : spec.where.str();
-  Camera c = frameBounds(b, aspect, glm::radians(spec.fovDegrees.value_or(40.0f)), what);
+  Camera c = framePoints(points, aspect, glm::radians(spec.fovDegrees.value_or(40.0f)),
+                         framing::kFrontAbove, what);
   if (spec.near || spec.far)
     c = Camera::lookAt(c.eye(), c.eye() + c.forward(), glm::vec3(0, 1, 0), c.yfov(), aspect,
                        spec.near.value_or(c.near()), spec.far.value_or(c.far()), what);

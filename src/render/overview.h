@@ -37,8 +37,10 @@ inline constexpr float kInbetween = 0.4f;      // chain in-betweens: the lackey'
 inline constexpr float kFromAxesScale = 0.5f;  // F_f axes: RGB times this (F_t: full RGB)
 }  // namespace overview_colors
 
-// How far a camera's frustum is drawn along its axis: min(far, 1.2 x the axis distance of the
-// bounds' far side), and at least 2 x near (a far plane fitted to the scene is often huge).
+// How far a camera's frustum is drawn along its axis: to its subject, the middle of the part of
+// its optical axis inside the bounds (the axis distance of the bounds' centre when the axis
+// misses them); at least 2 x near and at most far (a far plane fitted to the scene is often
+// huge, and a frustum drawn past its subject only widens the overview).
 float frustumDisplayDistance(const Camera& camera, const Bounds& bounds);
 
 // The point of screen position (x, y) of `camera` (its S, so inside its filmbox) at eye-space
@@ -73,8 +75,10 @@ float frameAxisLength(const Bounds& bounds);
 // applies to would show it without the constraint (its axes through that term's A, Con = I).
 std::vector<OverviewLine> bossFrameLines(const FrameProjection& projection, const Bounds& bounds);
 
-// The shot's `overview:` camera (node or eye/target), else one framed on the union of the
-// scene bounds and every camera's eye (frameBounds).
+// The shot's `overview:` camera (node or eye/target), else the tightest view from the front
+// above (framePoints, framing::kFrontAbove) of the scene bounds' corners, every camera's eye
+// and every line overviewLines draws for the setup's frame (frusta to their subjects,
+// filmboxes, constraint frames).
 Camera overviewCamera(const Shot& shot, const Scene& scene, const ProjectionSetup& setup);
 
 // Draws anti-aliased one-pixel lines into film.color through `camera`'s S, clipped to its

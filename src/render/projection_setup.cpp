@@ -61,6 +61,7 @@ Constraint resolveConstraint(const ConstraintSpec& spec, const Scene& scene,
   c.to = resolveCoordinateFrame(spec.to, scene, what + ".to");
   c.objects = spec.objects;
   c.kind = spec.kind;
+  c.where = spec.where;
   return c;
 }
 
@@ -117,6 +118,8 @@ ProjectionSetup resolveProjection(const Shot& shot, const Scene& scene, const Ca
   for (std::size_t j = 0; j < shot.lackeys.size(); ++j) {
     const LackeySpec& spec = shot.lackeys[j];
     Lackey lackey = spec.lackey;
+    lackey.where = spec.where;
+    lackey.blendWhere = spec.blendWhere;
     const std::string what = fmt::format("lackey '{}'", lackey.name);
 
     if (!spec.cameraNode.empty()) {

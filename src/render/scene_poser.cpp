@@ -22,6 +22,7 @@ ScenePoser::ScenePoser(const Shot& shot, const LoadOptions& load)
     : anim_(loadAnimatedScene(shot.scene, load)) {
   if (!shot.animations.empty()) selectAnimations(anim_, shot.animations, shot.animationsWhere);
   addJointWeights(shot, anim_);  // before the rendered copy is taken: it carries them
+  requireOrbitJoints(shot, anim_);
   animated_ = anim_.animated();
   // A static scene is loadScene's and is never posed: the poser keeps only the copy it renders.
   scene_ = animated_ ? anim_.scene : std::move(anim_.scene);

@@ -1,5 +1,6 @@
 // The boss camera of a shot in a scene (docs/shot-format.md, `camera`): the shot's camera
-// node or explicit pose, else the scene's first camera, else one framed on the scene bounds.
+// node or explicit pose, else the scene's first camera, else one framing the scene bounds from
+// the front (frameBounds, framing::kFront).
 #include <ryan/boss_camera.h>
 #include <ryan/error.h>
 
@@ -70,9 +71,10 @@ Camera resolveBossCamera(const Shot& shot, const Scene& scene) {
                           glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)), aspect,
                           spec.near.value_or(autoNear), spec.far.value_or(autoFar), what);
   }
+  // No camera: the model as its author faces it (glTF's +Z towards the viewer).
   Camera framed =
       frameBounds(scene.bounds, aspect, glm::radians(spec.fovDegrees.value_or(kDefaultFovDegrees)),
-                  scene.source.string());
+                  framing::kFront, scene.source.string());
   if (spec.near || spec.far) {
     framed = Camera::lookAt(framed.eye(), framed.eye() + framed.forward(), glm::vec3(0, 1, 0),
                             framed.yfov(), aspect, spec.near.value_or(framed.near()),

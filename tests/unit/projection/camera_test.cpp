@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace ryan {
 namespace {
@@ -264,35 +266,74 @@ TEST(Camera, DegenerateCasesThrow) {
   EXPECT_EQ(c.filmbox(), glm::vec4(0, 0, 1, 1));
   EXPECT_EQ(c.depthRange(), glm::vec2(0, 1));
 
-  expectInputError([&] { frameBounds(Bounds{}, 1.5f, 0.8f, "boss"); },
+  expectInputError([&] { frameBounds(Bounds{}, 1.5f, 0.8f, framing::kFront, "boss"); },
                    "scene has no geometry to frame");
 }
 
-TEST(Camera, FrameBoundsSeesEveryCorner) {
-  for (float aspect : {0.5f, 1.0f, 16.0f / 9.0f, 3.0f}) {
-    Bounds b;
-    b.extend(glm::vec3(-3.0f, 0.0f, -1.0f));
-    b.extend(glm::vec3(5.0f, 2.0f, 7.0f));
-    const Camera c = frameBounds(b, aspect, 0.7f);
-    EXPECT_FLOAT_EQ(c.aspect(), aspect);
-    for (int i = 0; i < 8; ++i) {
-      const glm::vec3 p((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
-                        (i & 4) ? b.max.z : b.min.z);
-      const glm::vec3 s = project(c.worldToScreen(), p);
-      EXPECT_GT(s.x, 0.0f) << aspect << " corner " << i;
-      EXPECT_LT(s.x, 1.0f) << aspect << " corner " << i;
-      EXPECT_GT(s.y, 0.0f) << aspect << " corner " << i;
-      EXPECT_LT(s.y, 1.0f) << aspect << " corner " << i;
-      EXPECT_GT(s.z, 0.0f) << aspect << " corner " << i;  // between near and far
-      EXPECT_LT(s.z, 1.0f) << aspect << " corner " << i;
-    }
-    // Looks at the centre, from above and in front (+z).
-    const glm::vec3 s = project(c.worldToScreen(), b.center());
-    EXPECT_NEAR(s.x, 0.5f, 1e-5f);
-    EXPECT_NEAR(s.y, 0.5f, 1e-5f);
-    EXPECT_GT(c.eye().y, b.center().y);
-    EXPECT_GT(c.eye().z, b.center().z);
+// The 8 corners of b in screen space of c.
+std::vector<glm::vec3> projectedCorners(const Camera& c, const Bounds& b) {
+  std::vector<glm::vec3> out;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 p((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                      (i & 4) ? b.max.z : b.min.z);
+    out.push_back(project(c.worldToScreen(), p));
   }
+  return out;
+}
+
+TEST(Camera, FrameBoundsSeesEveryCorner) {
+  for (const glm::vec3& from : {framing::kFrontAbove, framing::kFront})
+    for (float aspect : {0.5f, 1.0f, 16.0f / 9.0f, 3.0f}) {
+      Bounds b;
+      b.extend(glm::vec3(-3.0f, 0.0f, -1.0f));
+      b.extend(glm::vec3(5.0f, 2.0f, 7.0f));
+      const Camera c = frameBounds(b, aspect, 0.7f, from);
+      EXPECT_FLOAT_EQ(c.aspect(), aspect);
+      // Every corner inside the image and between near and far; the tightest one at the 10 %
+      // margin: 1 / 1.1 of the half-width or half-height from the centre.
+      double widest = 0.0;
+      for (const glm::vec3& s : projectedCorners(c, b)) {
+        EXPECT_GT(s.x, 0.0f) << aspect;
+        EXPECT_LT(s.x, 1.0f) << aspect;
+        EXPECT_GT(s.y, 0.0f) << aspect;
+        EXPECT_LT(s.y, 1.0f) << aspect;
+        EXPECT_GT(s.z, 0.0f) << aspect;  // between near and far
+        EXPECT_LT(s.z, 1.0f) << aspect;
+        widest = std::max({widest, 2.0 * std::abs(s.x - 0.5), 2.0 * std::abs(s.y - 0.5)});
+      }
+      EXPECT_NEAR(widest, 1.0 / 1.1, 1e-4) << aspect;
+      // Looks at the centre, from the given side.
+      const glm::vec3 s = project(c.worldToScreen(), b.center());
+      EXPECT_NEAR(s.x, 0.5f, 1e-5f);
+      EXPECT_NEAR(s.y, 0.5f, 1e-5f);
+      EXPECT_NEAR(glm::dot(glm::normalize(c.eye() - b.center()), glm::normalize(from)), 1.0f,
+                  1e-5f);
+    }
+}
+
+// From the front (glTF +Z faces the viewer) the camera is level with the centre, up is +Y.
+TEST(Camera, FrameBoundsFromTheFront) {
+  Bounds b;
+  b.extend(glm::vec3(-1.0f, 0.0f, -0.5f));
+  b.extend(glm::vec3(1.0f, 4.0f, 0.5f));
+  const Camera c = frameBounds(b, 1.0f, glm::radians(40.0f), framing::kFront);
+  EXPECT_NEAR(c.eye().x, 0.0f, 1e-5f);
+  EXPECT_NEAR(c.eye().y, 2.0f, 1e-5f);
+  EXPECT_GT(c.eye().z, 0.5f);
+  EXPECT_NEAR(c.forward().z, -1.0f, 1e-6f);
+  // The tall side is the tight one: the front top corners at 1 / 1.1 of the half-height.
+  const glm::vec3 top = project(c.worldToScreen(), glm::vec3(1.0f, 4.0f, 0.5f));
+  EXPECT_NEAR(2.0 * (top.y - 0.5), 1.0 / 1.1, 1e-4);
+  // A single point and a rod along the axis still give a camera outside them.
+  Bounds point;
+  point.extend(glm::vec3(2.0f, 1.0f, 0.0f));
+  EXPECT_GT(project(frameBounds(point, 1.0f, 0.7f, framing::kFront).worldToScreen(), point.min).z,
+            0.0f);
+  Bounds rod;
+  rod.extend(glm::vec3(0.0f, 0.0f, -1.0f));
+  rod.extend(glm::vec3(0.0f, 0.0f, 1.0f));
+  const Camera r = frameBounds(rod, 1.0f, 0.7f, framing::kFront);
+  EXPECT_GT(project(r.worldToScreen(), rod.max).z, 0.0f);
 }
 
 }  // namespace

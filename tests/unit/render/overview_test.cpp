@@ -13,9 +13,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <limits>
 
 namespace ryan {
@@ -141,16 +143,24 @@ TEST(OverviewLines, TheSceneHidesLinesBehindIt) {
   EXPECT_EQ(pierce.color[pierce.index(34, 31)], base.color[base.index(34, 31)]);  // behind
 }
 
-TEST(OverviewLines, DisplayDistanceIsClampedToTheScene) {
+TEST(OverviewLines, DisplayDistanceIsTheSubjectClampedToTheCamera) {
   const Camera cam = frontCamera();  // far 100
   Bounds b;
   b.extend(glm::vec3(-1));
   b.extend(glm::vec3(1));
-  // The far side z = -1 is at axis distance 6.
-  EXPECT_FLOAT_EQ(frustumDisplayDistance(cam, b), 1.2f * 6.0f);
+  // The axis crosses the bounds from axis distance 4 to 6: the subject is at 5.
+  EXPECT_FLOAT_EQ(frustumDisplayDistance(cam, b), 5.0f);
   const Camera shortCam =
-      Camera::lookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 5.5f);
-  EXPECT_FLOAT_EQ(frustumDisplayDistance(shortCam, b), 5.5f);
+      Camera::lookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 4.5f);
+  EXPECT_FLOAT_EQ(frustumDisplayDistance(shortCam, b), 4.5f);
+  // Aimed past the bounds: the axis distance of their centre (3 here).
+  const Camera past =
+      Camera::lookAt({0, 0, 5}, {4, 0, 2}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
+  EXPECT_NEAR(frustumDisplayDistance(past, b), glm::dot(-past.eye(), past.forward()), 1e-5f);
+  // Inside the bounds: half way to where the axis leaves them.
+  const Camera inside =
+      Camera::lookAt({0, 0, 0.5f}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
+  EXPECT_FLOAT_EQ(frustumDisplayDistance(inside, b), 0.75f);
   Bounds behind;
   behind.extend(glm::vec3(0, 0, 8));
   behind.extend(glm::vec3(1, 1, 9));
@@ -275,6 +285,71 @@ TEST(OverviewLines, EveryCameraAndConstraintFrame) {
            std::abs(dehom(frame.boss().worldToScreen(), l.a).y - 0.1) < 1e-4;
   });
   EXPECT_NE(rect, lines.end());
+}
+
+// The automatic overview (no `overview:` camera) holds every camera's eye and every line it
+// draws, orbit lackeys' included, and the scene bounds still fill a good part of it.
+TEST(OverviewCamera, HoldsEveryCameraAndFrustumAndFillsWithTheScene) {
+  Scene scene;
+  scene.bounds.extend(glm::vec3(-1.0f, 0.0f, -1.0f));
+  scene.bounds.extend(glm::vec3(1.0f, 1.5f, 1.0f));
+  ProjectionSetup setup;
+  setup.boss = Camera::lookAt({0.5f, 1.2f, 6.0f}, {0, 0.7f, 0}, {0, 1, 0}, glm::radians(40.0f),
+                              16.0f / 9, 0.1f, 200.0f);
+  Lackey side;
+  side.name = "side";
+  side.pose.eye = {4.0f, 2.0f, 2.0f};
+  side.pose.target = {0, 0.7f, 0};
+  side.pose.yfov = glm::radians(30.0f);
+  Lackey turned;
+  turned.name = "turned";
+  orbitLackey(setup.boss, {0.3f, 1.2f, 0.2f}, Orbit{glm::radians(-50.0f), 0, 0, 0.8f, 1.3f}, turned,
+              "turned");
+  setup.lackeys = {side, turned};
+  Shot shot;
+  shot.render.width = 320;
+  shot.render.height = 180;
+  const Camera view = overviewCamera(shot, scene, setup);
+  const FrameProjection frame = FrameProjection::build(setup);
+  const std::vector<OverviewLine> lines = overviewLines(frame, scene.bounds);
+
+  // The orbit lackey is drawn: its frustum and filmbox in the second lackey colour.
+  namespace oc = overview_colors;
+  EXPECT_EQ(std::count_if(lines.begin(), lines.end(),
+                          [](const OverviewLine& l) { return l.color == oc::kLackeys[1]; }),
+            16);
+  auto inside = [&](const glm::vec3& p) {
+    const glm::dvec3 q = dehom(view.worldToScreen(), p);
+    return q.x > 0.0 && q.x < 1.0 && q.y > 0.0 && q.y < 1.0 && q.z > 0.0 && q.z < 1.0;
+  };
+  EXPECT_TRUE(inside(setup.boss.eye()));
+  for (const ProjectionTerm& t : frame.terms()) EXPECT_TRUE(inside(t.path.back().camera.eye()));
+  int outside = 0;
+  for (const OverviewLine& l : lines) outside += int(!inside(l.a)) + int(!inside(l.b));
+  EXPECT_EQ(outside, 0) << "of " << 2 * lines.size() << " line end points";
+  // The scene bounds' projection spans at least 40 % of the image's width or height.
+  glm::dvec2 lo(1e9), hi(-1e9);
+  for (int i = 0; i < 8; ++i) {
+    const Bounds& b = scene.bounds;
+    const glm::dvec3 q = dehom(view.worldToScreen(),
+                               glm::vec3((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                                         (i & 4) ? b.max.z : b.min.z));
+    lo = glm::min(lo, glm::dvec2(q));
+    hi = glm::max(hi, glm::dvec2(q));
+  }
+  const double fill = std::max(hi.x - lo.x, hi.y - lo.y);
+  std::cout << "scene bounds span " << hi.x - lo.x << " x " << hi.y - lo.y << " of the overview\n";
+  EXPECT_GT(fill, 0.4);
+  // And the drawing is tight: the outermost point (of the lines and the bounds) lies on the
+  // 10 % margin of one axis.
+  double extent =
+      std::max({2.0 * (0.5 - lo.x), 2.0 * (hi.x - 0.5), 2.0 * (0.5 - lo.y), 2.0 * (hi.y - 0.5)});
+  for (const OverviewLine& l : lines)
+    for (const glm::vec3& p : {l.a, l.b}) {
+      const glm::dvec3 q = dehom(view.worldToScreen(), p);
+      extent = std::max({extent, 2.0 * std::abs(q.x - 0.5), 2.0 * std::abs(q.y - 0.5)});
+    }
+  EXPECT_NEAR(extent, 1.0 / 1.1, 1e-3);
 }
 
 TEST(OverviewView, ParsesAndNamesItInErrors) {

@@ -1,0 +1,120 @@
+// A bare glTF, no shot (issue 12, "Smaller things that cost time"): `ryanrender model.glb -o
+// out/` frames the model from its front (glTF +Z faces the viewer) with its bounds centred,
+// and lights it with the default rig when the file has no lights, so the first render is not
+// dark. Checked on the shared Khronos samples and on the character tools/make_character writes.
+#include "support/image_compare.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "support/cli.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using ryan::test::q;
+using ryan::test::runCli;
+using ryan::test::RunResult;
+using ryan::test::scratch;
+
+// What the first render shows: over the covered pixels (alpha > 0.5), the mean display
+// luminance (Rec. 709 weights on the PNG's sRGB values, 0..1), and the covered pixels'
+// bounding box relative to the image.
+struct FirstLook {
+  double coverage = 0.0;  // covered / all pixels
+  double meanLuminance = 0.0;
+  double x0 = 1.0, y0 = 1.0, x1 = 0.0, y1 = 0.0;
+};
+
+FirstLook render(const fs::path& model, const fs::path& dir) {
+  const fs::path out = dir / model.stem();
+  const RunResult r =
+      runCli(q(model) + " -o " + q(out) + " --format png --resolution 160x120 --spp 4 -q");
+  EXPECT_EQ(r.exitCode, 0) << model << ": " << r.output;
+  FirstLook look;
+  std::vector<fs::path> pngs;
+  if (fs::exists(out))
+    for (const auto& e : fs::directory_iterator(out))
+      if (e.path().extension() == ".png") pngs.push_back(e.path());
+  if (pngs.empty()) {
+    ADD_FAILURE() << model << ": no PNG written";
+    return look;
+  }
+  std::sort(pngs.begin(), pngs.end());
+  OIIO::ImageBuf img(pngs.front().string());  // 8-bit sRGB, read as is
+  img.read(0, 0, true, OIIO::TypeDesc::FLOAT);
+  const OIIO::ImageSpec& spec = img.spec();
+  EXPECT_EQ(spec.nchannels, 4) << "PNG has alpha";
+  std::vector<float> px(std::size_t(spec.nchannels));
+  double sum = 0.0;
+  std::size_t covered = 0;
+  for (int y = 0; y < spec.height; ++y)
+    for (int x = 0; x < spec.width; ++x) {
+      img.getpixel(x, y, px.data(), spec.nchannels);
+      if (spec.nchannels < 4 || px[3] <= 0.5f) continue;
+      ++covered;
+      sum += 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2];
+      look.x0 = std::min(look.x0, double(x) / spec.width);
+      look.x1 = std::max(look.x1, double(x + 1) / spec.width);
+      look.y0 = std::min(look.y0, double(y) / spec.height);
+      look.y1 = std::max(look.y1, double(y + 1) / spec.height);
+    }
+  look.coverage = double(covered) / (double(spec.width) * spec.height);
+  look.meanLuminance = covered ? sum / double(covered) : 0.0;
+  return look;
+}
+
+// Lit (mean display luminance of the model's pixels at least 0.2: a mid-grey surface lit by
+// the key reads about 0.5), centred (the middle of its covered box within 10 % of the image
+// centre) and framed (it spans at least 60 % of the image on its longer side).
+void expectFirstLook(const fs::path& model, const fs::path& dir) {
+  const FirstLook l = render(model, dir);
+  const double cx = 0.5 * (l.x0 + l.x1), cy = 0.5 * (l.y0 + l.y1);
+  const double span = std::max(l.x1 - l.x0, l.y1 - l.y0);
+  std::cout << model.filename().string() << ": coverage " << l.coverage << ", mean luminance "
+            << l.meanLuminance << ", centre (" << cx << ", " << cy << "), span " << span << "\n";
+  EXPECT_GT(l.coverage, 0.02) << model;
+  EXPECT_GT(l.meanLuminance, 0.2) << model;
+  EXPECT_NEAR(cx, 0.5, 0.1) << model;
+  EXPECT_NEAR(cy, 0.5, 0.1) << model;
+  EXPECT_GT(span, 0.6) << model;
+}
+
+TEST(BareGltf, TheGeneratedCharacterIsFramedFromTheFrontAndLit) {
+  const fs::path dir = scratch();
+  const fs::path model = dir / "character.glb";
+  ASSERT_EQ(std::system((q(RYAN_MAKE_CHARACTER) + " " + q(model)).c_str()), 0);
+  expectFirstLook(model, dir);
+}
+
+TEST(BareGltf, TheKhronosSamplesAreFramedFromTheFrontAndLit) {
+  const fs::path samples(RYAN_GLTF_SAMPLES);
+  if (!fs::exists(samples)) GTEST_SKIP() << "glTF samples folder " << samples << " absent";
+  const fs::path dir = scratch();
+  // The samples without a camera and without lights (Cameras and Duck have a camera,
+  // LightsPunctualLamp has lights).
+  for (const char* name : {"Box", "BoxAnimated", "BoxTextured", "Avocado", "RiggedSimple",
+                           "SimpleSkin", "TextureTransformTest", "VertexColorTest"}) {
+    const fs::path folder = samples / name;
+    fs::path model;
+    for (const char* variant : {"glTF-Binary", "glTF"})
+      if (fs::exists(folder / variant))
+        for (const auto& e : fs::directory_iterator(folder / variant))
+          if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") model = e.path();
+    if (model.empty()) {
+      ADD_FAILURE() << name << ": not found in " << folder;
+      continue;
+    }
+    expectFirstLook(model, dir);
+  }
+}
+
+}  // namespace
