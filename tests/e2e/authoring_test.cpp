@@ -107,10 +107,11 @@ TEST(Authoring, TheWalkthroughImagesAreGeneratedAndShowEachStep) {
 
   // The page quotes every shot in full and names every image.
   const std::string page = readText(fs::path(RYAN_SOURCE_DIR) / "docs/authoring.md");
-  for (const auto& e : fs::directory_iterator(fs::path(RYAN_SOURCE_DIR) / "scenes/character"))
-    if (e.path().extension() == ".yaml")
-      EXPECT_NE(page.find(readText(e.path())), std::string::npos)
-          << e.path().filename() << " is not quoted in full in docs/authoring.md";
+  for (const auto& e : fs::directory_iterator(fs::path(RYAN_SOURCE_DIR) / "scenes/character")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NE(page.find(readText(e.path())), std::string::npos)
+        << e.path().filename() << " is not quoted in full in docs/authoring.md";
+  }
   for (const auto& e : fs::directory_iterator(out)) {
     const std::string name = e.path().filename().string();
     EXPECT_NE(page.find("images/" + name), std::string::npos) << name << " not on the page";

@@ -25,8 +25,8 @@ using ryan::test::runCli;
 using ryan::test::RunResult;
 using ryan::test::scratch;
 
-// What the first render shows: over the covered pixels (alpha > 0.5), the mean display
-// luminance (Rec. 709 weights on the PNG's sRGB values, 0..1), and the covered pixels'
+// What the first render shows: over the covered pixels (the EXR's alpha > 0.5), the mean
+// display luminance (Rec. 709 weights on the PNG's sRGB values, 0..1), and the covered pixels'
 // bounding box relative to the image.
 struct FirstLook {
   double coverage = 0.0;  // covered / all pixels
@@ -37,29 +37,31 @@ struct FirstLook {
 FirstLook render(const fs::path& model, const fs::path& dir) {
   const fs::path out = dir / model.stem();
   const RunResult r =
-      runCli(q(model) + " -o " + q(out) + " --format png --resolution 160x120 --spp 4 -q");
+      runCli(q(model) + " -o " + q(out) + " --format both --resolution 160x120 --spp 4 -q");
   EXPECT_EQ(r.exitCode, 0) << model << ": " << r.output;
   FirstLook look;
-  std::vector<fs::path> pngs;
-  if (fs::exists(out))
-    for (const auto& e : fs::directory_iterator(out))
-      if (e.path().extension() == ".png") pngs.push_back(e.path());
-  if (pngs.empty()) {
-    ADD_FAILURE() << model << ": no PNG written";
+  const fs::path png = out / (model.stem().string() + ".0001.png");
+  const fs::path exr = out / (model.stem().string() + ".0001.exr");
+  if (!fs::exists(png) || !fs::exists(exr)) {
+    ADD_FAILURE() << model << ": no PNG and EXR written in " << out;
     return look;
   }
-  std::sort(pngs.begin(), pngs.end());
-  OIIO::ImageBuf img(pngs.front().string());  // 8-bit sRGB, read as is
-  img.read(0, 0, true, OIIO::TypeDesc::FLOAT);
-  const OIIO::ImageSpec& spec = img.spec();
-  EXPECT_EQ(spec.nchannels, 4) << "PNG has alpha";
-  std::vector<float> px(std::size_t(spec.nchannels));
+  // Coverage from the EXR's alpha; what the user sees from the PNG (8-bit sRGB, read as is).
+  OIIO::ImageBuf display(png.string()), linear(exr.string());
+  display.read(0, 0, true, OIIO::TypeDesc::FLOAT);
+  linear.read(0, 0, true, OIIO::TypeDesc::FLOAT);
+  const OIIO::ImageSpec& spec = display.spec();
+  const int alpha = linear.spec().channelindex("A");
+  EXPECT_GE(alpha, 0) << exr << " has no alpha";
+  if (alpha < 0) return look;
+  std::vector<float> px(std::size_t(spec.nchannels)), lx(std::size_t(linear.spec().nchannels));
   double sum = 0.0;
   std::size_t covered = 0;
   for (int y = 0; y < spec.height; ++y)
     for (int x = 0; x < spec.width; ++x) {
-      img.getpixel(x, y, px.data(), spec.nchannels);
-      if (spec.nchannels < 4 || px[3] <= 0.5f) continue;
+      linear.getpixel(x, y, lx.data(), int(lx.size()));
+      if (lx[std::size_t(alpha)] <= 0.5f) continue;
+      display.getpixel(x, y, px.data(), spec.nchannels);
       ++covered;
       sum += 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2];
       look.x0 = std::min(look.x0, double(x) / spec.width);
