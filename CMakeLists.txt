@@ -30,7 +30,7 @@ target_compile_definitions(ryan_headers INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE
                                                   RYAN_VERSION="${PROJECT_VERSION}")
 
 # One static library per pipeline stage (README.md "Layout"). Linking is the layering:
-# only ryan_trace sees Embree, only ryan_io sees OpenImageIO, only ryan_scene tinygltf.
+# only ryan_trace sees Embree, only ryan_io sees OpenImageIO (in its module, ryan_oiio), only ryan_scene tinygltf.
 function(ryan_stage name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
@@ -52,7 +52,20 @@ ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
 ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
 ryan_stage(shade DEPS ryan_scene ryan_trace)
-ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
+ryan_stage(io DEPS OpenEXR::OpenEXR nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# OpenImageIO as a module loaded on first use (src/io/oiio_module.h, docs/rendering.md
+# "Start-up"): linking it would cost every process ~0.3 s of relocations before main().
+add_library(ryan_oiio MODULE src/io/oiio/oiio_module.cpp)
+target_link_libraries(ryan_oiio PRIVATE OpenImageIO::OpenImageIO ryan_warnings)
+set_target_properties(ryan_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                           LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+include(GNUInstallDirs)
+file(RELATIVE_PATH _oiio_rel ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR}/ryanrender/libryan_oiio.so)
+target_compile_definitions(ryan_io PRIVATE RYAN_OIIO_MODULE_INSTALLED="${_oiio_rel}"
+                                           RYAN_OIIO_MODULE_BUILT="$<TARGET_FILE:ryan_oiio>")
+add_dependencies(ryan_io ryan_oiio)
+install(TARGETS ryan_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/ryanrender)
 ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_trace ryan_shade
                        ryan_io OpenMP::OpenMP_CXX)
 

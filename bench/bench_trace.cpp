@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 
 namespace {
 
@@ -117,20 +118,33 @@ RenderSettings benchSettings() {
 
 std::map<int, double> renderMrays, baselineMrays;
 
+// The BVH choices of docs/rendering.md "BVH quality per use": range(0) 0 LOW, 1 MEDIUM,
+// 2 HIGH (static scenes), 3 refittable (a dynamic scene of REFIT geometries).
+trace::AccelOptions accelChoice(int choice) {
+  static const trace::BuildQuality q[3] = {trace::BuildQuality::Low, trace::BuildQuality::Medium,
+                                           trace::BuildQuality::High};
+  return choice == 3 ? trace::AccelOptions{trace::BuildQuality::Medium, true}
+                     : trace::AccelOptions{q[choice], false};
+}
+const char* choiceName(int choice) {
+  static const char* names[4] = {"LOW", "MEDIUM", "HIGH", "refittable"};
+  return names[choice];
+}
+
 void BM_BuildBvh(benchmark::State& state) {
-  const auto quality = state.range(0) ? trace::BuildQuality::High : trace::BuildQuality::Medium;
+  const int choice = int(state.range(0));
   const Scene& scene = benchScene();
   double ms = 0.0;
   for (auto _ : state) {
-    trace::Accel accel(scene, {quality, false});
+    trace::Accel accel(scene, accelChoice(choice));
     ms = accel.buildMs();
     benchmark::DoNotOptimize(ms);
   }
-  state.SetLabel(quality == trace::BuildQuality::High ? "HIGH" : "MEDIUM");
+  state.SetLabel(choiceName(choice));
   state.counters["triangles"] = double(scene.triangleCount());
   state.counters["build_ms"] = ms;
 }
-BENCHMARK(BM_BuildBvh)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_BuildBvh)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void BM_Refit(benchmark::State& state) {
   const Scene& scene = benchScene();
@@ -202,20 +216,22 @@ void makePacket(const void* user, std::size_t i, trace::Ray8& rays, trace::Valid
   }
 }
 
-const trace::Accel& baselineAccel(trace::BuildQuality quality) {
-  static trace::Accel high(benchScene(), {trace::BuildQuality::High, false});
-  static trace::Accel medium(benchScene(), {trace::BuildQuality::Medium, false});
-  return quality == trace::BuildQuality::High ? high : medium;
+const trace::Accel& baselineAccel(int choice) {
+  static std::unique_ptr<trace::Accel> accels[4];
+  if (!accels[choice])
+    accels[choice] = std::make_unique<trace::Accel>(benchScene(), accelChoice(choice));
+  return *accels[choice];
 }
+constexpr int kMedium = 1;
 
 static_assert(kWidth % kTile == 0 && kHeight % kTile == 0, "full packets only");
 const PacketMaker pm{&benchCamera(), kWidth / kTile, render::strataPerSide(kSpp)};
 const std::size_t packets = std::size_t(kWidth) * kHeight * kSpp / 8;
 
 void BM_Baseline(benchmark::State& state) {
-  // range(1): BVH quality, to weigh HIGH's trace speed against its build time.
-  const trace::Accel& accel =
-      baselineAccel(state.range(1) ? trace::BuildQuality::High : trace::BuildQuality::Medium);
+  // range(1): the BVH choice, to weigh its trace speed against its build time.
+  const int choice = int(state.range(1));
+  const trace::Accel& accel = baselineAccel(choice);
   trace::BaselineResult r;
   double seconds = 0.0;
   for (auto _ : state) {
@@ -225,16 +241,13 @@ void BM_Baseline(benchmark::State& state) {
   }
   const double mrays =
       double(r.primaryRays + r.shadowRays) * double(state.iterations()) / seconds * 1e-6;
-  state.SetLabel(state.range(1) ? "HIGH" : "MEDIUM");
+  state.SetLabel(choiceName(choice));
   state.counters["Mrays/s"] = mrays;
   state.counters["primary"] = double(r.primaryRays);
   state.counters["shadow"] = double(r.shadowRays);
 }
 BENCHMARK(BM_Baseline)
-    ->Args({1, 1})
-    ->Args({2, 1})
-    ->Args({1, 0})
-    ->Args({2, 0})
+    ->ArgsProduct({{1, 2}, {0, 1, 2, 3}})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
@@ -243,7 +256,7 @@ BENCHMARK(BM_Baseline)
 // rays alone, so primary and shadow Mrays/s are reported separately. Best of the rounds.
 void BM_BaselineSplit(benchmark::State& state) {
   const int threads = int(state.range(0));
-  const trace::Accel& accel = baselineAccel(trace::BuildQuality::Medium);
+  const trace::Accel& accel = baselineAccel(kMedium);
   double bestPrimary = 1e30, bestBoth = 1e30;
   trace::BaselineResult both;
   for (auto _ : state) {
@@ -266,7 +279,7 @@ BENCHMARK(BM_BaselineSplit)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iter
 void BM_Ratio(benchmark::State& state) {
   const int threads = int(state.range(0));
   Renderer& renderer = benchRenderer();
-  const trace::Accel& accel = baselineAccel(trace::BuildQuality::Medium);
+  const trace::Accel& accel = baselineAccel(kMedium);
   const FrameInput frame = benchFrame(threads);
   RenderStats stats;
   trace::BaselineResult r;

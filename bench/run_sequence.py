@@ -17,7 +17,10 @@ lackeys with centre-of-interest and direction weights), then:
     `weights` and `deform` by the measured BM_Weights / BM_DeformScene ratio with one thread
     (the work itself; with two threads on a shared machine the ratio measures OpenMP waits).
 Speed is measured here, never asserted in a test.
-Usage: bench/run_sequence.py --build build/release [--threads 1,2] [--skip-google-benchmark]
+With --busy a competing process spins on one core during the renders (the issue's "another
+process holding one core"), and the 2-thread / 1-thread seconds per frame are printed.
+Usage: bench/run_sequence.py --build build/release [--threads 1,2] [--busy]
+                             [--skip-google-benchmark]
 """
 import argparse
 import json
@@ -89,6 +92,8 @@ def main():
     ap.add_argument("--build", default="build/release", help="CMake build folder (release)")
     ap.add_argument("--threads", default="2", help="comma-separated thread counts (default 2)")
     ap.add_argument("--frames", type=int, default=48, help="frames of the sequence (default 48)")
+    ap.add_argument("--busy", action="store_true",
+                    help="a competing process spins on one core during the renders")
     ap.add_argument("--skip-google-benchmark", action="store_true",
                     help="only the CLI figures (no weights/deform split)")
     args = ap.parse_args()
@@ -121,9 +126,15 @@ def main():
           f"{SPP} spp, {os.cpu_count()} cores, load average "
           f"{' '.join(f'{x:.1f}' for x in os.getloadavg())}")
     runs = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for threads in thread_counts:
-            runs.append((threads,) + render_sequence(cli, shot, args.frames, threads, tmp))
+    busy = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if args.busy else None
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            for threads in thread_counts:
+                runs.append((threads,) + render_sequence(cli, shot, args.frames, threads, tmp))
+    finally:
+        if busy:
+            busy.kill()
+            busy.wait()
 
     s0 = runs[0][1]
     print(f"\nCLI (--frames 1-{args.frames}): {s0['triangles']} triangles after subdivision, "
@@ -153,6 +164,14 @@ def main():
               f"{s['bvh_build_ms']:>13.0f} {statistics.median(refits):>13.1f} "
               f"{frames[0]['deformed_bvh_ms']:>18.0f} {statistics.median(drefits):>18.1f}")
         shares.append((threads, per))
+
+    per_frame = {threads: statistics.median(
+        sum(frame_stages(fr).values()) for fr in s["frames"][1:] or s["frames"])
+        for threads, s, _ in runs}
+    if 1 in per_frame and 2 in per_frame:
+        print(f"2 threads / 1 thread, median s/frame{' (one core busy)' if args.busy else ''}: "
+              f"{per_frame[2]:.3f} / {per_frame[1]:.3f} = {per_frame[2] / per_frame[1]:.2f} "
+              "(goal: never above 1)")
 
     # The deform stage split by the Google Benchmark ratio of the work itself: one thread,
     # since with 2 threads on a shared machine deformScene's per-mesh parallel regions mostly

@@ -12,7 +12,9 @@ target_compile_definitions(ryan_test_support INTERFACE
   RYAN_GLTF_SAMPLES="${RYAN_GLTF_SAMPLES}"
   RYAN_BINARY_DIR="${CMAKE_BINARY_DIR}"
   RYAN_CLI="$<TARGET_FILE:ryanrender>")
-target_link_libraries(ryan_test_support INTERFACE GTest::gtest_main GTest::gmock)
+# The tests read images back with OpenImageIO (the renderer itself only loads it to write PNG).
+target_link_libraries(ryan_test_support INTERFACE GTest::gtest_main GTest::gmock
+                                                  OpenImageIO::OpenImageIO)
 
 # One unit-test binary per stage: tests/unit/<stage>/*.cpp, labelled "unit".
 function(ryan_unit_tests stage)

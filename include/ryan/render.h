@@ -128,8 +128,10 @@ struct BvhUpdate {
 class Renderer {
  public:
   // Builds the undeformed BVH (timed: bvhBuildMs()). `animated`: built refittable, for
-  // FrameInput::posed. `scene` must outlive the renderer.
-  explicit Renderer(const Scene& scene, bool animated = false);
+  // FrameInput::posed. `singleFrame`: only one frame will be rendered, so the deformed BVH is
+  // built once, static (MEDIUM), instead of refittable for the frames after it
+  // (docs/rendering.md "BVH quality per use"). `scene` must outlive the renderer.
+  explicit Renderer(const Scene& scene, bool animated = false, bool singleFrame = false);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

@@ -12,11 +12,25 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <new>
 
 namespace {
+
+// OpenMP threads that sleep when they wait (docs/rendering.md "Threads on a busy machine").
+// libgomp's default spins a waiting thread for ~300 000 iterations at every barrier and
+// region end; on a machine whose cores other processes share, the spinning thread takes the
+// core from the one it waits for, and 2 threads ran a sequence slower than 1. libgomp reads
+// its settings in its constructor, before main(), so they are set here, in the executable's
+// .preinit_array, which the dynamic loader runs before any library's constructor. A policy
+// the user set (OMP_WAIT_POLICY, GOMP_SPINCOUNT) is kept.
+void passiveOpenMpWait(int, char**, char**) {
+  if (!std::getenv("GOMP_SPINCOUNT")) ::setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
+}
+[[gnu::section(".preinit_array"),
+  gnu::used]] void (*const kPassiveOpenMpWait)(int, char**, char**) = passiveOpenMpWait;
 
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;

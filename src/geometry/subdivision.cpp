@@ -247,7 +247,9 @@ void Subdivider::Impl::smoothNormals(const std::vector<glm::vec3>& p,
   const auto n = std::ptrdiff_t(out.size());
   face.resize(std::size_t(nt));
   vertex.resize(std::size_t(nv));
-#pragma omp parallel
+  // Three loops, three barriers: a small mesh is cheaper on one thread than waiting at them
+  // for a descheduled thread on a busy machine (docs/rendering.md "Threads on a busy machine").
+#pragma omp parallel if (n > 8192)
   {
 #pragma omp for schedule(static)
     for (std::ptrdiff_t t = 0; t < nt; ++t) {
@@ -301,6 +303,7 @@ void Subdivider::Impl::refinePositions(const Mesh& posed, std::vector<glm::vec3>
   const std::size_t n = outToVertex.size();
   refined.resize(vertexStencils.count());
   vertexStencils.apply(&posed.positions[0].x, &refined[0].x, 3);
+  out.positions.reserve(n + 1);  // slack for Embree's in-place reads (trace::AccelOptions)
   out.positions.resize(n);
   const glm::vec3* src = refined.data();
   glm::vec3* dst = out.positions.data();

@@ -1,11 +1,22 @@
-// Frame output through OpenImageIO (DESIGN.md §2 "Output"): EXR with AOV channels and the
-// standard camera attributes, sRGB PNG previews, both written atomically.
+// Frame output (docs/output.md): EXR with AOV channels and the standard camera attributes
+// through OpenEXR's own API, sRGB PNG previews through OpenImageIO (loaded on first use:
+// io/oiio_module.h), both written atomically.
 #include <ryan/error.h>
 #include <ryan/image_io.h>
 
 #include "io/srgb.h"
 
-#include <OpenImageIO/imageio.h>
+#include "io/oiio_module.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -15,18 +26,19 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 
 namespace ryan {
 namespace {
 
 namespace fs = std::filesystem;
-using OIIO::TypeDesc;
 
 // Reserves a unique temporary name beside `file` by creating it (O_EXCL), so a folder we
-// cannot write to fails here with the system's reason, before OIIO is involved.
+// cannot write to fails here with the system's reason, before any library is involved.
 fs::path createTemp(const fs::path& file) {
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   std::random_device rd;
@@ -56,19 +68,50 @@ void checkAov(const Film& film, const std::vector<T>& buffer, const char* name) 
     throw std::runtime_error(fmt::format("the {} AOV was asked for but the film has none", name));
 }
 
-// Writes interleaved float pixels with `spec` through the named OIIO plugin; the plugin is
-// named explicitly because the temporary name's extension is not the final one.
-void writeWithOiio(const char* format, const fs::path& file, const OIIO::ImageSpec& spec,
-                   TypeDesc dataType, const void* pixels) {
-  auto out = OIIO::ImageOutput::create(format);
-  if (!out) throw std::runtime_error(OIIO::geterror());
-  if (!out->open(file.string(), spec)) throw std::runtime_error(out->geterror());
-  if (!out->write_image(dataType, pixels)) {
-    const std::string error = out->geterror();
-    out->close();
-    throw std::runtime_error(error);
+// The capture date as EXR's capDate wants it ("YYYY:MM:DD hh:mm:ss", local time), as
+// OpenImageIO wrote it before the renderer wrote EXR itself.
+std::string captureDate() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &local);
+  return text;
+}
+
+// Interleaved float pixels, `names.size()` channels each, into a scanline EXR: channels whose
+// `half` flag is set are stored as half (rounded to nearest, as Imath's half(float) does),
+// the rest as float.
+void writeExrPixels(const fs::path& file, Imf::Header& header,
+                    const std::vector<std::string>& names, const std::vector<char>& half,
+                    const std::vector<float>& pixels, int width) {
+  // OpenEXR compresses scanline blocks on its own thread pool; size it once, like the cores.
+  static const bool pool = [] {
+    Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
+    return true;
+  }();
+  (void)pool;
+  const std::size_t nc = names.size(), count = pixels.size() / nc;
+  const std::size_t xStride = nc * sizeof(float);
+  // OpenEXR's output slices must have the channel's type: the half channels get planes.
+  std::vector<std::vector<Imath::half>> planes;
+  planes.reserve(nc);
+  Imf::FrameBuffer frame;
+  for (std::size_t c = 0; c < nc; ++c) {
+    header.channels().insert(names[c], Imf::Channel(half[c] ? Imf::HALF : Imf::FLOAT));
+    if (!half[c]) {
+      frame.insert(names[c], Imf::Slice(Imf::FLOAT, (char*)(pixels.data() + c), xStride,
+                                        xStride * std::size_t(width)));
+      continue;
+    }
+    auto& plane = planes.emplace_back(count);
+    for (std::size_t i = 0; i < count; ++i) plane[i] = Imath::half(pixels[i * nc + c]);
+    frame.insert(names[c], Imf::Slice(Imf::HALF, (char*)plane.data(), sizeof(Imath::half),
+                                      sizeof(Imath::half) * std::size_t(width)));
   }
-  if (!out->close()) throw std::runtime_error(out->geterror());
+  Imf::OutputFile out(file.c_str(), header);
+  out.setFrameBuffer(frame);
+  out.writePixels(header.dataWindow().max.y - header.dataWindow().min.y + 1);
 }
 
 // EXR channel names are free text, but compositors split layers on '.' and choke on spaces:
@@ -119,52 +162,50 @@ void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& ao
       throw std::runtime_error("the weights AOV does not match the film's size and lackeys");
 
     std::vector<std::string> names{"R", "G", "B", "A"};
-    std::vector<TypeDesc> formats(4, TypeDesc::HALF);
-    auto add = [&](const char* name, TypeDesc type) {
+    std::vector<char> half(4, 1);  // per channel: stored as half (else float)
+    auto add = [&](const char* name, bool isHalf) {
       names.emplace_back(name);
-      formats.push_back(type);
+      half.push_back(isHalf);
     };
-    int zChannel = -1;
-    if (depth) {
-      zChannel = int(names.size());
-      add("Z", TypeDesc::FLOAT);  // float: depth needs more than half's 11 bits
-    }
+    if (depth) add("Z", false);  // float: depth needs more than half's 11 bits
     if (normal) {
-      add("N.x", TypeDesc::HALF);
-      add("N.y", TypeDesc::HALF);
-      add("N.z", TypeDesc::HALF);
+      add("N.x", true);
+      add("N.y", true);
+      add("N.z", true);
     }
     if (albedo) {
-      add("albedo.R", TypeDesc::HALF);
-      add("albedo.G", TypeDesc::HALF);
-      add("albedo.B", TypeDesc::HALF);
+      add("albedo.R", true);
+      add("albedo.G", true);
+      add("albedo.B", true);
     }
-    if (objectId) add("id", TypeDesc::FLOAT);  // float: ids are exact integers up to 2^24
+    if (objectId) add("id", false);  // float: ids are exact integers up to 2^24
     // Weights in [0, 1] would fit half, but float keeps w = 0 exact against tiny weights.
     for (std::size_t j = 0; j < nWeights; ++j) {
       std::string name = "weight." + sanitizeChannel(film.weightNames[j]);
       // Two lackeys whose names sanitise alike: suffix the later one with its index.
       if (std::find(names.begin(), names.end(), name) != names.end()) name += fmt::format("_{}", j);
       names.push_back(name);
-      formats.push_back(TypeDesc::FLOAT);
+      half.push_back(0);
     }
-    if (displacement) add("displacement", TypeDesc::FLOAT);
+    if (displacement) add("displacement", false);
 
     const int nc = int(names.size());
-    OIIO::ImageSpec spec(film.width, film.height, nc, TypeDesc::HALF);
-    spec.channelnames = names;
-    spec.channelformats = formats;
-    spec.alpha_channel = 3;
-    spec.z_channel = zChannel;
-    spec.attribute("compression", "zip");
-    spec.attribute("Software", "ryanrender " RYAN_VERSION);
+    Imf::Header header(film.width, film.height);  // ZIP, increasing Y, square pixels
+    header.compression() = Imf::ZIP_COMPRESSION;
+    header.insert("Software", Imf::StringAttribute("ryanrender " RYAN_VERSION));
+    Imf::addCapDate(header, captureDate());
     // OpenEXR matrices are row-vector (p' = p M); GLM is column-vector (p' = M p), so the
     // file holds M transposed. GLM's column-major storage read row by row is exactly that
     // transpose, hence the raw copy (docs/output.md "Matrix convention").
-    spec.attribute("worldToCamera", OIIO::TypeMatrix44, &meta.worldToCamera[0][0]);
-    spec.attribute("worldToNDC", OIIO::TypeMatrix44, &meta.worldToNDC[0][0]);
-    spec.attribute("ryanrender:shot", meta.shot);
-    spec.attribute("ryanrender:frame", meta.frame);
+    auto matrix = [](const glm::mat4& m) {
+      Imath::M44f x;
+      std::memcpy(&x[0][0], &m[0][0], sizeof x);
+      return Imf::M44fAttribute(x);
+    };
+    header.insert("worldToCamera", matrix(meta.worldToCamera));
+    header.insert("worldToNDC", matrix(meta.worldToNDC));
+    header.insert("ryanrender:shot", Imf::StringAttribute(meta.shot));
+    header.insert("ryanrender:frame", Imf::IntAttribute(meta.frame));
 
     std::vector<float> pixels(film.color.size() * nc);
     for (std::size_t i = 0; i < film.color.size(); ++i) {
@@ -179,7 +220,7 @@ void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& ao
       for (std::size_t j = 0; j < nWeights; ++j) *p++ = film.weights[i * nWeights + j];
       if (displacement) *p++ = film.displacement[i];
     }
-    writeWithOiio("openexr", temp, spec, TypeDesc::FLOAT, pixels.data());
+    writeExrPixels(temp, header, names, half, pixels, film.width);
   });
 }
 
@@ -194,13 +235,10 @@ void writePng(const fs::path& file, const Film& film) {
       for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = io::encodeSrgb8(c[k] * unpremultiply);
       pixels[i * 4 + 3] = io::encodeLinear8(c.w);
     }
-    OIIO::ImageSpec spec(film.width, film.height, 4, TypeDesc::UINT8);
-    spec.alpha_channel = 3;
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    // The pixels are already straight-alpha: stop OIIO from un-premultiplying them again.
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    spec.attribute("Software", "ryanrender " RYAN_VERSION);
-    writeWithOiio("png", temp, spec, TypeDesc::UINT8, pixels.data());
+    char error[512] = "";
+    if (io::oiioWritePng()(temp.c_str(), film.width, film.height, pixels.data(),
+                           "ryanrender " RYAN_VERSION, error, sizeof error) != 0)
+      throw std::runtime_error(error);
   });
 }
 

@@ -324,7 +324,7 @@ double Job::buildRenderer() {
   const double posed = fr.stages.animate + fr.stages.subdivide;
   const bool animated = poser_->animated();
   if (animated) poseAt(0.0, &fr.stages);
-  renderer_ = std::make_unique<Renderer>(poser_->scene(), animated);
+  renderer_ = std::make_unique<Renderer>(poser_->scene(), animated, frameCount() == 1);
   report_.bvhBuildMs = renderer_->bvhBuildMs();
   fr.bvhBuilt = true;
   if (animated) poseAt(fr.time, &fr.stages);

@@ -112,7 +112,8 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const Scene& scene, bool animated) : impl_(std::make_unique<Impl>(scene)) {
+Renderer::Renderer(const Scene& scene, bool animated, bool singleFrame)
+    : impl_(std::make_unique<Impl>(scene)) {
   auto& im = *impl_;
   trace::AlphaFilter alpha;
   alpha.alpha = &Impl::alphaAt;
@@ -128,7 +129,7 @@ Renderer::Renderer(const Scene& scene, bool animated) : impl_(std::make_unique<I
                                                                       : 0.0f);
   }
   // A MASK cutoff of 0 keeps everything (glTF): no filter needed, which the 0 above means.
-  im.accels = std::make_unique<trace::SceneAccels>(scene, std::move(alpha), animated);
+  im.accels = std::make_unique<trace::SceneAccels>(scene, std::move(alpha), animated, singleFrame);
 }
 
 Renderer::~Renderer() = default;

@@ -91,6 +91,9 @@ void readTriangles(const Attributes& a, int mode, Decoded& d) {
 }
 
 void placePositions(const GltfFile& file, const Decoded& d, const glm::mat4& world, Mesh& m) {
+  // One vertex of slack: Embree's 16-byte loads read past the last vertex, so with it the
+  // BVH reads these positions in place instead of a copy (trace::AccelOptions).
+  m.positions.reserve(d.positions.size() + 1);
   m.positions.resize(d.positions.size());
   for (std::size_t i = 0; i < d.positions.size(); ++i) {
     const glm::vec3 w = glm::vec3(world * glm::vec4(d.positions[i], 1.0f));

@@ -33,11 +33,18 @@ void refit(Accel& accel, const Scene& scene, Upload&& upload) {
 
 }  // namespace
 
-SceneAccels::SceneAccels(const Scene& scene, AlphaFilter alpha, bool animated)
-    : scene_(scene), alpha_(std::move(alpha)), uploaded_(scene.meshes.size(), 0) {
+SceneAccels::SceneAccels(const Scene& scene, AlphaFilter alpha, bool animated, bool singleFrame)
+    : scene_(scene),
+      alpha_(std::move(alpha)),
+      animated_(animated),
+      singleFrame_(singleFrame),
+      uploaded_(scene.meshes.size(), 0) {
   AccelOptions options;
-  options.quality = BuildQuality::Medium;  // measured: docs/rendering.md "Speed"
-  options.refittable = animated;           // refitUndeformed() per frame
+  options.quality = singleFrame ? BuildQuality::Low : BuildQuality::Medium;
+  options.refittable = animated;  // refitUndeformed() per frame
+  // A static Scene outlives this object unchanged: Embree reads its indices (and, where
+  // padded, positions) in place instead of copies.
+  options.shareIndices = options.sharePositions = !animated;
   undeformed_ = std::make_unique<Accel>(scene, options, alpha_);
 }
 
@@ -61,9 +68,11 @@ double SceneAccels::updateDeformed(std::span<const std::vector<glm::vec3>> posit
   if (!moved_) return 0.0;
 
   const auto t0 = std::chrono::steady_clock::now();
-  if (!deformed_) {
+  if (!deformed_ || singleFrame_) {
     AccelOptions options;
-    options.refittable = true;
+    options.quality = BuildQuality::Low;
+    options.refittable = !singleFrame_;
+    options.shareIndices = !animated_;  // the undeformed scene's, the Scene's own
     deformed_ = std::make_unique<Accel>(scene_, positions, options, alpha_);
     for (std::size_t g = 0; g < n; ++g) uploaded_[g] = has(positions, g);
   } else {
@@ -104,7 +113,7 @@ double SceneAccels::updateGhosts(const GhostGeometry* ghosts) {
     return ghosts->hidden[i] && !copies.meshes[i].positions.empty();
   };
   const auto t0 = std::chrono::steady_clock::now();
-  if (!ghosts_ || topology != ghostTopology_) {
+  if (!ghosts_ || topology != ghostTopology_ || singleFrame_) {
     std::vector<std::vector<glm::vec3>> positions(n);  // empty: the mesh's own
     for (std::size_t i = 0; i < n; ++i)
       if (hidden(i))
@@ -112,7 +121,8 @@ double SceneAccels::updateGhosts(const GhostGeometry* ghosts) {
       else if (has(ghosts->positions, i))
         positions[i] = ghosts->positions[i];
     AccelOptions options;
-    options.refittable = true;
+    options.quality = BuildQuality::Low;
+    options.refittable = !singleFrame_;
     ghosts_ = std::make_unique<Accel>(copies, positions, options, ghosts->alpha);
     ghostTopology_ = std::move(topology);
   } else {

@@ -40,9 +40,13 @@ struct GhostGeometry {
 
 class SceneAccels {
  public:
-  // Builds the undeformed BVH (MEDIUM quality; refittable when `animated`). `scene` must
-  // outlive this object; `alpha` is installed on the undeformed and the deformed scene.
-  SceneAccels(const Scene& scene, AlphaFilter alpha, bool animated);
+  // Builds the undeformed BVH: refittable when `animated`; else static, LOW for a
+  // `singleFrame` job and MEDIUM for a sequence, which traces it again every frame
+  // (docs/rendering.md "BVH quality per use"). The deformed and ghost scenes are LOW, and
+  // refittable unless `singleFrame` (a second deformation then rebuilds them). `scene` must
+  // outlive this object (a static one is read in place: shared Embree buffers); `alpha` is
+  // installed on the undeformed and the deformed scene.
+  SceneAccels(const Scene& scene, AlphaFilter alpha, bool animated, bool singleFrame = false);
   ~SceneAccels();
   SceneAccels(const SceneAccels&) = delete;
   SceneAccels& operator=(const SceneAccels&) = delete;
@@ -72,6 +76,8 @@ class SceneAccels {
  private:
   const Scene& scene_;
   AlphaFilter alpha_;
+  bool animated_ = false;
+  bool singleFrame_ = false;
   std::unique_ptr<Accel> undeformed_;
   std::unique_ptr<Accel> deformed_;
   std::vector<char> uploaded_;  // per mesh: deformed_ holds P' (not the pose) for it

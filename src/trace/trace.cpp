@@ -101,6 +101,34 @@ RTCIntersectContext context(bool coherent) {
   return ctx;
 }
 
+// The vertex and index buffers of a triangle geometry: the mesh's own where `options` shares
+// them (docs/rendering.md "Memory"), else copies in Embree's padded buffers.
+void setBuffers(RTCGeometry geom, const Mesh& mesh, std::span<const glm::vec3> points,
+                const AccelOptions& options) {
+  const std::size_t nv = points.size(), nt = mesh.triangles.size();
+  const bool ownPoints = points.data() == mesh.positions.data();
+  if (options.sharePositions && !options.refittable && ownPoints &&
+      mesh.positions.capacity() > nv) {
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, points.data(), 0,
+                               sizeof(glm::vec3), nv);
+  } else {
+    void* v = rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                      sizeof(glm::vec3), nv);
+    check("allocating an Embree vertex buffer");
+    std::memcpy(v, points.data(), nv * sizeof(glm::vec3));
+  }
+  if (options.shareIndices) {
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                               mesh.triangles.data(), 0, sizeof(glm::uvec3), nt);
+  } else {
+    void* idx = rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                        sizeof(glm::uvec3), nt);
+    check("allocating an Embree index buffer");
+    std::memcpy(idx, mesh.triangles.data(), nt * sizeof(glm::uvec3));
+  }
+  check("setting Embree buffers");
+}
+
 Bounds boundsOf(std::span<const glm::vec3> p) {
   Bounds b;
   for (const auto& v : p) b.extend(v);
@@ -145,8 +173,9 @@ void Accel::build(const Scene& scene, std::span<const std::vector<glm::vec3>> po
 
   im.scene = rtcNewScene(dev);
   check("creating the Embree scene");
-  const RTCBuildQuality quality =
-      options.quality == BuildQuality::High ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM;
+  const RTCBuildQuality quality = options.quality == BuildQuality::High  ? RTC_BUILD_QUALITY_HIGH
+                                  : options.quality == BuildQuality::Low ? RTC_BUILD_QUALITY_LOW
+                                                                         : RTC_BUILD_QUALITY_MEDIUM;
   if (options.refittable) {
     rtcSetSceneFlags(im.scene, RTC_SCENE_FLAG_DYNAMIC);
     rtcSetSceneBuildQuality(im.scene, RTC_BUILD_QUALITY_LOW);
@@ -175,16 +204,7 @@ void Accel::build(const Scene& scene, std::span<const std::vector<glm::vec3>> po
                                      scene.source.string(), mesh.name));
 
     RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // Copies: Embree's own buffers are padded for its SIMD loads.
-    auto* v = static_cast<glm::vec3*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                              RTC_FORMAT_FLOAT3, sizeof(glm::vec3),
-                                                              mesh.positions.size()));
-    auto* idx = static_cast<glm::uvec3*>(
-        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                sizeof(glm::uvec3), mesh.triangles.size()));
-    check("allocating Embree buffers");
-    std::memcpy(v, points.data(), points.size() * sizeof(glm::vec3));
-    std::memcpy(idx, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
+    setBuffers(geom, mesh, points, options);
     rtcSetGeometryBuildQuality(geom, options.refittable ? RTC_BUILD_QUALITY_REFIT : quality);
 
     GeomFilter& f = im.filters[g];

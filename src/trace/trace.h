@@ -68,7 +68,7 @@ struct alignas(32) Valid8 {
   }
 };
 
-enum class BuildQuality { Medium, High };
+enum class BuildQuality { Low, Medium, High };
 
 struct AccelOptions {
   // MEDIUM by default: on 2 M triangles HIGH (spatial splits) took 2.5x the build time for
@@ -78,6 +78,13 @@ struct AccelOptions {
   // place instead of rebuilding (the deformed scene of a frame sequence, docs/rendering.md
   // "Per-frame geometry").
   bool refittable = false;
+  // The Scene outlives the Accel and its meshes' triangle lists never change: Embree reads
+  // them in place (a shared buffer) instead of a copy (docs/rendering.md "Memory").
+  bool shareIndices = false;
+  // Likewise the mesh's own positions, where the scene is not refittable (refits write the
+  // vertex buffer) and the vector has capacity for one vertex more than it holds (Embree's
+  // 16-byte loads read 4 bytes past the last vertex); otherwise they are copied.
+  bool sharePositions = false;
 };
 
 // Alpha testing in Embree filter functions. The tracer knows nothing of materials: the
@@ -98,8 +105,9 @@ inline bool hasGeometry(const Mesh& mesh) {
   return !mesh.triangles.empty() && !mesh.positions.empty();
 }
 
-// One Embree scene: one triangle geometry per ryan::Mesh, geomID == mesh index, vertices
-// copied (Embree wants padded buffers), indices copied too, so `scene` need not outlive it.
+// One Embree scene: one triangle geometry per ryan::Mesh, geomID == mesh index. Vertices and
+// indices are copied into Embree's buffers unless AccelOptions shares them; without sharing
+// `scene` need not outlive the Accel.
 class Accel {
  public:
   // Builds the BVH (timed: buildMs()). Throws InputError for a triangle whose index is out
