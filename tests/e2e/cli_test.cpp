@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -124,6 +125,26 @@ TEST(Cli, VersionAndUsage) {
 
   RunResult badFlag = runCli(q(demoShot()) + " -o /tmp --no-such-flag");
   EXPECT_EQ(badFlag.exitCode, 2) << badFlag.output;
+}
+
+// The CLI makes OpenMP's waiting threads sleep (docs/rendering.md "Threads on a busy
+// machine"), set before libgomp reads its environment; a policy the user set is kept.
+TEST(Cli, OpenMpWaitsPassivelyUnlessTheUserSaysOtherwise) {
+  const char* saved = std::getenv("OMP_WAIT_POLICY");
+  const std::string restore = saved ? saved : "";
+  ::unsetenv("OMP_WAIT_POLICY");
+  ::setenv("OMP_DISPLAY_ENV", "TRUE", 1);
+  const RunResult passive = runCli("--version");
+  ::setenv("OMP_WAIT_POLICY", "ACTIVE", 1);
+  const RunResult active = runCli("--version");
+  ::unsetenv("OMP_DISPLAY_ENV");
+  if (saved)
+    ::setenv("OMP_WAIT_POLICY", restore.c_str(), 1);
+  else
+    ::unsetenv("OMP_WAIT_POLICY");
+  EXPECT_EQ(passive.exitCode, 0) << passive.output;
+  EXPECT_THAT(passive.output, HasSubstr("OMP_WAIT_POLICY = 'PASSIVE'"));
+  EXPECT_THAT(active.output, HasSubstr("OMP_WAIT_POLICY = 'ACTIVE'"));
 }
 
 TEST(Cli, RendersDemoShotWithStats) {

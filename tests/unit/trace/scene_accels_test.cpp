@@ -62,6 +62,28 @@ TEST(SceneAccels, CameraRaysKeepTheUndeformedSceneUntilSomeMeshMoves) {
   EXPECT_EQ(meshBelow(accels.camera(), 2.5f, -4.5f), 2u);
 }
 
+// A single-frame job needs no refittable deformed scene: it is built static, and a second
+// deformation (not expected of one frame, but allowed) rebuilds it instead of refitting.
+TEST(SceneAccels, ASingleFrameBuildsTheDeformedSceneStaticAndRebuildsIt) {
+  const Scene scene = twoQuads();
+  SceneAccels accels(scene, {}, false, true);
+  std::vector<std::vector<glm::vec3>> up(3);
+  up[0] = shifted(scene.meshes[0], {0, 5, 0});
+  accels.updateDeformed(up);
+  ASSERT_NE(accels.deformed(), nullptr);
+  EXPECT_EQ(meshBelow(accels.camera(), 0.5f, 5.5f), 0u);
+  EXPECT_EQ(meshBelow(accels.camera(), 0.5f, 0.5f), kInvalidId);
+  EXPECT_EQ(meshBelow(accels.undeformed(), 0.5f, 0.5f), 0u);
+
+  std::vector<std::vector<glm::vec3>> other(3);
+  other[2] = shifted(scene.meshes[2], {0, -5, 0});
+  accels.updateDeformed(other);
+  EXPECT_EQ(accels.deformed()->refits(), 0);  // rebuilt, not refitted
+  EXPECT_EQ(meshBelow(accels.camera(), 0.5f, 0.5f), 0u);
+  EXPECT_EQ(meshBelow(accels.camera(), 0.5f, 5.5f), kInvalidId);
+  EXPECT_EQ(meshBelow(accels.camera(), 2.5f, -4.5f), 2u);
+}
+
 TEST(SceneAccels, APosedSceneIsUploadedAgainToTheDeformedScene) {
   Scene scene = twoQuads();
   SceneAccels accels(scene, {}, true);

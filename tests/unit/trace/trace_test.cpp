@@ -113,6 +113,33 @@ TEST(Accel, GeometryIdIsTheMeshIndexEvenWithEmptyMeshes) {
   EXPECT_FLOAT_EQ(accel.bounds().max.z, -1.0f);
 }
 
+// Shared buffers (the Scene's own indices and, with a vertex of slack, positions) trace
+// exactly as Embree's copies do; without the slack the positions are copied.
+TEST(Accel, SharedBuffersTraceAsCopiesDo) {
+  Scene scene;
+  scene.meshes.push_back(quad(0, 0, 1, 1, -1.0f));
+  scene.meshes.push_back(quad(0, 0, 1, 1, -2.0f));
+  scene.meshes[0].positions.reserve(scene.meshes[0].positions.size() + 1);  // shared
+  scene.meshes[1].positions.shrink_to_fit();                                // no slack: copied
+  AccelOptions shared;
+  shared.shareIndices = shared.sharePositions = true;
+  const Accel a(scene, shared), b(scene);
+  int hits = 0;
+  for (float y = -0.05f; y < 1.1f; y += 0.1f)
+    for (float x = -0.05f; x < 1.1f; x += 0.1f) {
+      Hit ha, hb;
+      a.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, ha);
+      b.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, hb);
+      ASSERT_EQ(ha.geomID, hb.geomID) << x << ", " << y;
+      ASSERT_EQ(ha.primID, hb.primID);
+      EXPECT_EQ(ha.t, hb.t);
+      EXPECT_EQ(ha.u, hb.u);
+      EXPECT_EQ(ha.v, hb.v);
+      hits += ha.valid();
+    }
+  EXPECT_EQ(hits, 100);  // the 10 x 10 rays inside the quad, all on the nearer one
+}
+
 TEST(Accel, RejectsOutOfRangeIndices) {
   Scene scene;
   scene.source = "broken.gltf";
