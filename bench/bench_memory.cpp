@@ -49,7 +49,11 @@ int main(int argc, char** argv) {
   try {
     const ryan::Scene scene = ryan::loadScene(file);
     const std::size_t before = residentBytes();
-    ryan::trace::Accel accel(scene, {ryan::trace::BuildQuality::Medium, false});
+    // The BVH alone: the mesh buffers are counted once, so Embree reads them in place.
+    ryan::trace::AccelOptions options;
+    options.quality = ryan::trace::BuildQuality::Medium;
+    options.shareIndices = options.sharePositions = true;
+    ryan::trace::Accel accel(scene, options);
     const std::size_t after = residentBytes();
     std::printf(
         "{\"triangles\": %zu, \"mesh_bytes\": %zu, \"bvh_bytes\": %zu, \"build_ms\": %.1f}\n",

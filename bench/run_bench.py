@@ -123,7 +123,8 @@ def main():
     if os.path.exists(memory):
         ref = json.loads(run([memory, scene]).stdout)
         ref_bytes = ref["mesh_bytes"] + ref["bvh_bytes"]
-        print(f"\nmemory reference (bench_memory): mesh buffers {ref['mesh_bytes'] / 2**20:.0f} MiB "
+        print(f"\nmemory reference (bench_memory): mesh buffers "
+              f"{ref['mesh_bytes'] / 2**20:.0f} MiB "
               f"+ one MEDIUM BVH {ref['bvh_bytes'] / 2**20:.0f} MiB")
         table.append(("peak RSS per triangle vs one MEDIUM BVH + mesh buffers",
                       f"{rows[1][2]['peak_rss_bytes'] / ref_bytes:.2f}x / "
@@ -165,7 +166,8 @@ def main():
     for threads in sorted(ratio):
         sp = split.get(threads, {})
         rb = ratio[threads]
-        print(f"{threads:>8} {sp.get('primary_Mrays/s', 0):>25.1f} {sp.get('shadow_Mrays/s', 0):>24.1f} "
+        print(f"{threads:>8} {sp.get('primary_Mrays/s', 0):>25.1f} "
+              f"{sp.get('shadow_Mrays/s', 0):>24.1f} "
               f"{rb['render_s']:>11.3f} {rb['baseline_s']:>11.3f} {rb['ratio']:>6.2f}")
     if 2 in ratio:
         table.insert(0, ("primary + shadow rays/s vs raw Embree (2 threads, MEDIUM)",
