@@ -7,6 +7,12 @@ blender -b --factory-startup --python bench/blender_scene.py -- SCENE.glb OUT.bl
 import sys
 
 import bpy
+import numpy
+
+# Blender 3.4's glTF importer still uses `numpy.bool`, which numpy 1.24 removed (Debian 12
+# pairs the two): give it the alias back.
+if not hasattr(numpy, "bool"):
+    numpy.bool = bool
 
 
 def main():

@@ -39,7 +39,7 @@ def compare(build, spp=4, threads=2, pairs=3):
     here = os.path.dirname(os.path.abspath(__file__))
     with tempfile.TemporaryDirectory() as tmp:
         blend = os.path.join(tmp, "bench.blend")
-        timed([blender, "-b", "--factory-startup", "--python",
+        timed([blender, "-b", "--factory-startup", "--python-exit-code", "1", "--python",
                os.path.join(here, "blender_scene.py"), "--", os.path.abspath(scene), blend,
                str(spp), str(threads)])
         ours = [cli, scene, "-o", tmp, "--resolution", "1280x720", "--spp", str(spp),
