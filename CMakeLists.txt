@@ -30,7 +30,8 @@ target_compile_definitions(ryan_headers INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE
                                                   RYAN_VERSION="${PROJECT_VERSION}")
 
 # One static library per pipeline stage (README.md "Layout"). Linking is the layering:
-# only ryan_trace sees Embree, only ryan_io sees OpenImageIO (in its module, ryan_oiio), only ryan_scene tinygltf.
+# only ryan_trace sees Embree, only ryan_io sees OpenImageIO (in its module, ryan_oiio),
+# only ryan_scene tinygltf.
 function(ryan_stage name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
