@@ -34,7 +34,7 @@ ryan_unit_tests(projection)
 ryan_unit_tests(trace)
 ryan_unit_tests(shade)
 ryan_unit_tests(geometry)
-ryan_unit_tests(io)
+ryan_unit_tests(io PkgConfig::OpenColorIO)  # view_transform_test validates the config
 ryan_unit_tests(render ryan_cli)  # overview_test parses --view
 ryan_unit_tests(cli)
 
@@ -57,5 +57,7 @@ endforeach()
 
 # Farm templates and preview tools, driven from Python (tests/farm/).
 add_subdirectory(farm)
+# cmake --install into a temporary prefix (tests/install/).
+add_subdirectory(install)
 # The Blender add-on, in a headless Blender and with pytest (tests/blender/).
 add_subdirectory(blender)

@@ -61,6 +61,7 @@ struct NodeRest {
 };
 
 struct Skin {
+  std::string name;                    // as the file gives it (may be empty)
   std::vector<int> joints;             // node indices
   std::vector<glm::mat4> inverseBind;  // one per joint (identity when the file has none)
   int skeleton = -1;                   // informative only: joints carry world matrices
@@ -104,13 +105,20 @@ struct AnimatedScene {
 
 // loadScene plus what posing needs. A file without animations gives exactly loadScene's
 // scene. A skinned mesh is skinned even without animations. Throws InputError naming the file.
-AnimatedScene loadAnimatedScene(const std::filesystem::path& file);
+AnimatedScene loadAnimatedScene(const std::filesystem::path& file, const LoadOptions& options = {});
 
 // Keeps only the animations `names` lists (glTF animation names, or indices "0", "1", ...
 // for unnamed ones), in the file's order, and poses anim.scene at t = 0 with them. Throws
 // InputError at `where` for a name the file does not have, listing the ones it has.
 void selectAnimations(AnimatedScene& anim, const std::vector<std::string>& names,
                       const SourceLocation& where);
+
+// Per vertex of anim.scene.meshes[mesh], the share of its skin weights on the joint nodes
+// marked in `joints` (indexed by node; weights normalised by their sum), for a lackey's
+// `weights.joints` (issue 12). A rigid mesh follows its nearest ancestor node that is some
+// skin's joint: 1 everywhere when that joint is marked. Empty: the mesh has no such influence.
+std::vector<float> jointInfluence(const AnimatedScene& anim, std::size_t mesh,
+                                  const std::vector<bool>& joints);
 
 // Poses the scene at `timeSeconds`: `out` must be anim.scene or a previous pose of it (same
 // meshes and vertex counts); updated in place are node local/world matrices, the positions,

@@ -8,7 +8,10 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <ryan/read_policy.h>
 
 namespace ryan {
 
@@ -104,17 +107,32 @@ struct Mesh {
 
 enum class LightType { Point, Spot, Directional };
 
+// How a spot light fades between its inner and outer cone (docs/rendering-model.md "Lights"):
+// Gltf, KHR_lights_punctual's reference (a squared linear ramp in cos θ); Blender, Cycles'
+// (a smoothstep over the outer part of the cone, times cos θ), for spots made in Blender.
+enum class SpotFalloff { Gltf, Blender };
+
+// How the intensities of a file's lights are written (include/ryan/light_units.h converts):
+// - Photometric: glTF KHR_lights_punctual's units: point and spot lights in candela (lm/sr),
+//   directional lights in lux (lm/m²). What the glTF spec asks and Blender's exporter writes.
+// - Radiometric: Blender's: point and spot lights as their radiant power in watts (a spot as
+//   the point light its cone is cut from), directional lights as irradiance in W/m².
+enum class LightUnits { Photometric, Radiometric };
+
 // KHR_lights_punctual, in world space (also the shot file's extra lights).
 struct Light {
   std::string name;
   LightType type = LightType::Point;
   glm::vec3 color{1.0f};
-  float intensity = 1.0f;  // candela (point, spot) or lux (directional), as glTF
+  // Radiometric (include/ryan/light_units.h): radiant intensity in W/sr (point, spot) or
+  // irradiance in W/m² (directional); the loader and the shot convert the file's units.
+  float intensity = 1.0f;
   glm::vec3 position{0.0f};
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // the way the light travels (the node's -Z)
   float range = 0.0f;                      // 0: infinite
   float innerConeAngle = 0.0f;             // radians, spot only
   float outerConeAngle = 0.7853981634f;    // radians, spot only
+  SpotFalloff spotFalloff = SpotFalloff::Gltf;
 };
 
 enum class CameraType { Perspective, Orthographic };
@@ -154,6 +172,13 @@ struct Scene {
   std::vector<SceneCamera> cameras;
   Bounds bounds;  // of every mesh's world-space positions
 
+  // The name of a mesh's material ("" for the default material).
+  std::string_view materialName(const Mesh& m) const {
+    return m.material >= 0 && std::size_t(m.material) < materials.size()
+               ? std::string_view(materials[std::size_t(m.material)].name)
+               : std::string_view();
+  }
+
   std::size_t triangleCount() const {
     std::size_t n = 0;
     for (const auto& m : meshes) n += m.triangles.size();
@@ -166,8 +191,29 @@ struct Scene {
   }
 };
 
+// The decoded images of one glTF may take this much (width x height x 4 bytes each) unless
+// LoadOptions says otherwise: 512 MiB, two 8k textures (docs/cli.md, --texture-memory).
+inline constexpr std::uint64_t kDefaultTextureBytes = std::uint64_t(512) << 20;
+
+// JSON nested deeper than this (arrays and objects) is refused before it is parsed: a glTF's
+// own structure needs about 8 levels, and a parser's recursion must not run out of stack.
+inline constexpr int kMaxJsonDepth = 128;
+
+// What a glTF file may make the loader read and hold. The file is untrusted (a farm renders
+// what others submit): its external buffers and images are read only from its own folder and
+// `read.allowRead` (ryan/read_policy.h), and its decoded images take at most `textureBytes`.
+//
+// Also how to read what the file does not say for certain: the units of its
+// KHR_lights_punctual intensities, photometric as the spec says, unless a shot says the tool
+// that wrote the file ignored it (`lights.units`).
+struct LoadOptions {
+  ReadPolicy read;
+  std::uint64_t textureBytes = kDefaultTextureBytes;
+  LightUnits lightUnits = LightUnits::Photometric;
+};
+
 // Loads a .gltf or .glb file (default scene, else scenes[0]). Throws InputError naming the
 // file for anything the loader cannot take; warns (ryan::warn) once per skipped feature.
-Scene loadScene(const std::filesystem::path& file);
+Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = {});
 
 }  // namespace ryan

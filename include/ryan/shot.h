@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,14 @@ struct LightKeys {
   std::optional<Keyed<double>> innerCone, outerCone;  // degrees
 };
 
-// Weights: one channel per lackey, named after it ("weight.NAME"); Displacement: |P' - P|.
-enum class Aov { Depth, Normal, Albedo, ObjectId, Weights, Displacement };
+// Weights: one channel per lackey, named after it ("weight_NAME.V"); Displacement: |P' - P|;
+// Cryptomatte: the CryptoObject and CryptoMaterial layers with their manifests.
+enum class Aov { Depth, Normal, Albedo, ObjectId, Weights, Displacement, Cryptomatte };
+
+// PNG previews (docs/output.md "View transforms"): Standard, the sRGB transfer function of
+// the linear values clamped to [0, 1]; Filmic, a log encoding and an S-shaped look that
+// rolls highlights off instead of clipping them.
+enum class ViewTransform { Standard, Filmic };
 
 struct RenderSettings {
   int width = 640;
@@ -66,6 +73,19 @@ struct RenderSettings {
   // Mirror bounces of metallic smooth surfaces (`render.max_bounces`, 0 turns reflections
   // off; at most RenderOptions::kMaxBounces).
   int maxBounces = 1;
+  // `render.png_alpha`: the PNG keeps alpha (straight); default opaque, background in.
+  bool pngAlpha = false;
+  // `render.exposure`, in stops: the film's colour is scaled by 2^exposure (EXR and PNG
+  // alike). Keyable: this is its value at the shot's frame (Shot::renderKeys).
+  float exposure = 0.0f;
+  // `render.view_transform`: how the PNG preview maps scene-linear colour to the display
+  // (docs/output.md "View transforms"); the EXR stays scene-linear.
+  ViewTransform viewTransform = ViewTransform::Standard;
+};
+
+// The render values that may be keyed, as the file gives them.
+struct RenderKeys {
+  std::optional<Keyed<float>> exposure;  // stops
 };
 
 enum class DefaultLights { Auto, On, Off };  // Auto: the rig only when there is no light
@@ -106,6 +126,7 @@ struct ConstraintSpec {
   CoordinateFrameSpec from;          // F_f, seen through the lackey
   CoordinateFrameSpec to;            // F_t, seen through the boss
   std::vector<std::string> objects;  // node names / globs; empty: all objects
+  ConstraintKind kind = ConstraintKind::Frame;
   SourceLocation where;
   SourceLocation objectsWhere;
 };
@@ -121,6 +142,21 @@ struct LackeyKeys {
   std::optional<Keyed<double>> coiInner, coiOuter;
   std::optional<Keyed<double>> directionInner, directionOuter;  // weights.direction, degrees
   std::optional<Keyed<double>> facingLow, facingHigh;           // weights.facing
+  std::optional<Keyed<double>> jointsLow, jointsHigh;           // weights.joints
+  std::optional<Keyed<glm::vec3>> orbitPivot;                   // orbit
+  std::optional<Keyed<double>> orbitYaw, orbitPitch, orbitRoll, orbitDolly, orbitZoom;
+};
+
+// `orbit:` (docs/shot-format.md "orbit"): the lackey is the boss camera turned about a pivot
+// (orbitLackey), resolved per frame against the boss and the scene (a node's or joint's
+// position follows its animation).
+struct OrbitSpec {
+  std::string node;  // the pivot's node (`node:` or `joint:`); empty: `pivot`
+  bool joint = false;
+  glm::vec3 pivot{0.0f};  // at the shot's frame, when no node
+  Orbit orbit;            // at the shot's frame, radians
+  SourceLocation where;
+  SourceLocation nodeWhere;
 };
 
 // A lackey as the shot gives it: the projection's description plus what can only be checked
@@ -136,6 +172,9 @@ struct LackeySpec {
   SourceLocation cameraNodeWhere;           // of `node`'s value
   SourceLocation selectionWhere;            // of `weights.select`
   SourceLocation paintedWhere;              // of `weights.painted`
+  SourceLocation jointsWhere;               // of `weights.joints` (names no joint: errors)
+  SourceLocation materialsWhere;            // of `weights.materials`
+  std::optional<OrbitSpec> orbit;           // the pose is the boss's, turned (no eye/node)
   SourceLocation parentWhere;               // of `parent`
   SourceLocation blendWhere;                // of `blend` (a log blend excludes a chain)
   LackeyKeys keys;
@@ -177,6 +216,11 @@ struct GhostSpec {
   GhostKeys keys;
 };
 
+// Frame numbers a shot and --frames may use: wide enough for any sequence, narrow enough that
+// no frame arithmetic (a range's length, a frame plus its step) overflows an int.
+inline constexpr int kMinFrame = -1'000'000'000;
+inline constexpr int kMaxFrame = 1'000'000'000;
+
 struct Shot {
   std::filesystem::path file;   // the shot file ("" for a bare glTF)
   std::filesystem::path scene;  // resolved: relative to the shot file's folder
@@ -192,12 +236,18 @@ struct Shot {
   std::vector<std::string> animations;
   SourceLocation animationsWhere;
   RenderSettings render;
+  RenderKeys renderKeys;
   CameraSpec camera;  // the boss
   // `overview:`: the third-person camera of --view overview (docs/views.md); unset: framed
   // on the scene and every camera's eye.
   std::optional<CameraSpec> overview;
-  std::vector<Light> lights;         // extra lights, world space
+  std::vector<Light> lights;         // extra lights, world space, radiometric (light_units.h)
   std::vector<LightKeys> lightKeys;  // lights[i] as the file gives it
+  // `lights.units`: the units of the scene's KHR_lights_punctual intensities and of the
+  // shot's own lights' (docs/shot-format.md "lights").
+  LightUnits lightUnits = LightUnits::Photometric;
+  // `lights.spot_falloff`: the cone of every spot light, the scene's and the shot's.
+  SpotFalloff spotFalloff = SpotFalloff::Gltf;
   DefaultLights defaultLights = DefaultLights::Auto;
 
   // The non-linear projection (docs/projection-model.md).
@@ -207,6 +257,7 @@ struct Shot {
   Illumination illumination = Illumination::Blend;  // for objects no rule names
   std::vector<IlluminationRule> illuminationObjects;
   ShadowSource shadows = ShadowSource::Undeformed;
+  bool overlayFrames = false;  // `overlay: frames`: the constraint frames drawn in the boss view
   std::vector<SubdivisionRule> subdivision;  // the first rule matching a node applies
   std::vector<GhostSpec> ghosts;
 
@@ -247,6 +298,9 @@ Shot shotForScene(const std::filesystem::path& gltf);
 // render.output expanded for one frame, without extension: "{shot}.{frame:04}" with shot
 // "hallway" and frame 7 gives "hallway.0007". Throws InputError for a malformed pattern.
 std::string outputName(const Shot& shot, int frame);
+
+// `base` is outputName(shot, f) for a frame f of `frames` (a job's frames, sorted).
+bool isOutputName(const Shot& shot, const std::string& base, std::span<const int> frames);
 
 // The glTF animation time of `frame` (seconds): timeOffset + timeScale * (frame - start) / fps.
 // Fractional frames (a ghost's f + offset) are not rounded.

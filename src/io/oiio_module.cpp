@@ -7,7 +7,6 @@
 
 #include <filesystem>
 #include <mutex>
-#include <stdexcept>
 #include <string>
 #include <system_error>
 
@@ -29,42 +28,55 @@ fs::path installedPath() {
   return (exe.parent_path() / kInstalledRelative).lexically_normal();
 }
 
-OiioWritePngFn load() {
-  std::string tried;
-  for (const fs::path& path : {installedPath(), fs::path(kBuildTreePath)}) {
-    std::error_code ec;
-    if (path.empty() || !fs::exists(path, ec)) {
-      tried += fmt::format("\n  {}: not found", path.string());
-      continue;
-    }
-    // RTLD_LOCAL: OpenImageIO's symbols stay out of the renderer's namespace. Never closed.
-    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!handle) {
-      tried += fmt::format("\n  {}: {}", path.string(), ::dlerror());
-      continue;
-    }
-    if (void* fn = ::dlsym(handle, kOiioWritePngSymbol))
-      return reinterpret_cast<OiioWritePngFn>(fn);
-    tried += fmt::format("\n  {}: no symbol {}", path.string(), kOiioWritePngSymbol);
+// The table of the module at `path`, or null with the reason appended to `tried`.
+const OiioModule* open(const fs::path& path, std::string& tried) {
+  std::error_code ec;
+  if (path.empty() || !fs::exists(path, ec)) {
+    tried += fmt::format("\n  {}: not found", path.string());
+    return nullptr;
   }
+  // RTLD_LOCAL: OpenImageIO's symbols stay out of the renderer's namespace. Never closed.
+  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    tried += fmt::format("\n  {}: {}", path.string(), ::dlerror());
+    return nullptr;
+  }
+  void* entry = ::dlsym(handle, kOiioModuleSymbol);
+  if (!entry) {
+    tried += fmt::format("\n  {}: no symbol {}", path.string(), kOiioModuleSymbol);
+    return nullptr;
+  }
+  const OiioModule* table = reinterpret_cast<OiioModuleEntry>(entry)();
+  if (!table || table->abi != kOiioModuleAbi) {
+    tried += fmt::format("\n  {}: interface version {}, this binary needs {}", path.string(),
+                         table ? table->abi : 0, kOiioModuleAbi);
+    return nullptr;
+  }
+  return table;
+}
+
+const OiioModule& load() {
+  std::string tried;
+  for (const fs::path& path : {installedPath(), fs::path(kBuildTreePath)})
+    if (const OiioModule* table = open(path, tried)) return *table;
   throw std::runtime_error("cannot load the OpenImageIO module (libryan_oiio.so); tried:" + tried);
 }
 
 }  // namespace
 
-OiioWritePngFn oiioWritePng() {
+const OiioModule& oiioModule() {
   static std::once_flag once;
-  static OiioWritePngFn fn = nullptr;
+  static const OiioModule* table = nullptr;
   static std::string failure;
   std::call_once(once, [] {
     try {
-      fn = load();
+      table = &load();
     } catch (const std::exception& e) {
       failure = e.what();
     }
   });
-  if (!fn) throw std::runtime_error(failure);
-  return fn;
+  if (!table) throw std::runtime_error(failure);
+  return *table;
 }
 
 }  // namespace ryan::io

@@ -10,6 +10,7 @@
 #include <ryan/error.h>
 #include <ryan/gltf_export.h>
 #include <ryan/log.h>
+#include <ryan/read_policy.h>
 
 #include <fmt/format.h>
 
@@ -35,21 +36,20 @@ bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
   return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
 }
 
-// The shot of the command line's input: a shot file, or a bare glTF with every default.
-Shot loadInput(const fs::path& input) {
-  std::error_code ec;
-  if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
-  if (hasExtension(input, {".gltf", ".glb"})) return shotForScene(input);
-  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input);
-  throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
-                               input.string()));
-}
-
 std::string lackeyNames(const Shot& shot) {
   std::string names;
   for (const auto& l : shot.lackeys)
     names += (names.empty() ? "" : ", ") + ("'" + l.lackey.name + "'");
   return names.empty() ? "the shot has none" : names;
+}
+
+// The shot's own range: every frame of `frames:`.
+FrameList shotFrames(const Shot& shot) {
+  try {
+    return FrameRange{shot.frameStart, shot.frameEnd, 1};
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: key 'frames': {}", shot.file.string(), e.what()));
+  }
 }
 
 // Command-line overrides of the shot's render settings.
@@ -63,6 +63,35 @@ void applyOverrides(const RunOptions& options, RenderSettings& rs) {
 }
 
 }  // namespace
+
+FrameList::FrameList(const FrameRange& range) : FrameList(std::vector<FrameRange>{range}) {}
+
+FrameList::FrameList(const std::vector<FrameRange>& ranges) {
+  std::int64_t count = 0;
+  for (const FrameRange& r : ranges)
+    if (r.last >= r.first && r.step >= 1)
+      count += (std::int64_t(r.last) - r.first) / r.step + 1;  // 64-bit: INT_MIN-INT_MAX
+  if (count > kMaxFrames)
+    throw InputError(
+        fmt::format("{} frames in one job; at most {} are allowed", count, kMaxFrames));
+  numbers.reserve(std::size_t(count));
+  for (const FrameRange& r : ranges)
+    for (std::int64_t f = r.first; f <= r.last && r.step >= 1; f += r.step)
+      numbers.push_back(int(f));
+  std::sort(numbers.begin(), numbers.end());
+  numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
+}
+
+Shot loadInput(const fs::path& input) {
+  std::error_code ec;
+  if (!fs::exists(input, ec)) throw InputError(fmt::format("{}: file not found", input.string()));
+  if (const std::string kind = nonRegularKind(input); !kind.empty())  // a FIFO would block
+    throw InputError(fmt::format("{}: is {}, not a regular file", input.string(), kind));
+  if (hasExtension(input, {".gltf", ".glb"})) return shotForScene(input);
+  if (hasExtension(input, {".yaml", ".yml"})) return loadShot(input);
+  throw InputError(fmt::format("{}: expected a shot file (.yaml) or a glTF scene (.gltf, .glb)",
+                               input.string()));
+}
 
 RunReport runJob(const RunOptions& options, const RunCallbacks& callbacks) {
   const auto t0 = Clock::now();
@@ -81,7 +110,7 @@ RunReport runShot(Shot shot, const RunOptions& options, const RunCallbacks& call
 Job::Job(Shot shot, const RunOptions& options, const RunCallbacks& callbacks)
     : options_(options),
       callbacks_(callbacks),
-      frames_(options.frames.value_or(FrameRange{shot.frameStart, shot.frameEnd, 1})),
+      frames_(options.frames ? *options.frames : shotFrames(shot)),
       writer_(options.outputDir, options.exportDeformedDir, options.statsFile),
       source_(std::move(shot)) {
   applyOverrides(options_, source_.render);
@@ -92,16 +121,23 @@ Job::Job(Shot shot, const RunOptions& options, const RunCallbacks& callbacks)
 Job::~Job() = default;
 
 RunReport Job::run() {
-  const auto t0 = Clock::now();
   preflight();
-  loadScene();
-  checkKeyedFrames();
-  report_.loadSeconds = secondsSince(t0);
-  for (int index = 0; index < frameCount(); ++index) runFrame(index);
+  for (int index = 0; index < frameCount(); ++index) {
+    stopIfAsked();
+    runFrame(index);
+  }
   return std::move(report_);
 }
 
-int Job::frameCount() const { return (frames_.last - frames_.first) / frames_.step + 1; }
+void Job::ensureScene() {
+  if (poser_) return;
+  const auto t0 = Clock::now();
+  loadScene();
+  checkKeyedFrames();
+  report_.loadSeconds = secondsSince(t0);
+}
+
+int Job::frameCount() const { return int(frames_.numbers.size()); }
 
 void Job::preflight() {
   const RenderSettings& rs = source_.render;
@@ -116,18 +152,37 @@ void Job::preflight() {
   }
   writer_.checkOutputFolder();
   // The name pattern, once, before rendering: frames must not overwrite each other.
-  if (frames_.last > frames_.first &&
-      outputName(source_, frames_.first) == outputName(source_, frames_.first + frames_.step))
+  const std::vector<int>& f = frames_.numbers;
+  if (f.size() > 1 && outputName(source_, f[0]) == outputName(source_, f[1]))
     throw InputError(
         fmt::format("{}: key 'render.output': pattern '{}' has no {{frame}}, so the "
                     "frames of {}-{} would overwrite each other",
-                    source_.file.string(), rs.output, frames_.first, frames_.last));
+                    source_.file.string(), rs.output, f.front(), f.back()));
   writer_.checkExportFolder();
+  writer_.checkStatsFile();
+  removeStaleTemporaries();
+}
+
+void Job::removeStaleTemporaries() const {
+  const auto ours = [this](const fs::path& file) {
+    if (!options_.statsFile.empty() &&
+        file.lexically_normal() == options_.statsFile.lexically_normal())
+      return true;
+    const std::string ext = file.extension().string();
+    if (ext != ".exr" && ext != ".png" && ext != ".glb") return false;
+    const fs::path dir = ext == ".glb" ? options_.exportDeformedDir : options_.outputDir;
+    const std::string base = file.lexically_relative(dir).replace_extension().string();
+    return isOutputName(source_, base, frames_.numbers);
+  };
+  if (const int n = writer_.removeStaleTemporaries(outputName(source_, frameAt(0)), ours))
+    info(fmt::format("removed {} temporary file(s) a killed render of these frames left", n));
 }
 
 void Job::loadScene() {
   // An animated file is posed per frame (docs/animation.md); a static one is loadScene's.
-  poser_ = std::make_unique<ScenePoser>(source_);
+  LoadOptions load = options_.load;
+  load.lightUnits = source_.lightUnits;  // lights.units (docs/rendering-model.md)
+  poser_ = std::make_unique<ScenePoser>(source_, load);
   report_.animated = poser_->animated();
   if (poser_->scene().meshes.empty())
     warn(fmt::format("{}: the scene has no triangles", source_.scene.string()));
@@ -160,6 +215,7 @@ void Job::checkKeyedFrames() {
   if (!source_.keyed) return;
   const Scene& scene = poser_->scene();
   for (int index = 0; index < frameCount(); ++index) {
+    stopIfAsked();
     const int f = frameAt(index);
     const Shot at = source_.at(f);
     // A ghost shows another (maybe fractional) frame, or a changed lackey value: checked too,
@@ -177,29 +233,35 @@ void Job::checkKeyedFrames() {
 
 void Job::runFrame(int index) {
   if (callbacks_.frameStarted) callbacks_.frameStarted(frameAt(index), index, frameCount());
-  setupFrame(index);
-  if (outputsExist(frame_.report.files)) {
+  startFrame(index);
+  if (outputsExist()) {
     frame_.report.skipped = true;
   } else {
+    ensureScene();
+    setupFrame();
     deformFrame();
     buildFrameGhosts();
     renderFrame();
+    stopIfAsked();  // the film may be missing tiles: abandon the frame, write nothing of it
     writeFrame();
   }
   finishFrame();
 }
 
-void Job::setupFrame(int index) {
+void Job::startFrame(int index) {
   frame_ = Frame{};
   frame_.index = index;
   FrameReport& fr = frame_.report;
   fr.frame = frameAt(index);
   frame_.base = outputName(source_, fr.frame);
   fr.files = writer_.imageFiles(frame_.base, source_.render);
-
-  // Frame f is time offset + scale * (f - frameStart) / fps. Cameras, lackeys and lights on
-  // animated nodes follow the pose.
+  // Frame f is time offset + scale * (f - frameStart) / fps.
   fr.time = frameTime(source_, fr.frame);
+}
+
+void Job::setupFrame() {
+  // Cameras, lackeys and lights on animated nodes follow the pose.
+  FrameReport& fr = frame_.report;
   const auto ts = Clock::now();
   if (source_.keyed) shot_ = source_.at(fr.frame);
   if (poser_->animated()) {
@@ -210,8 +272,10 @@ void Job::setupFrame(int index) {
   if (poser_->animated() || source_.keyed) resolveCameras();
 
   // A static shot has the same setup every frame; built per frame all the same (cheap), so
-  // animated cameras and keyed gains need no special case. Warnings once, on the first frame.
-  frame_.projection = FrameProjection::build(setup_, fr.frame, index == 0);
+  // animated cameras and keyed gains need no special case. Warnings once, on the first frame set
+  // up.
+  frame_.projection = FrameProjection::build(setup_, fr.frame, !warned_);
+  warned_ = true;
   fr.stages.shot = secondsSince(ts) - fr.stages.animate - fr.stages.subdivide;
   reportCameras();
 }
@@ -231,9 +295,15 @@ void Job::reportCameras() {
   }
 }
 
-bool Job::outputsExist(const std::vector<fs::path>& files) const {
-  return options_.skipExisting &&
-         std::all_of(files.begin(), files.end(), [](const fs::path& p) { return fs::exists(p); });
+bool Job::outputsExist() const {
+  if (!options_.skipExisting) return false;
+  const auto exists = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::exists(p, ec);
+  };
+  const std::vector<fs::path>& files = frame_.report.files;
+  return std::all_of(files.begin(), files.end(), exists) &&
+         (!writer_.exporting() || exists(writer_.exportFile(frame_.base)));
 }
 
 void Job::deformFrame() {
@@ -274,6 +344,7 @@ void Job::renderFrame() {
   ro.settings = rs;
   ro.threads = options_.threads;
   ro.progress = callbacks_.tileProgress;
+  if (callbacks_.stopRequested) ro.cancelled = [this] { return callbacks_.stopRequested() != 0; };
   // The linear and lackey views are plain linear renders: the boss's eye shades.
   ro.illumination = deformView_ ? shot_.illumination : Illumination::Boss;
   if (deformView_) ro.meshIllumination = meshIllumination(shot_, poser_->scene());  // per object
@@ -285,8 +356,15 @@ void Job::renderFrame() {
   frame_.film = renderer_->render(in, fr.stats);
   if (overview)
     drawLines(frame_.film, viewCamera_, overviewLines(frame_.projection, poser_->scene().bounds));
+  if (deformView_ && shot_.overlayFrames) {
+    // Cross hairs over everything, as the paper's Fig. 6b draws them: no depth test.
+    std::vector<float> depth;
+    depth.swap(frame_.film.depth);
+    drawLines(frame_.film, viewCamera_, bossFrameLines(frame_.projection, poser_->scene().bounds));
+    depth.swap(frame_.film.depth);
+  }
   fr.stats.triangles = report_.triangles;
-  fr.stats.bvhBuildMs = frame_.index == 0 ? report_.bvhBuildMs : 0.0;
+  fr.stats.bvhBuildMs = fr.bvhBuilt ? report_.bvhBuildMs : 0.0;
   fr.stages.render = fr.stats.renderSeconds;
 }
 
@@ -294,11 +372,12 @@ void Job::writeFrame() {
   FrameReport& fr = frame_.report;
   const auto tw = Clock::now();
   FrameMetadata meta;
-  meta.worldToCamera = viewCamera_.view();
-  meta.worldToNDC = viewCamera_.worldToClip();
+  meta.view = viewCamera_.view();
+  meta.worldToClip = viewCamera_.worldToClip();
+  meta.fps = shot_.fps;
   meta.shot = shot_.name;
   meta.frame = fr.frame;
-  writer_.writeImages(fr.files, frame_.film, shot_.render.aovs, meta);
+  writer_.writeImages(fr.files, frame_.film, shot_.render, meta);
   if (writer_.exporting()) {
     const Deformation& d = frame_.deformation;
     fr.exported = writer_.exportFile(frame_.base);
@@ -307,6 +386,11 @@ void Job::writeFrame() {
   }
   fr.writeSeconds = secondsSince(tw);
   fr.stages.write = fr.writeSeconds;
+}
+
+void Job::stopIfAsked() const {
+  if (const int signal = callbacks_.stopRequested ? callbacks_.stopRequested() : 0)
+    throw JobStopped(signal, int(report_.frames.size()));
 }
 
 void Job::finishFrame() {
@@ -386,6 +470,8 @@ Camera Job::chooseView() const {
 std::vector<Light> Job::frameLights() const {
   std::vector<Light> l = poser_->scene().lights;
   l.insert(l.end(), shot_.lights.begin(), shot_.lights.end());
+  // `lights.spot_falloff` is the job's: the scene's spots and the shot's fade alike.
+  for (Light& light : l) light.spotFalloff = source_.spotFalloff;
   l.insert(l.end(), rig_.begin(), rig_.end());
   return l;
 }

@@ -35,7 +35,8 @@ TileRenderer::TileRenderer(const Inputs& inputs, Film& film)
   if (in_.ghosts) cameraBounds_.extend(in_.accels->ghosts()->bounds());
 }
 
-shade::RayCounts TileRenderer::renderTiles(int threads, const ProgressFn& progress) const {
+shade::RayCounts TileRenderer::renderTiles(int threads, const ProgressFn& progress,
+                                           const std::function<bool()>& cancelled) const {
   const RenderSettings& rs = *in_.settings;
   const int ts = rs.tileSize;
   const int tilesX = (rs.width + ts - 1) / ts, tilesY = (rs.height + ts - 1) / ts;
@@ -48,6 +49,7 @@ shade::RayCounts TileRenderer::renderTiles(int threads, const ProgressFn& progre
     shade::RayCounts c;
 #pragma omp for schedule(dynamic, 1)
     for (int tile = 0; tile < tiles; ++tile) {
+      if (cancelled && cancelled()) continue;
       const int x0 = (tile % tilesX) * ts, y0 = (tile / tilesX) * ts;
       renderTile(x0, y0, std::min(x0 + ts, rs.width), std::min(y0 + ts, rs.height), c);
       if (progress) {
@@ -166,6 +168,11 @@ void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
       const float w = (1.0f - coverage[k]) * l.alpha;
       color[k] += w * l.radiance;
       coverage[k] += w;
+      if (in_.aovs.cryptomatte) {
+        const Mesh& mesh = in_.scene->meshes[l.mesh];
+        acc[k].object.add(mesh.objectId, w);
+        acc[k].material.add(mesh.material + 1, w);
+      }
       if (!aovDone[k] && l.alpha > 0.0f) {
         aovDone[k] = true;
         firstHitAovs(l, sample, film_.index(px[k], py[k]), acc[k]);
@@ -246,6 +253,7 @@ inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
     deformedSurface(g, mesh.triangles[prim], l);
   // The material once, seen from the boss (or virtual eye); the BRDF per view (integrator).
   l.s = shade::evaluateMaterial(*in_.scene, mat, in, l.views.dir[0]);
+  if (l.views.count > 1) fadeBackFacingViews(l.s.normal, l.views);
   l.geometricNormal = in.geometricNormal;
   l.eps = trace::rayEpsilon(bounds_, l.position, l.t);
   if (!in_.deformation && !copy) l.seenEps = l.eps;

@@ -1,4 +1,5 @@
 // The shot-file parser: docs/shot-format.md is the reference for every key read here.
+#include <ryan/read_policy.h>
 #include <ryan/shot.h>
 
 #include "shot/camera_spec.h"
@@ -9,14 +10,17 @@
 #include "shot/output_pattern.h"
 #include "shot/projection_spec.h"
 #include "shot/schema.h"
+#include "shot/yaml_syntax.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
-#include <cstdio>
+#include <charconv>
 #include <cstring>
-#include <memory>
+#include <regex>
 #include <system_error>
 
 namespace ryan {
@@ -41,32 +45,40 @@ SourceLocation location(const std::string& file, const YAML::Mark& mark) {
   return mark.is_null() ? location(file) : location(file, mark.line + 1, mark.column + 1);
 }
 
+// Regular files only: a FIFO or a device as the shot would block or never end.
 std::string readFile(const std::filesystem::path& file) {
   const SourceLocation where = location(file.string());
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "rb"), &std::fclose);
-  if (!f) throw InputError(where, fmt::format("cannot open: {}", std::strerror(errno)));
-  std::string text;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
-  if (std::ferror(f.get()))  // e.g. a folder: fopen succeeds, reading fails
-    throw InputError(where, fmt::format("cannot read: {}", std::strerror(errno)));
-  return text;
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(where, fmt::format("cannot read: {}", std::strerror(EISDIR)));
+  std::vector<unsigned char> bytes;
+  std::string why;
+  if (!readRegularFile(file, bytes, why))
+    throw InputError(where, fmt::format("cannot open: {}", why));
+  return std::string(bytes.begin(), bytes.end());
+}
+
+// Frame numbers have a range (docs/shot-format.md "frames") so no frame arithmetic overflows.
+int frameNumber(const Field& f) {
+  const int n = f.asInt();
+  if (n < kMinFrame || n > kMaxFrame)
+    f.fail(fmt::format("expected a frame number from {} to {}, got {}", kMinFrame, kMaxFrame, n));
+  return n;
 }
 
 void readFrames(const Field& f, Shot& s) {
   if (!f) return;
   if (f.isScalar()) {  // `frames: 12`: that one frame
-    s.frameStart = s.frameEnd = f.asInt();
+    s.frameStart = s.frameEnd = frameNumber(f);
     return;
   }
   if (!f.isMap() && !f.isNull())
     f.fail(fmt::format("expected an integer or a map of start, end, fps, got {}", f.describe()));
   const Map m = f.asMap({"start", "end", "fps", "time_offset", "time_scale"});
-  if (const Field start = m["start"]) s.frameStart = start.asInt();
+  if (const Field start = m["start"]) s.frameStart = frameNumber(start);
   s.frameEnd = s.frameStart;  // a lone start renders that frame
   if (const Field end = m["end"]) {
-    s.frameEnd = end.asInt();
+    s.frameEnd = frameNumber(end);
     if (s.frameEnd < s.frameStart)
       end.fail(fmt::format("expected an integer >= {} ('{}'), got {}", s.frameStart,
                            m["start"].key(), end.describe()));
@@ -89,10 +101,18 @@ std::vector<std::size_t> readChoiceSet(const Field& f,
   return out;
 }
 
-void readRender(const Field& f, const Shot& s, RenderSettings& r) {
-  const Map m = f.asMap({"resolution", "samples", "tile_size", "output", "formats", "aovs",
-                         "background", "ambient", "max_bounces"});
+void readRender(const Field& f, Shot& s, RenderSettings& r) {
+  const Map m =
+      f.asMap({"resolution", "samples", "tile_size", "output", "formats", "aovs", "background",
+               "ambient", "max_bounces", "exposure", "view_transform", "png_alpha"});
+  // The one keyable render value: exposure may follow the light through a shot.
+  if (const Field v = m["exposure"].animatable())
+    s.renderKeys.exposure = v.asKeyed<float>(shot::kExposureStops);
+  if (const Field v = m["view_transform"])
+    r.viewTransform =
+        v.asChoice({"standard", "filmic"}) == 0 ? ViewTransform::Standard : ViewTransform::Filmic;
   if (const Field v = m["max_bounces"]) r.maxBounces = v.asInt(IntRange{0, 2});
+  if (const Field v = m["png_alpha"]) r.pngAlpha = v.asBool();
   if (const Field res = m["resolution"]) {
     const std::vector<int> wh = res.asInts(2, IntRange{1, 16384});
     r.width = wh[0];
@@ -116,11 +136,11 @@ void readRender(const Field& f, const Shot& s, RenderSettings& r) {
     if (!r.writeExr && !r.writePng) v.fail("expected at least one of 'exr', 'png', got none");
   }
   if (const Field v = m["aovs"]) {
-    static const Aov aovs[] = {Aov::Depth,    Aov::Normal,  Aov::Albedo,
-                               Aov::ObjectId, Aov::Weights, Aov::Displacement};
+    static const Aov aovs[] = {Aov::Depth,   Aov::Normal,       Aov::Albedo,     Aov::ObjectId,
+                               Aov::Weights, Aov::Displacement, Aov::Cryptomatte};
     r.aovs.clear();
-    for (std::size_t c :
-         readChoiceSet(v, {"depth", "normal", "albedo", "object_id", "weights", "displacement"}))
+    for (std::size_t c : readChoiceSet(v, {"depth", "normal", "albedo", "object_id", "weights",
+                                           "displacement", "cryptomatte"}))
       r.aovs.push_back(aovs[c]);
   }
   if (const Field v = m["background"]) r.background = v.asVec3OrSplat(NumberRange::atLeast(0));
@@ -182,21 +202,25 @@ void readIllumination(const Field& f, Shot& s) {
   }
 }
 
-std::vector<YAML::Node> loadYaml(const std::filesystem::path& file, const std::string& text) {
+// The shot file's one document. yaml-cpp reads it first (its messages are the ones the docs
+// show), one document only: YAML::LoadAll can loop forever (yaml_syntax.h). Then libyaml checks
+// what yaml-cpp accepted.
+YAML::Node loadYaml(const std::filesystem::path& file, const std::string& text) {
   const std::string name = file.string();
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    doc = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // its own message is "bad file"
+    throw InputError(location(name, e.mark),
+                     "YAML syntax error: nested deeper than 2000 levels; refused");
   } catch (const YAML::Exception& e) {
     throw InputError(location(name, e.mark), "YAML syntax error: " + e.msg);
   }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+  if (const auto problem = shot::yamlProblem(text))
+    throw InputError(location(name, problem->line, problem->column), problem->message);
+  if (doc.IsNull())
     throw InputError(location(name, 1, 1), "the shot file is empty; it needs at least 'scene'");
-  if (docs.size() > 1) {
-    throw InputError(location(name, docs[1].Mark()),
-                     "a second YAML document: a shot file holds one");
-  }
-  return docs;
+  return doc;
 }
 
 // The shot as the file gives it, its keyed values evaluated at the first frame.
@@ -205,9 +229,10 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
   const Field root = Field::root(node, name);
   if (!root.isMap())
     root.fail(fmt::format("expected a map of shot keys at the top, got {}", root.describe()));
-  const Map top = root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights",
-                              "default_lights", "illumination", "shadows", "normalize", "lackeys",
-                              "constraints", "subdivision", "overview", "ghosts", "animation"});
+  const Map top =
+      root.asMap({"scene", "shot", "frames", "render", "camera", "boss", "lights", "default_lights",
+                  "illumination", "shadows", "normalize", "lackeys", "constraints", "subdivision",
+                  "overview", "overlay", "ghosts", "animation"});
 
   Shot s;
   s.file = file;
@@ -256,11 +281,7 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
   if (const Field ov = top["overview"])
     s.overview = shot::readCameraSpec(ov.animatable().asMap(shot::cameraKeys()));
 
-  const Field lights = top["lights"].animatable();
-  for (const Field& item : lights.present() ? lights.asList() : std::vector<Field>{}) {
-    s.lightKeys.emplace_back();
-    s.lights.push_back(shot::readLight(item, s.lights.size(), s.lightKeys.back()));
-  }
+  shot::readLights(top["lights"].animatable(), s);
 
   if (const Field v = top["default_lights"]) {
     static const DefaultLights modes[] = {DefaultLights::Auto, DefaultLights::On,
@@ -270,6 +291,12 @@ Shot parse(const std::filesystem::path& file, const YAML::Node& node) {
 
   // The non-linear projection (docs/shot-format.md "Lackeys").
   readIllumination(top["illumination"], s);
+  // Drawn over the boss view (docs/views.md "Overlays"): a name or a list of names.
+  if (const Field v = top["overlay"]) {
+    const std::vector<Field> items = v.isList() ? v.asList() : std::vector<Field>{v};
+    for (const Field& item : items)
+      if (item.asChoice({"frames"}) == 0) s.overlayFrames = true;
+  }
   if (const Field v = top["shadows"])
     s.shadows = v.asChoice({"undeformed", "deformed"}) == 0 ? ShadowSource::Undeformed
                                                             : ShadowSource::Deformed;
@@ -298,7 +325,7 @@ auto guarded(const std::filesystem::path& file, F&& f) {
 
 Shot loadShot(const std::filesystem::path& file) {
   const std::string text = readFile(file);
-  Shot s = guarded(file, [&] { return parse(file, loadYaml(file, text)[0]); });
+  Shot s = guarded(file, [&] { return parse(file, loadYaml(file, text)); });
   // A ghost's parameter is checked now, at the first frame, not when a frame shows it.
   for (const GhostSpec& g : s.ghosts)
     if (!g.parameter.empty()) (void)shot::shotForGhost(s, g, s.frameStart, false);
@@ -321,6 +348,20 @@ std::string outputName(const Shot& shot, int frame) {
     throw InputError(SourceLocation{shot.file.string(), 0, 0, "render.output"}, info.error);
   return fmt::format(fmt::runtime(shot.render.output), fmt::arg("shot", shot.name),
                      fmt::arg("frame", frame));
+}
+
+bool isOutputName(const Shot& shot, const std::string& base, std::span<const int> frames) {
+  const shot::PatternInfo info = shot::checkOutputPattern(shot.render.output);
+  if (!info.error.empty() || frames.empty()) return false;
+  if (!info.hasFrame) return base == outputName(shot, frames.front());
+  std::smatch m;
+  const std::regex re(shot::outputNameRegex(shot.render.output, shot.name));
+  if (!std::regex_match(base, m, re)) return false;
+  int frame = 0;
+  const std::string digits = m[1].str();
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), frame);
+  return ec == std::errc() && end == digits.data() + digits.size() &&
+         std::binary_search(frames.begin(), frames.end(), frame) && outputName(shot, frame) == base;
 }
 
 double frameTime(const Shot& shot, double frame) {

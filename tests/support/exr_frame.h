@@ -6,7 +6,10 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "support/exr_values.h"
+
 #include <gtest/gtest.h>
+#include <glm/glm.hpp>
 
 #include <filesystem>
 #include <string>
@@ -24,7 +27,7 @@ inline int objectId(const std::string& scene, const std::string& node) {
 }
 
 // A frame read back from its EXR, row-major from the top: linear RGB, depth (Z), normal x
-// (N.x) and object id; a channel the file lacks reads 0.
+// (N.X) and object id (id.V); a channel the file lacks reads 0.
 struct ExrFrame {
   int w = 0, h = 0;
   std::vector<float> r, g, b, z, id, nx;
@@ -38,12 +41,13 @@ inline ExrFrame readExrFrame(const std::string& file) {
     ADD_FAILURE() << file << ": " << buf.geterror();
     return f;
   }
+  uintChannelsAsValues(buf);
   const auto& spec = buf.spec();
   f.w = spec.width;
   f.h = spec.height;
   const int cr = spec.channelindex("R"), cg = spec.channelindex("G"), cb = spec.channelindex("B");
-  const int cz = spec.channelindex("Z"), ci = spec.channelindex("id");
-  const int cn = spec.channelindex("N.x");
+  const int cz = spec.channelindex("Z"), ci = spec.channelindex("id.V");
+  const int cn = spec.channelindex("N.X");
   std::vector<float> px(std::size_t(spec.nchannels));
   for (int y = 0; y < f.h; ++y)
     for (int x = 0; x < f.w; ++x) {
@@ -57,6 +61,15 @@ inline ExrFrame readExrFrame(const std::string& file) {
       f.nx.push_back(at(cn));
     }
   return f;
+}
+
+// A 4x4 matrix attribute of an EXR's header (worldToNDC, worldToCamera); identity if absent.
+inline glm::mat4 readExrMatrix(const std::string& file, const std::string& name) {
+  glm::mat4 m(1.0f);
+  OIIO::ImageBuf buf(file);
+  if (!buf.init_spec(file, 0, 0) || !buf.spec().getattribute(name, OIIO::TypeMatrix44, &m[0][0]))
+    ADD_FAILURE() << file << ": no " << name << " attribute";
+  return m;
 }
 
 }  // namespace ryan::test

@@ -1,5 +1,5 @@
 // The job's files (src/io/frame_writer.h): names, folder checks, the exported bytes and the
-// --stats JSON (docs/cli.md "Statistics file").
+// --stats JSON (docs/output.md "Statistics file": its keys against that table).
 #include "io/frame_writer.h"
 
 #include <ryan/error.h>
@@ -8,7 +8,12 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <set>
+#include <string>
 
 namespace ryan {
 namespace {
@@ -66,7 +71,7 @@ TEST(FrameWriter, StatisticsHoldEveryFrameSoFar) {
   none.writeStats(report);  // no --stats: no file
   EXPECT_EQ(dir.entries(), std::vector<std::string>{});
 
-  const FrameWriter writer(dir.path(), "", dir / "stats.json");
+  FrameWriter writer(dir.path(), "", dir / "stats.json");
   report.shot = "demo";
   report.triangles = 12;
   report.animated = true;
@@ -117,5 +122,91 @@ TEST(FrameWriter, StatisticsHoldEveryFrameSoFar) {
   EXPECT_FALSE(j["frames"][1].contains("exported"));
 }
 
+// Every key path of `j` ("frames[].cameras[].S"): an object's keys below `prefix`, an array
+// of objects as `prefix[]`; an array of numbers or strings is one key.
+void keyPaths(const nlohmann::json& j, const std::string& prefix, std::set<std::string>& out) {
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      const std::string path = prefix.empty() ? key : prefix + "." + key;
+      out.insert(path);
+      keyPaths(value, path, out);
+    }
+  } else if (j.is_array()) {
+    for (const auto& e : j) keyPaths(e, prefix + "[]", out);
+  }
+}
+
+// The first column of docs/output.md's "Statistics file" table.
+std::set<std::string> documentedKeys() {
+  std::ifstream in(fs::path(RYAN_SOURCE_DIR) / "docs/output.md");
+  std::set<std::string> keys;
+  bool inSection = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("## ", 0) == 0) inSection = line == "## Statistics file";
+    if (!inSection || line.rfind("| `", 0) != 0) continue;
+    keys.insert(line.substr(3, line.find('`', 3) - 3));
+  }
+  return keys;
+}
+
+// The file of a job with every optional part (an exported frame, a lackey's A, a skipped
+// frame) has exactly the keys docs/output.md lists, and says its schema.
+TEST(FrameWriter, StatisticsKeysAreTheDocumentedOnes) {
+  ScratchDir dir;
+  FrameWriter writer(dir.path(), dir / "export", dir / "stats.json");
+  RunReport report;
+  report.shot = "demo";
+  FrameReport f;
+  f.files = {dir / "demo.0001.exr"};
+  f.exported = dir / "export" / "demo.0001.glb";
+  f.cameras.push_back({"boss", glm::mat4(1.0f), std::nullopt});
+  f.cameras.push_back({"side", glm::mat4(1.0f), glm::dmat4(1.0)});
+  report.frames.push_back(f);
+  FrameReport skipped;
+  skipped.skipped = true;
+  report.frames.push_back(skipped);
+  writer.writeStats(report);
+  const auto j = nlohmann::json::parse(readText(dir / "stats.json"));
+  EXPECT_EQ(j["schema"], kStatsSchema);
+  EXPECT_EQ(kStatsSchema, 1);
+
+  std::set<std::string> written;
+  keyPaths(j, "", written);
+  const std::set<std::string> documented = documentedKeys();
+  ASSERT_GT(documented.size(), 30u) << "the table was found";
+  for (const std::string& key : written)
+    EXPECT_EQ(documented.count(key), 1u) << key << " is written but not documented";
+  for (const std::string& key : documented)
+    EXPECT_EQ(written.count(key), 1u) << key << " is documented but not written";
+}
+
 }  // namespace
+TEST(FrameWriter, StatisticsAreAppendedInPlaceAndValidAfterEveryFrame) {
+  // Whole once, then each frame appended where the old tail was: the file is never replaced
+  // (same inode), so a frame costs the same however many came before, and it parses each time.
+  ScratchDir dir;
+  FrameWriter writer(dir.path(), "", dir / "stats.json");
+  RunReport report;
+  report.shot = "a-much-longer-shot-name-first";
+  std::uint64_t inode = 0;
+  for (int k = 1; k <= 40; ++k) {
+    FrameReport f;
+    f.frame = k;
+    f.stats.primaryRays = std::uint64_t(k) * 1000003;
+    report.frames.push_back(f);
+    if (k == 20) report.shot = "short";  // the tail gets shorter: padded, still valid
+    writer.writeStats(report);
+    const auto j = nlohmann::json::parse(readText(dir / "stats.json"));
+    ASSERT_EQ(j["frames"].size(), std::size_t(k));
+    EXPECT_EQ(j["frames"][k - 1]["frame"], k);
+    EXPECT_EQ(j["frames"][k - 1]["primary_rays"], std::uint64_t(k) * 1000003);
+    EXPECT_EQ(j["shot"], k < 20 ? "a-much-longer-shot-name-first" : "short");
+    struct stat st {};
+    ASSERT_EQ(::stat((dir / "stats.json").c_str(), &st), 0);
+    const std::uint64_t now = st.st_ino;
+    if (k == 1) inode = now;
+    EXPECT_EQ(now, inode) << "frame " << k << " rewrote the whole file";
+  }
+}
+
 }  // namespace ryan

@@ -43,7 +43,8 @@ TEST_F(ShotErrors, UnknownKeyFarFromEveryAllowedKeyListsThem) {
             at(2, 1,
                "key 'exposure': unknown key; expected one of 'scene', 'shot', 'frames', 'render', "
                "'camera', 'boss', 'lights', 'default_lights', 'illumination', 'shadows', "
-               "'normalize', 'lackeys', 'constraints', 'subdivision', 'overview', 'ghosts', "
+               "'normalize', 'lackeys', 'constraints', 'subdivision', 'overview', 'overlay', "
+               "'ghosts', "
                "'animation'"));
 }
 
@@ -325,10 +326,11 @@ TEST_F(ShotErrors, FormatsAndAovs) {
             at(3, 18, "key 'render.formats[1]': expected one of 'exr', 'png', got \"jpg\""));
   EXPECT_EQ(errorOf("scene: model.glb\nrender:\n  formats: [png, png]\n"),
             at(3, 18, "key 'render.formats[1]': 'png' is listed twice"));
-  EXPECT_EQ(errorOf("scene: model.glb\nrender:\n  aovs: [depth, normals]\n"),
-            at(3, 17,
-               "key 'render.aovs[1]': expected one of 'depth', 'normal', 'albedo', 'object_id', "
-               "'weights', 'displacement', got \"normals\"; did you mean 'normal'?"));
+  EXPECT_EQ(
+      errorOf("scene: model.glb\nrender:\n  aovs: [depth, normals]\n"),
+      at(3, 17,
+         "key 'render.aovs[1]': expected one of 'depth', 'normal', 'albedo', 'object_id', "
+         "'weights', 'displacement', 'cryptomatte', got \"normals\"; did you mean 'normal'?"));
 }
 
 TEST_F(ShotErrors, DefaultLightsChoice) {
