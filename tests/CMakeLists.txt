@@ -12,7 +12,9 @@ target_compile_definitions(ryan_test_support INTERFACE
   RYAN_GLTF_SAMPLES="${RYAN_GLTF_SAMPLES}"
   RYAN_BINARY_DIR="${CMAKE_BINARY_DIR}"
   RYAN_CLI="$<TARGET_FILE:ryanrender>")
-target_link_libraries(ryan_test_support INTERFACE GTest::gtest_main GTest::gmock)
+# The tests read images back with OpenImageIO (the renderer itself only loads it to write PNG).
+target_link_libraries(ryan_test_support INTERFACE GTest::gtest_main GTest::gmock
+                                                  OpenImageIO::OpenImageIO)
 
 # One unit-test binary per stage: tests/unit/<stage>/*.cpp, labelled "unit".
 function(ryan_unit_tests stage)
@@ -32,7 +34,7 @@ ryan_unit_tests(projection)
 ryan_unit_tests(trace)
 ryan_unit_tests(shade)
 ryan_unit_tests(geometry)
-ryan_unit_tests(io)
+ryan_unit_tests(io PkgConfig::OpenColorIO)  # view_transform_test validates the config
 ryan_unit_tests(render ryan_cli)  # overview_test parses --view
 ryan_unit_tests(cli)
 

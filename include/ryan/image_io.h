@@ -1,4 +1,5 @@
-// Writing frames with OpenImageIO. Every write goes to a temporary file in the same folder
+// Writing frames: EXR through OpenEXR, PNG through OpenImageIO (loaded only when a PNG is
+// written: src/io/oiio_module.h). Every write goes to a temporary file in the same folder
 // and is renamed over the final name: a killed render never leaves a partial frame.
 #pragma once
 
@@ -29,10 +30,11 @@ struct FrameMetadata {
 
 // Linear half RGBA plus the AOV channels asked for, every AOV named `pass.channel` so that
 // compositors (Blender, Nuke) see it as a pass (docs/output.md has the table): Z (float),
-// N.X N.Y N.Z, albedo.R/G/B, id.V (float), weight_<LACKEY>.V per Film::weightNames (float,
+// N.X N.Y N.Z, albedo.R/G/B, id.V (UINT), weight_<LACKEY>.V per Film::weightNames (float,
 // the name sanitised to [A-Za-z0-9_]), displacement.V (float). The header carries the
 // OpenEXR standard camera attributes (worldToCamera, worldToNDC), framesPerSecond and the
-// Rec.709 chromaticities. Throws RenderError naming the file on failure.
+// Rec.709 chromaticities, Cryptomatte's manifests and, with id.V, the OpenEXR idManifest of
+// the object names. Throws RenderError naming the file on failure.
 void writeExr(const std::filesystem::path& file, const Film& film, const std::vector<Aov>& aovs,
               const FrameMetadata& meta);
 

@@ -305,6 +305,7 @@ void Subdivider::Impl::refinePositions(const Mesh& posed, std::vector<glm::vec3>
   const std::size_t n = outToVertex.size();
   refined.resize(vertexStencils.count());
   vertexStencils.apply(&posed.positions[0].x, &refined[0].x, 3);
+  out.positions.reserve(n + 1);  // slack for Embree's in-place reads (trace::AccelOptions)
   out.positions.resize(n);
   const glm::vec3* src = refined.data();
   glm::vec3* dst = out.positions.data();

@@ -118,6 +118,7 @@ Masks renderIds(const std::string& shot, ryan::ViewSpec::Kind view, const std::s
   Masks m;
   OIIO::ImageBuf buf(report.frames.at(0).files.at(0).string());
   EXPECT_TRUE(buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << buf.geterror();
+  ryan::test::uintChannelsAsValues(buf);
   const int c = buf.spec().channelindex("id.V");
   EXPECT_GE(c, 0);
   m.width = buf.spec().width;

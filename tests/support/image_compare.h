@@ -7,6 +7,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include "support/exr_values.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -73,6 +75,7 @@ inline bool readFloat(const std::string& file, OIIO::ImageBuf& image, std::strin
     error = fmt::format("cannot read {}: {}", file, image.geterror());
     return false;
   }
+  uintChannelsAsValues(image);
   return true;
 }
 

@@ -1,0 +1,20 @@
+// The entries of libryan_oiio.so (src/io/oiio_module.h has their contracts), one file each.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace ryan::io::oiio {
+
+// Copies `message` into `error` (truncated, NUL-terminated) and returns 1: every entry's
+// failure.
+int fail(const std::string& message, char* error, std::size_t errorSize);
+
+int writePng(const char* file, int width, int height, int channels, const std::uint8_t* pixels,
+             const char* software, char* error, std::size_t errorSize);
+
+int displayView(const char* configYaml, const char* from, const char* display, const char* view,
+                float* rgb, std::size_t pixels, char* error, std::size_t errorSize);
+
+}  // namespace ryan::io::oiio
