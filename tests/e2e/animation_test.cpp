@@ -48,7 +48,10 @@ TEST(Animation, FrameAloneEqualsFrameInSequence) {
   const fs::path model = sample("BoxAnimated/glTF-Binary/BoxAnimated.glb");
   if (!fs::exists(model)) GTEST_SKIP() << "glTF samples folder " << RYAN_GLTF_SAMPLES << " absent";
   const fs::path dir = scratch();
-  const fs::path shot = writeShot(dir, model);
+  // From above: the default camera looks at the box's front face, which hides the inner
+  // box that moves.
+  const fs::path shot =
+      writeShot(dir, model, "camera: {eye: [1.2, 1.6, 2], target: [0, 0, 0], fov: 40}\n");
   std::string out;
   ASSERT_EQ(runCli(quote(shot.string()) + " -o " + quote((dir / "seq").string()) +
                        " --frames 1-6 -q --stats " + quote((dir / "seq.json").string()),

@@ -4,6 +4,7 @@
 // `--view weights` tints each lackey's surfaces with its hue and the rest grey, the legend in
 // the EXR header and in the log; `--view overview:weights` tints the undeformed scene alike.
 #include "support/cli.h"
+#include "support/exr_values.h"
 
 #include <ryan/scene.h>
 
@@ -48,7 +49,11 @@ struct Frame {
 
 Frame renderView(const std::string& view, const fs::path& dir, const std::string& aovs,
                  const std::string& resolution, std::string* log = nullptr) {
-  const fs::path out = dir / view.substr(0, view.find(':'));
+  // A folder per view: OpenImageIO's image cache would hand back an earlier read of the
+  // same file name.
+  std::string folder = view;
+  std::replace(folder.begin(), folder.end(), ':', '_');
+  const fs::path out = dir / folder;
   const RunResult run = runCli(q(kShot) + " -o " + q(out) + " --format exr --resolution " +
                                resolution + " --aov " + aovs + " --view " + view);
   EXPECT_EQ(run.exitCode, 0) << run.output;
@@ -60,6 +65,7 @@ Frame renderView(const std::string& view, const fs::path& dir, const std::string
     ADD_FAILURE() << file << ": " << buf.geterror();
     return f;
   }
+  ryan::test::uintChannelsAsValues(buf);  // id.V is UINT
   const OIIO::ImageSpec& spec = buf.spec();
   f.legend = spec.get_string_attribute("ryanrender:weightLegend");
   const int ci = spec.channelindex("id.V"), cc = spec.channelindex("weight_crate.V"),

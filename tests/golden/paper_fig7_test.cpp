@@ -7,6 +7,7 @@
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
 #include "render/sampling.h"
 #include "support/exr_frame.h"
+#include "support/exr_values.h"
 #include "support/golden.h"
 
 #include <ryan/boss_camera.h>
@@ -97,6 +98,7 @@ std::vector<Sample> undeformedWeights(const std::string& term) {
     ADD_FAILURE() << buf.geterror();
     return out;
   }
+  ryan::test::uintChannelsAsValues(buf);  // id.V is UINT
   const OIIO::ImageSpec& spec = buf.spec();
   const int cz = spec.channelindex("Z"), ci = spec.channelindex("id.V"),
             cw = spec.channelindex("weight_side.V");
