@@ -50,8 +50,8 @@ void addFigure(GltfBuilder& b, const std::string& prefix, glm::vec3 at, int body
             at);
   const MeshData head = makeUvSphere(0.13f, 16, 32);
   const glm::vec3 headAt = at + glm::vec3(0.0f, 1.33f, 0.0f);
-  b.addNode(prefix + "Head", b.addMesh(prefix + "Head", head, headMat, painted(head, headAt, paint)),
-            headAt);
+  b.addNode(prefix + "Head",
+            b.addMesh(prefix + "Head", head, headMat, painted(head, headAt, paint)), headAt);
 }
 
 // Appends `n` elements of `components` floats to buffer 0 as an accessor (animation data:

@@ -37,8 +37,8 @@ struct FirstLook {
 
 FirstLook render(const fs::path& model, const fs::path& dir) {
   const fs::path out = dir / model.stem();
-  const RunResult r =
-      runCli(q(model) + " -o " + q(out) + " --format both --aov albedo --resolution 160x120 --spp 4 -q");
+  const RunResult r = runCli(q(model) + " -o " + q(out) +
+                             " --format both --aov albedo --resolution 160x120 --spp 4 -q");
   EXPECT_EQ(r.exitCode, 0) << model << ": " << r.output;
   FirstLook look;
   const fs::path png = out / (model.stem().string() + ".0001.png");
@@ -84,14 +84,16 @@ FirstLook render(const fs::path& model, const fs::path& dir) {
 
 // Lit (over the model's pixels the mean display luminance is above 0.2, or the render's linear
 // luminance is at least 0.4 of its albedo's: a white Lambertian surface facing the key reads
-// 0.8 of it; a dark material stays dark however it is lit), centred (the middle of its covered box within 10 % of the image
-// centre) and framed (it spans at least 60 % of the image on its longer side).
+// 0.8 of it; a dark material stays dark however it is lit), centred (the middle of its covered box
+// within 10 % of the image centre) and framed (it spans at least 60 % of the image on its longer
+// side).
 void expectFirstLook(const fs::path& model, const fs::path& dir) {
   const FirstLook l = render(model, dir);
   const double cx = 0.5 * (l.x0 + l.x1), cy = 0.5 * (l.y0 + l.y1);
   const double span = std::max(l.x1 - l.x0, l.y1 - l.y0);
   std::cout << model.filename().string() << ": coverage " << l.coverage << ", mean luminance "
-            << l.meanLuminance << ", lit fraction " << l.litFraction << ", centre (" << cx << ", " << cy << "), span " << span << "\n";
+            << l.meanLuminance << ", lit fraction " << l.litFraction << ", centre (" << cx << ", "
+            << cy << "), span " << span << "\n";
   EXPECT_GT(l.coverage, 0.02) << model;
   // Either bar: VertexColorTest's navy material is dark however it is lit (display 0.14, lit
   // fraction 0.72); SimpleSkin's lit fraction reads 0.2 while it displays at 0.48.
