@@ -29,11 +29,13 @@ cp "$work/1/character.0001.png" "$out/authoring-1-first-look.png"
 "$ryan" "$work/shot.yaml" -o "$work/2" -q
 cp "$work/2/shot.0001.png" "$out/authoring-2-boss.png"
 
-# Step 3: the orbit lackey on the head joint, and the overview of its cameras.
+# Step 3: the orbit lackey on the head joint, the overview of its cameras, where it acts.
 "$ryan" "$work/face.yaml" -o "$work/3" -q
 cp "$work/3/face.0001.png" "$out/authoring-3-face.png"
 "$ryan" "$work/face.yaml" -o "$work/3o" --view overview -q
 cp "$work/3o/face.0001.png" "$out/authoring-3-overview.png"
+"$ryan" "$work/face.yaml" -o "$work/3w" --view weights -q
+cp "$work/3w/face.0001.png" "$out/authoring-3-weights.png"
 
 # Step 4: a lackey aimed by hand moves the head off the neck; a position constraint pins it.
 "$ryan" "$work/aimed.yaml" -o "$work/4a" -q

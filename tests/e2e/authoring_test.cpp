@@ -77,10 +77,11 @@ TEST(Authoring, TheWalkthroughImagesAreGeneratedAndShowEachStep) {
   const Image boss = load(out / "authoring-2-boss.png");
   const Image face = load(out / "authoring-3-face.png");
   const Image overview = load(out / "authoring-3-overview.png");
+  const Image weights = load(out / "authoring-3-weights.png");
   const Image aimed = load(out / "authoring-4-aimed.png");
   const Image pinned = load(out / "authoring-4-pinned.png");
   const Image keyed = load(out / "authoring-5-keyed.png");
-  for (const Image* i : {&first, &boss, &face, &overview, &aimed, &pinned}) {
+  for (const Image* i : {&first, &boss, &face, &overview, &weights, &aimed, &pinned}) {
     EXPECT_EQ(i->width, 480);
     EXPECT_EQ(i->height, 360);
   }
@@ -106,6 +107,22 @@ TEST(Authoring, TheWalkthroughImagesAreGeneratedAndShowEachStep) {
   EXPECT_GT(dOverview, 0.02);
   EXPECT_LT(dKeyed1, 1e-4);
   EXPECT_GT(dKeyed24, 0.001);
+
+  // The weights view: the head (the face lackey's weight, its hue cyan) is a patch of cyan,
+  // and most of the image (the body, the floor, the background) is grey.
+  int cyan = 0, grey = 0;
+  for (int y = 0; y < weights.height; ++y)
+    for (int x = 0; x < weights.width; ++x) {
+      const float r = weights.at(x, y, 0), g = weights.at(x, y, 1), b = weights.at(x, y, 2);
+      cyan += r < 0.05f && b > 0.1f && g > 0.6f * b && g < b;
+      grey += std::abs(r - g) < 0.01f && std::abs(g - b) < 0.01f;
+    }
+  const double pixels = double(weights.width) * weights.height;
+  std::cout << "weights view: " << 100.0 * cyan / pixels << " % cyan, " << 100.0 * grey / pixels
+            << " % grey\n";
+  EXPECT_GT(cyan / pixels, 0.003) << "the head should be cyan";
+  EXPECT_LT(cyan / pixels, 0.1) << "only the head should be cyan";
+  EXPECT_GT(grey / pixels, 0.8);
 
   // The page quotes every shot in full and names every image.
   const std::string page = readText(fs::path(RYAN_SOURCE_DIR) / "docs/authoring.md");
