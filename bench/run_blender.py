@@ -18,11 +18,23 @@ import tempfile
 import time
 
 
-def timed(cmd):
+def blender_env(blender):
+    """The environment for Blender: its own directory first on PATH. Debian's Blender embeds
+    the system's Python and takes its home from the first `python3` on PATH, so under a
+    pyenv or venv interpreter (whose bin directory comes first) it would miss the system's
+    numpy, which its glTF importer needs."""
+    env = dict(os.environ)
+    env["PATH"] = os.pathsep.join([os.path.dirname(os.path.realpath(blender)), env.get("PATH", "")])
+    env.pop("PYTHONHOME", None)
+    return env
+
+
+def timed(cmd, env=None):
     t0 = time.monotonic()
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if r.returncode != 0:
-        sys.exit(f"run_blender: {' '.join(cmd)} failed ({r.returncode}):\n{r.stderr[-2000:]}")
+        out = (r.stderr or r.stdout)[-2000:]
+        sys.exit(f"run_blender: {' '.join(cmd)} failed ({r.returncode}):\n{out}")
     return time.monotonic() - t0
 
 
@@ -39,13 +51,14 @@ def compare(build, spp=4, threads=2, pairs=3):
     here = os.path.dirname(os.path.abspath(__file__))
     with tempfile.TemporaryDirectory() as tmp:
         blend = os.path.join(tmp, "bench.blend")
+        env = blender_env(blender)
         timed([blender, "-b", "--factory-startup", "--python-exit-code", "1", "--python",
                os.path.join(here, "blender_scene.py"), "--", os.path.abspath(scene), blend,
-               str(spp), str(threads)])
+               str(spp), str(threads)], env)
         ours = [cli, scene, "-o", tmp, "--resolution", "1280x720", "--spp", str(spp),
                 "--threads", str(threads), "--format", "exr", "--quiet"]
         cycles = [blender, "-b", blend, "-o", os.path.join(tmp, "cycles_#"), "-f", "1"]
-        walls = [(timed(ours), timed(cycles)) for _ in range(pairs)]
+        walls = [(timed(ours), timed(cycles, env)) for _ in range(pairs)]
     return (statistics.median(a for a, _ in walls), statistics.median(b for _, b in walls),
             statistics.median(b / a for a, b in walls))
 
