@@ -19,9 +19,12 @@ lackeys with centre-of-interest and direction weights), then:
 Speed is measured here, never asserted in a test.
 With --busy a competing process spins on one core during the renders (the issue's "another
 process holding one core"), and the 2-thread / 1-thread seconds per frame are printed.
+bench/run_bench.py calls measure() and puts sequence_row() into the issue's table.
 Usage: bench/run_sequence.py --build build/release [--threads 1,2] [--busy]
-                             [--skip-google-benchmark]
+                             [--skip-google-benchmark] [--frames 48]
 """
+from __future__ import annotations
+
 import argparse
 import json
 import os
@@ -30,19 +33,43 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import dataclass, field
 
 WIDTH, HEIGHT, SPP = 640, 360, 4
 STAGES = ("shot", "animate", "subdivide", "deform", "ghosts", "bvh", "render", "write")
 
 
-def run(cmd, env=None):
+@dataclass
+class SequenceResult:
+    """What bench/run_bench.py's table takes from a sequence run."""
+
+    frames: int
+    busy: bool
+    triangles: int
+    vertices: int | None = None  # of the refined scene (bench_sequence), None without it
+    per_frame: dict[int, float] = field(default_factory=dict)  # threads -> median s/frame
+
+
+def sequence_row(r: SequenceResult) -> tuple[str, str, str]:
+    """The issue's last row: 2 threads against 1, median seconds per frame (frames 2..N)."""
+    figure = (f"{r.frames}-frame sequence, 2 threads vs 1"
+              + (", one core busy" if r.busy else ", machine as it is"))
+    if 1 in r.per_frame and 2 in r.per_frame:
+        two, one = r.per_frame[2], r.per_frame[1]
+        now = f"{two:.2f} vs {one:.2f} s/frame ({two / one:.2f})"
+    else:
+        now = "needs --threads 1,2"
+    return figure, now, "never slower"
+
+
+def run(cmd: list[str], env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
     r = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if r.returncode != 0:
         sys.exit(f"run_sequence: {' '.join(cmd)} failed ({r.returncode}):\n{r.stderr}")
     return r
 
 
-def frame_stages(fr):
+def frame_stages(fr: dict) -> dict[str, float]:
     """Seconds per stage of one frame: --stats "stages" when the build has them, else what
     the older per-frame fields say (animate_seconds holds posing and subdivision; deform and
     the shot's cameras are then not measured and show as "unmeasured")."""
@@ -57,7 +84,8 @@ def frame_stages(fr):
     return s
 
 
-def render_sequence(cli, shot, frames, threads, tmp):
+def render_sequence(cli: str, shot: str, frames: int, threads: int,
+                    tmp: str) -> tuple[dict, float]:
     stats = os.path.join(tmp, f"stats{threads}.json")
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     t0 = time.monotonic()
@@ -69,77 +97,75 @@ def render_sequence(cli, shot, frames, threads, tmp):
         return json.load(f), wall
 
 
-def google_benchmark(bench, shot, out):
-    env = dict(os.environ, RYAN_BENCH_SEQUENCE_SCENE=os.path.abspath(shot))
-    run([bench, f"--benchmark_out={out}", "--benchmark_out_format=json",
-         "--benchmark_min_time=0.2", "--benchmark_repetitions=3"], env=env)
-    with open(out) as f:
-        report = json.load(f)
-    ms = {}
+def parse_google_benchmark(report: dict) -> tuple[dict[str, float], dict[str, float]]:
+    """(best real time in ms, counters) per benchmark name of a Google Benchmark JSON report
+    ("BM_Weights/2/real_time" -> "BM_Weights/2"); aggregates and errors are left out. The
+    best of the repetitions: the machine is shared, the noise only adds time."""
+    ms: dict[str, float] = {}
+    counters: dict[str, float] = {}
     for b in report["benchmarks"]:
         if b.get("run_type", "iteration") != "iteration" or "error_occurred" in b:
             continue
         unit = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b.get("time_unit", "ns")]
-        # "BM_Weights/2/real_time" -> "BM_Weights/2"
         name = b["name"].replace("/real_time", "").replace("/manual_time", "")
-        # The best of the repetitions: the machine is shared, the noise only adds time.
         ms[name] = min(ms.get(name, float("inf")), b["real_time"] * unit)
-    return ms
+        if "vertices" in b:
+            counters["vertices"] = b["vertices"]
+    return ms, counters
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--build", default="build/release", help="CMake build folder (release)")
-    ap.add_argument("--threads", default="2", help="comma-separated thread counts (default 2)")
-    ap.add_argument("--frames", type=int, default=48, help="frames of the sequence (default 48)")
-    ap.add_argument("--busy", action="store_true",
-                    help="a competing process spins on one core during the renders")
-    ap.add_argument("--skip-google-benchmark", action="store_true",
-                    help="only the CLI figures (no weights/deform split)")
-    args = ap.parse_args()
-    build = args.build
-    cli = os.path.join(build, "ryanrender")
-    gen = os.path.join(build, "tools", "make_sequence_scene")
-    bench = os.path.join(build, "bench", "bench_sequence")
-    folder = os.path.join(build, "bench", "sequence")
+def google_benchmark(bench: str, shot: str, out: str) -> tuple[dict[str, float],
+                                                               dict[str, float]]:
+    env = dict(os.environ, RYAN_BENCH_SEQUENCE_SCENE=os.path.abspath(shot))
+    run([bench, f"--benchmark_out={out}", "--benchmark_out_format=json",
+         "--benchmark_min_time=0.2", "--benchmark_repetitions=3"], env=env)
+    with open(out) as f:
+        return parse_google_benchmark(json.load(f))
+def prepare_scene(gen: str, folder: str, frames: int) -> str:
+    """The shot of tools/make_sequence_scene in `folder`, regenerated whenever the generator
+    is newer than the scene or the frame count changed."""
     shot = os.path.join(folder, "sequence.yaml")
-    for exe in (cli, gen):
-        if not os.path.exists(exe):
-            sys.exit(f"run_sequence: {exe} not found; build the release preset first")
-    thread_counts = [int(t) for t in args.threads.split(",") if t.strip()]
-    # Regenerated whenever the generator is newer than the scene or the frame count changed.
-    marker = os.path.join(folder, f"frames{args.frames}")
+    marker = os.path.join(folder, f"frames{frames}")
     if (not os.path.exists(shot) or not os.path.exists(marker)
             or os.path.getmtime(gen) > os.path.getmtime(shot)):
         os.makedirs(folder, exist_ok=True)
         for f in os.listdir(folder):
             if f.startswith("frames"):
                 os.remove(os.path.join(folder, f))
-        print(run([gen, folder, "--frames", str(args.frames)]).stdout.strip())
+        print(run([gen, folder, "--frames", str(frames)]).stdout.strip())
         open(marker, "w").close()
+    return shot
 
-    ms = {}
-    if not args.skip_google_benchmark and os.path.exists(bench):
-        ms = google_benchmark(bench, shot, os.path.join(folder, "bench_sequence.json"))
 
-    print(f"ryanrender sequence benchmark: {shot}, {args.frames} frames, {WIDTH}x{HEIGHT}, "
-          f"{SPP} spp, {os.cpu_count()} cores, load average "
-          f"{' '.join(f'{x:.1f}' for x in os.getloadavg())}")
+def render_all(cli: str, shot: str, frames: int, thread_counts: list[int],
+               busy: bool) -> list[tuple[int, dict, float]]:
+    """(threads, --stats, job wall s) per thread count; with `busy` a competing process spins
+    on one core meanwhile."""
     runs = []
-    busy = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if args.busy else None
+    spinner = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if busy else None
     try:
         with tempfile.TemporaryDirectory() as tmp:
             for threads in thread_counts:
-                runs.append((threads,) + render_sequence(cli, shot, args.frames, threads, tmp))
+                runs.append((threads,) + render_sequence(cli, shot, frames, threads, tmp))
     finally:
-        if busy:
-            busy.kill()
-            busy.wait()
+        if spinner:
+            spinner.kill()
+            spinner.wait()
+    return runs
 
+
+def median_frame_seconds(stats: dict) -> float:
+    """Median seconds per frame of the frames after the first (which builds both BVHs)."""
+    frames = stats["frames"][1:] or stats["frames"]
+    return statistics.median(sum(frame_stages(fr).values()) for fr in frames)
+
+
+def print_runs(runs: list[tuple[int, dict, float]], frames_wanted: int,
+               have_stages: bool) -> list[tuple[int, list[dict[str, float]]]]:
+    """The per-thread-count table; returns each run's per-frame stage seconds."""
     s0 = runs[0][1]
-    print(f"\nCLI (--frames 1-{args.frames}): {s0['triangles']} triangles after subdivision, "
+    print(f"\nCLI (--frames 1-{frames_wanted}): {s0['triangles']} triangles after subdivision, "
           f"load {s0['load_seconds']:.2f} s")
-    have_stages = all("stages" in fr for fr in s0["frames"])
     if not have_stages:
         print("  (this build's --stats has no \"stages\": deform and the shot's cameras are not"
               " measured per frame; they show as 'unmeasured')")
@@ -164,25 +190,23 @@ def main():
               f"{s['bvh_build_ms']:>13.0f} {statistics.median(refits):>13.1f} "
               f"{frames[0]['deformed_bvh_ms']:>18.0f} {statistics.median(drefits):>18.1f}")
         shares.append((threads, per))
+    return shares
 
-    per_frame = {threads: statistics.median(
-        sum(frame_stages(fr).values()) for fr in s["frames"][1:] or s["frames"])
-        for threads, s, _ in runs}
-    if 1 in per_frame and 2 in per_frame:
-        print(f"2 threads / 1 thread, median s/frame{' (one core busy)' if args.busy else ''}: "
-              f"{per_frame[2]:.3f} / {per_frame[1]:.3f} = {per_frame[2] / per_frame[1]:.2f} "
-              "(goal: never above 1)")
 
+def weights_ratio(ms: dict[str, float], threads: int) -> float | None:
+    """BM_Weights / BM_DeformScene: the weights' part of the fused deform stage."""
+    w, d = ms.get(f"BM_Weights/{threads}"), ms.get(f"BM_DeformScene/{threads}")
+    return min(1.0, w / d) if w and d else None
+
+
+def print_shares(shares: list[tuple[int, list[dict[str, float]]]], ms: dict[str, float],
+                 frames: int, have_stages: bool) -> None:
     # The deform stage split by the Google Benchmark ratio of the work itself: one thread,
     # since with 2 threads on a shared machine deformScene's per-mesh parallel regions mostly
     # measure waits for a descheduled thread (printed below for comparison).
-    def split(threads):
-        w, d = ms.get(f"BM_Weights/{threads}"), ms.get(f"BM_DeformScene/{threads}")
-        return min(1.0, w / d) if w and d else None
-    ratio = split(1)
-
+    ratio = weights_ratio(ms, 1)
     print("\nshare of each stage, frames 2-{0} (frame 1 builds both BVHs){1}:".format(
-        args.frames, "; deform = weights + deformation" if not ms else ""))
+        frames, "; deform = weights + deformation" if not ms else ""))
     names = [k for k in STAGES if k != "deform"]
     cols = ["shot", "animate", "subdivide", "weights", "deform"] + names[3:]
     if not have_stages:
@@ -197,18 +221,70 @@ def main():
         print(f"{threads:>8} " + " ".join(f"{100 * sums[c] / total:>9.1f}%" for c in cols))
         print(f"{'ms/frame':>8} " + " ".join(f"{1e3 * sums[c] / len(steady):>10.1f}" for c in cols))
 
+
+def print_google(ms: dict[str, float]) -> None:
+    print("\nbench_sequence (one posed frame, Google Benchmark, ms):")
+    for name in ("BM_PoseScene/2", "BM_Subdivide/2", "BM_Weights/1", "BM_Weights/2",
+                 "BM_DeformScene/1", "BM_DeformScene/2", "BM_BuildUndeformed",
+                 "BM_RefitUndeformed", "BM_BuildDeformed", "BM_RefitDeformed"):
+        if name in ms:
+            print(f"  {name:<30} {ms[name]:>10.1f}")
+    for threads in (1, 2):
+        r = weights_ratio(ms, threads)
+        if r is not None:
+            print(f"  weights / deformScene, {threads} thread(s): {r:.2f}"
+                  + ("  (splits the deform share)" if threads == 1 else ""))
+
+
+def measure(build: str, frames: int = 48, thread_counts: tuple[int, ...] = (1, 2),
+            busy: bool = True, google: bool = True) -> SequenceResult:
+    """Renders the sequence with each thread count and prints its tables (module doc)."""
+    cli = os.path.join(build, "ryanrender")
+    gen = os.path.join(build, "tools", "make_sequence_scene")
+    bench = os.path.join(build, "bench", "bench_sequence")
+    for exe in (cli, gen):
+        if not os.path.exists(exe):
+            sys.exit(f"run_sequence: {exe} not found; build the release preset first")
+    folder = os.path.join(build, "bench", "sequence")
+    shot = prepare_scene(gen, folder, frames)
+    ms: dict[str, float] = {}
+    counters: dict[str, float] = {}
+    if google and os.path.exists(bench):
+        ms, counters = google_benchmark(bench, shot, os.path.join(folder, "bench_sequence.json"))
+
+    print(f"ryanrender sequence benchmark: {shot}, {frames} frames, {WIDTH}x{HEIGHT}, "
+          f"{SPP} spp, {os.cpu_count()} cores, load average "
+          f"{' '.join(f'{x:.1f}' for x in os.getloadavg())}")
+    runs = render_all(cli, shot, frames, list(thread_counts), busy)
+    have_stages = all("stages" in fr for fr in runs[0][1]["frames"])
+    shares = print_runs(runs, frames, have_stages)
+    result = SequenceResult(frames, busy, runs[0][1]["triangles"],
+                            int(counters["vertices"]) if "vertices" in counters else None,
+                            {threads: median_frame_seconds(s) for threads, s, _ in runs})
+    if result.vertices:
+        print(f"refined scene: {result.vertices} vertices, 3 lackeys (bench_sequence)")
+    if 1 in result.per_frame and 2 in result.per_frame:
+        one, two = result.per_frame[1], result.per_frame[2]
+        print(f"2 threads / 1 thread, median s/frame{' (one core busy)' if busy else ''}: "
+              f"{two:.3f} / {one:.3f} = {two / one:.2f} (goal: never above 1)")
+    print_shares(shares, ms, frames, have_stages)
     if ms:
-        print("\nbench_sequence (one posed frame, Google Benchmark, ms):")
-        for name in ("BM_PoseScene/2", "BM_Subdivide/2", "BM_Weights/1", "BM_Weights/2",
-                     "BM_DeformScene/1", "BM_DeformScene/2", "BM_BuildUndeformed",
-                     "BM_RefitUndeformed", "BM_BuildDeformed", "BM_RefitDeformed"):
-            if name in ms:
-                print(f"  {name:<30} {ms[name]:>10.1f}")
-        for threads in (1, 2):
-            r = split(threads)
-            if r is not None:
-                print(f"  weights / deformScene, {threads} thread(s): {r:.2f}"
-                      + ("  (splits the deform share)" if threads == 1 else ""))
+        print_google(ms)
+    return result
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--build", default="build/release", help="CMake build folder (release)")
+    ap.add_argument("--threads", default="2", help="comma-separated thread counts (default 2)")
+    ap.add_argument("--frames", type=int, default=48, help="frames of the sequence (default 48)")
+    ap.add_argument("--busy", action="store_true",
+                    help="a competing process spins on one core during the renders")
+    ap.add_argument("--skip-google-benchmark", action="store_true",
+                    help="only the CLI figures (no weights/deform split)")
+    args = ap.parse_args()
+    thread_counts = tuple(int(t) for t in args.threads.split(",") if t.strip())
+    measure(args.build, args.frames, thread_counts, args.busy, not args.skip_google_benchmark)
 
 
 if __name__ == "__main__":

@@ -66,3 +66,5 @@ add_subdirectory(farm)
 add_subdirectory(install)
 # The Blender add-on, in a headless Blender and with pytest (tests/blender/).
 add_subdirectory(blender)
+# The benchmark scripts' parsing and tables, in plain Python (tests/bench/).
+add_subdirectory(bench)
