@@ -205,7 +205,8 @@ def compare(build: str, spp: int = 4, threads: int = 2, pairs: int = 3) -> Compa
             walls.append((ours_wall, cycles_wall))
             logs.append(parse_cycles_log(log))
         with open(stats) as f:
-            frame = json.load(f)["frames"][0]
+            job = json.load(f)
+        stages = {"load": job.get("load_seconds", 0.0), **job["frames"][0].get("stages", {})}
         oiiotool = shutil.which("oiiotool")
         lum = None
         if oiiotool:
@@ -216,7 +217,7 @@ def compare(build: str, spp: int = 4, threads: int = 2, pairs: int = 3) -> Compa
     return Comparison(statistics.median(a for a, _ in walls),
                       statistics.median(b for _, b in walls),
                       statistics.median(b / a for a, b in walls), lum,
-                      dict(frame.get("stages", {})), logs[middle], note)
+                      stages, logs[middle], note)
 
 
 def describe(c: Comparison) -> list[str]:
@@ -229,9 +230,9 @@ def describe(c: Comparison) -> list[str]:
     p = c.cycles
     return [
         f"Cycles comparison (same picture): {lum}",
-        f"  ryanrender {c.ours_wall:.2f} s wall: bvh {s.get('bvh', 0):.2f}, "
-        f"render {s.get('render', 0):.2f}, write {s.get('write', 0):.2f}, "
-        f"load + start-up + exit {rest:.2f} s (--stats stages)",
+        f"  ryanrender {c.ours_wall:.2f} s wall: load {s.get('load', 0):.2f}, "
+        f"bvh {s.get('bvh', 0):.2f}, render {s.get('render', 0):.2f}, "
+        f"write {s.get('write', 0):.2f}, start-up + exit {rest:.2f} s (--stats)",
         f"  Cycles {c.cycles_wall:.2f} s wall: sync {p.sync:.2f}, scene update "
         f"{p.scene_update:.2f} (shaders {p.shaders:.2f}, BVH {p.bvh:.2f}), render "
         f"{p.render:.2f}, save {p.save:.2f}, Blender start-up + file read + exit "

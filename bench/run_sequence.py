@@ -121,6 +121,8 @@ def google_benchmark(bench: str, shot: str, out: str) -> tuple[dict[str, float],
          "--benchmark_min_time=0.2", "--benchmark_repetitions=3"], env=env)
     with open(out) as f:
         return parse_google_benchmark(json.load(f))
+
+
 def prepare_scene(gen: str, folder: str, frames: int) -> str:
     """The shot of tools/make_sequence_scene in `folder`, regenerated whenever the generator
     is newer than the scene or the frame count changed."""

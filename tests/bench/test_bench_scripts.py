@@ -114,13 +114,15 @@ class Picture(unittest.TestCase):
 
     def test_description_flags_a_different_picture(self):
         def lines(lum):
-            c = run_blender.Comparison(1.0, 5.0, 5.0, lum, {"bvh": 0.2, "render": 0.5},
+            c = run_blender.Comparison(1.0, 5.0, 5.0, lum,
+                                       {"load": 0.1, "bvh": 0.2, "render": 0.4},
                                        run_blender.CyclesPhases(total=4.5), "201 objects")
             return run_blender.describe(c)
         self.assertIn("0.960 (within 10 %)", lines(0.96)[0])
         self.assertIn("OUTSIDE 10 %", lines(0.85)[0])
         self.assertIn("not checked", lines(None)[0])
-        self.assertIn("load + start-up + exit 0.30 s", lines(0.96)[1])
+        self.assertIn("load 0.10, bvh 0.20, render 0.40", lines(0.96)[1])
+        self.assertIn("start-up + exit 0.30 s", lines(0.96)[1])
         self.assertIn("exit 0.50 s", lines(0.96)[2])
         self.assertIn("instanced BVH", lines(0.96)[3])
 
