@@ -221,7 +221,8 @@ def main() -> None:
     for exe in (cli, gen):
         if not os.path.exists(exe):
             sys.exit(f"run_bench: {exe} not found; build the release preset first")
-    if not os.path.exists(scene):
+    # Regenerated whenever the generator is newer (its lights' units, say, changed).
+    if not os.path.exists(scene) or os.path.getmtime(gen) > os.path.getmtime(scene):
         os.makedirs(os.path.dirname(scene), exist_ok=True)
         run([gen, scene])
     t0 = time.monotonic()
