@@ -58,9 +58,9 @@ class CyclesPhases:
 
 @dataclass
 class Comparison:
-    """One bench-scene frame, ryanrender against Cycles (medians over the pairs)."""
+    """One bench-scene frame, ryanrender against Cycles over interleaved pairs."""
 
-    ours_wall: float
+    ours_wall: float                   # the median run's wall seconds
     cycles_wall: float
     ratio: float                       # median over pairs of Cycles wall / ryanrender wall
     luminance_ratio: float | None      # ryanrender / Cycles mean luminance; None: no oiiotool
@@ -171,8 +171,33 @@ def find_exr(folder: str) -> str:
     return found[0]
 
 
+def ours_stages(stats: str) -> dict[str, float]:
+    """ryanrender's --stats of one frame: the load and each stage, in seconds."""
+    with open(stats) as f:
+        job = json.load(f)
+    return {"load": job.get("load_seconds", 0.0), **job["frames"][0].get("stages", {})}
+
+
+def median_run(walls: list[float]) -> int:
+    """The index of the median (the lower one of an even count) of `walls`."""
+    return sorted(range(len(walls)), key=lambda i: walls[i])[(len(walls) - 1) // 2]
+
+
+def make_blend(blender: str, env: dict[str, str], scene: str, blend: str, spp: int,
+               threads: int) -> str:
+    """The .blend of bench/blender_scene.py; returns what it says of the import."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    _, made = timed([blender, "-b", "--factory-startup", "--python-exit-code", "1",
+                     "--python", os.path.join(here, "blender_scene.py"), "--",
+                     os.path.abspath(scene), blend, str(spp), str(threads)], env)
+    return next((ln.split(": ", 1)[1] for ln in made.splitlines()
+                 if ln.startswith("blender_scene: ")), "")
+
+
 def compare(build: str, spp: int = 4, threads: int = 2, pairs: int = 3) -> Comparison | None:
-    """ryanrender against Cycles on the bench scene, or None without `blender` on PATH."""
+    """ryanrender against Cycles on the bench scene, or None without `blender` on PATH. The
+    walls are the median runs' (each program's breakdown is that run's), the ratio the
+    median of the pairs' ratios."""
     blender = shutil.which("blender")
     if not blender:
         return None
@@ -183,41 +208,32 @@ def compare(build: str, spp: int = 4, threads: int = 2, pairs: int = 3) -> Compa
     shot = os.path.join(os.path.dirname(scene), "cycles.yaml")
     with open(shot, "w") as f:
         f.write(CYCLES_SHOT)
-    here = os.path.dirname(os.path.abspath(__file__))
     env = blender_env(blender)
     with tempfile.TemporaryDirectory() as tmp:
         blend = os.path.join(tmp, "bench.blend")
-        _, made = timed([blender, "-b", "--factory-startup", "--python-exit-code", "1",
-                         "--python", os.path.join(here, "blender_scene.py"), "--",
-                         os.path.abspath(scene), blend, str(spp), str(threads)], env)
-        note = next((ln.split(": ", 1)[1] for ln in made.splitlines()
-                     if ln.startswith("blender_scene: ")), "")
+        note = make_blend(blender, env, scene, blend, spp, threads)
         ours_out, cycles_out = os.path.join(tmp, "ours"), os.path.join(tmp, "cycles")
         stats = os.path.join(tmp, "stats.json")
         ours = [cli, shot, "-o", ours_out, "--resolution", f"{WIDTH}x{HEIGHT}", "--spp",
                 str(spp), "--threads", str(threads), "--format", "exr", "--stats", stats,
                 "--quiet"]
         cycles = [blender, "-b", blend, "-o", os.path.join(cycles_out, "cycles_#"), "-f", "1"]
-        walls, logs = [], []
+        ours_walls, cycles_walls, stages, logs = [], [], [], []
         for _ in range(pairs):
-            ours_wall, _ = timed(ours)
-            cycles_wall, log = timed(cycles, env)
-            walls.append((ours_wall, cycles_wall))
+            ours_walls.append(timed(ours)[0])
+            stages.append(ours_stages(stats))
+            wall, log = timed(cycles, env)
+            cycles_walls.append(wall)
             logs.append(parse_cycles_log(log))
-        with open(stats) as f:
-            job = json.load(f)
-        stages = {"load": job.get("load_seconds", 0.0), **job["frames"][0].get("stages", {})}
         oiiotool = shutil.which("oiiotool")
         lum = None
         if oiiotool:
             lum = (exr_luminance(oiiotool, find_exr(ours_out))
                    / exr_luminance(oiiotool, find_exr(cycles_out)))
-    # The pair whose Cycles wall is the median stands for Cycles' phases.
-    middle = sorted(range(pairs), key=lambda i: walls[i][1])[pairs // 2]
-    return Comparison(statistics.median(a for a, _ in walls),
-                      statistics.median(b for _, b in walls),
-                      statistics.median(b / a for a, b in walls), lum,
-                      stages, logs[middle], note)
+    o, c = median_run(ours_walls), median_run(cycles_walls)
+    return Comparison(ours_walls[o], cycles_walls[c],
+                      statistics.median(b / a for a, b in zip(ours_walls, cycles_walls)), lum,
+                      stages[o], logs[c], note)
 
 
 def describe(c: Comparison) -> list[str]:

@@ -127,6 +127,13 @@ class Picture(unittest.TestCase):
         self.assertIn("instanced BVH", lines(0.96)[3])
 
 
+class Pairs(unittest.TestCase):
+    def test_the_median_run_is_one_of_the_runs(self):
+        self.assertEqual(run_blender.median_run([3.0, 1.0, 2.0]), 2)
+        self.assertEqual(run_blender.median_run([5.0]), 0)
+        self.assertEqual(run_blender.median_run([4.0, 1.0, 3.0, 2.0]), 3)  # the lower middle
+
+
 class Sequence(unittest.TestCase):
     def test_row(self):
         r = run_sequence.SequenceResult(48, True, 1001088, 520000, {1: 0.777, 2: 0.644})
