@@ -5,6 +5,7 @@
 // weights AOV: the weight at each pixel's undeformed point P against the term's formula
 // (docs/projection-model.md "Weights") evaluated at P.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
+#include "paper_render.h"
 #include "render/sampling.h"
 #include "support/exr_frame.h"
 #include "support/exr_values.h"
@@ -32,26 +33,21 @@ namespace {
 
 const fs::path kFig7 = fs::path(RYAN_SOURCE_DIR) / "scenes/paper/fig7";
 
-// Frame 1 of fig7/<term>.yaml through `view` at 320 × 180 into golden-out/<tag>.
+// Frame 1 of fig7/<term>.yaml through `view`, tinted by the weights, into golden-out/<tag>:
+// an EXR with `aovs`, and a PNG if `png`.
 ryan::RunReport renderFig7(const std::string& term, const std::string& tag,
-                           const ryan::ViewSpec& view, int samples,
-                           const std::vector<ryan::Aov>& aovs, bool png) {
-  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
-  fs::remove_all(out);
+                           ryan::ViewSpec::Kind view, int samples, std::vector<ryan::Aov> aovs,
+                           bool png) {
+  ryan::test::FrameOne how;
+  how.view.kind = view;
+  how.view.weights = true;
+  how.samples = samples;
+  how.aovs = std::move(aovs);
+  how.png = png;
   ryan::Shot shot = ryan::loadShot(kFig7 / (term + ".yaml"));
   // The overview from the boss's own pose: the undeformed scene where the boss sees it.
   shot.overview = shot.camera;
-  ryan::RunOptions opt;
-  opt.outputDir = out;
-  opt.frames = ryan::FrameRange{1, 1, 1};
-  opt.width = 320;
-  opt.height = 180;
-  opt.samples = samples;
-  opt.writeExr = true;
-  opt.writePng = png;
-  opt.aovs = aovs;
-  opt.view = view;
-  return ryan::runShot(std::move(shot), opt);
+  return ryan::runShot(std::move(shot), ryan::test::frameOneOptions(tag, how));
 }
 
 class Fig7Golden : public ::testing::TestWithParam<std::string> {};
@@ -60,7 +56,7 @@ class Fig7Golden : public ::testing::TestWithParam<std::string> {};
 TEST_P(Fig7Golden, WeightsViewMatchesReference) {
   const std::string name = "paper_fig7_" + GetParam();
   const ryan::RunReport report = renderFig7(
-      GetParam(), name, ryan::ViewSpec{ryan::ViewSpec::Kind::Boss, "", true}, 16,
+      GetParam(), name, ryan::ViewSpec::Kind::Boss, 16,
       {ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId, ryan::Aov::Weights}, true);
   ASSERT_EQ(report.frames.size(), 1u);
   fs::path png, exr;
@@ -83,9 +79,9 @@ struct Sample {
 // (`--view overview:weights` with the overview camera on the boss, one sample per pixel):
 // P from the depth along the pixel's sample ray, the same ray the renderer traced.
 std::vector<Sample> undeformedWeights(const std::string& term) {
-  const ryan::RunReport report = renderFig7(
-      term, "fig7-measure-" + term, ryan::ViewSpec{ryan::ViewSpec::Kind::Overview, "", true}, 1,
-      {ryan::Aov::Depth, ryan::Aov::ObjectId, ryan::Aov::Weights}, false);
+  const ryan::RunReport report =
+      renderFig7(term, "fig7-measure-" + term, ryan::ViewSpec::Kind::Overview, 1,
+                 {ryan::Aov::Depth, ryan::Aov::ObjectId, ryan::Aov::Weights}, false);
   std::vector<Sample> out;
   if (report.frames.size() != 1) {
     ADD_FAILURE() << term << ": no frame";

@@ -1,4 +1,4 @@
-// Rendering a paper figure's shot for the golden tests (tests/golden/paper*_test.cpp): frame 1
+// Rendering frame 1 of a shot for the golden tests (tests/golden/paper*_test.cpp, rooms_test.cpp)
 // at 320 × 180 into golden-out/TAG, and variants of a shot with a few values changed.
 #pragma once
 
@@ -17,8 +17,52 @@ namespace ryan::test {
 
 namespace fs = std::filesystem;
 
-// Renders frame 1 of `shot` at 320 × 180 with the depth, normal and object-id AOVs; returns
-// the EXR and PNG written.
+// How a golden test renders frame 1: at 320 × 180 through `view`, with `aovs` in an EXR, and
+// a PNG if `png`.
+struct FrameOne {
+  ryan::ViewSpec view{};
+  int samples = 16;
+  std::vector<ryan::Aov> aovs{ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId};
+  bool png = true;
+};
+
+// The job options for `how`, writing into golden-out/TAG (emptied first); the caller sets the
+// input (runJob) or passes a Shot (runShot).
+inline ryan::RunOptions frameOneOptions(const std::string& tag, const FrameOne& how) {
+  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
+  fs::remove_all(out);
+  ryan::RunOptions opt;
+  opt.outputDir = out;
+  opt.frames = ryan::FrameRange{1, 1, 1};
+  opt.width = 320;
+  opt.height = 180;
+  opt.samples = how.samples;
+  opt.writeExr = true;
+  opt.writePng = how.png;
+  opt.aovs = how.aovs;
+  opt.view = how.view;
+  return opt;
+}
+
+// The files of the one frame `report` holds; none (and a failure) if it holds another count.
+inline std::vector<fs::path> frameOneFiles(const ryan::RunReport& report, const fs::path& shot) {
+  if (report.frames.size() != 1) {
+    ADD_FAILURE() << shot << ": " << report.frames.size() << " frames rendered";
+    return {};
+  }
+  return report.frames[0].files;
+}
+
+// Renders frame 1 of `shot` (a file) as `how` says into golden-out/TAG; returns the files.
+inline std::vector<fs::path> renderFrameOne(const fs::path& shot, const std::string& tag,
+                                            const FrameOne& how) {
+  ryan::RunOptions opt = frameOneOptions(tag, how);
+  opt.input = shot;
+  return frameOneFiles(ryan::runJob(opt), shot);
+}
+
+// Renders frame 1 of `shot` (relative to the repo) at 320 × 180 with the depth, normal and
+// object-id AOVs; returns the EXR and PNG written.
 struct Rendered {
   fs::path exr, png;
 };
@@ -26,27 +70,12 @@ struct Rendered {
 inline Rendered render(const std::string& shot, const std::string& tag,
                        ryan::ViewSpec::Kind view = ryan::ViewSpec::Kind::Boss,
                        const std::string& lackey = "") {
-  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
-  fs::remove_all(out);
-  ryan::RunOptions opt;
-  opt.input = fs::path(RYAN_SOURCE_DIR) / shot;
-  opt.outputDir = out;
-  opt.frames = ryan::FrameRange{1, 1, 1};
-  opt.width = 320;
-  opt.height = 180;
-  opt.samples = 16;
-  opt.writeExr = true;
-  opt.writePng = true;
-  opt.aovs = std::vector<ryan::Aov>{ryan::Aov::Depth, ryan::Aov::Normal, ryan::Aov::ObjectId};
-  opt.view.kind = view;
-  opt.view.lackey = lackey;
-  const ryan::RunReport report = ryan::runJob(opt);
+  FrameOne how;
+  how.view.kind = view;
+  how.view.lackey = lackey;
   Rendered r;
-  if (report.frames.size() != 1) {
-    ADD_FAILURE() << shot << ": " << report.frames.size() << " frames rendered";
-    return r;
-  }
-  for (const auto& f : report.frames[0].files) (f.extension() == ".png" ? r.png : r.exr) = f;
+  for (const auto& f : renderFrameOne(fs::path(RYAN_SOURCE_DIR) / shot, tag, how))
+    (f.extension() == ".png" ? r.png : r.exr) = f;
   return r;
 }
 

@@ -2,6 +2,7 @@
 // at 320 × 180, and what their lackeys and constraints must do, asserted on the object-id
 // AOV of the boss view against the linear view of the same shot.
 // `./dev golden-update` (RYAN_GOLDEN_UPDATE=1) rewrites the references; look at each one.
+#include "paper_render.h"
 #include "support/exr_frame.h"
 #include "support/golden.h"
 
@@ -24,31 +25,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Renders frame 1 of `shot` (the shots' cameras are static: frame 1 stands for all) at
-// 320 × 180 into golden-out/TAG; returns the files written: an EXR with `aovs`, and a PNG if
-// `png`.
+// Frame 1 of `shot` (the shots' cameras are static: frame 1 stands for all) through `view`
+// into golden-out/TAG: an EXR with `aovs`, and a PNG if `png`.
 std::vector<fs::path> renderFrameOne(const fs::path& shot, ryan::ViewSpec::Kind view,
                                      const std::string& tag, int samples,
                                      std::vector<ryan::Aov> aovs, bool png) {
-  const fs::path out = fs::path(RYAN_BINARY_DIR) / "golden-out" / tag;
-  fs::remove_all(out);
-  ryan::RunOptions opt;
-  opt.input = shot;
-  opt.outputDir = out;
-  opt.frames = ryan::FrameRange{1, 1, 1};
-  opt.width = 320;
-  opt.height = 180;
-  opt.samples = samples;
-  opt.writeExr = true;
-  opt.writePng = png;
-  opt.aovs = std::move(aovs);
-  opt.view.kind = view;
-  const ryan::RunReport report = ryan::runJob(opt);
-  if (report.frames.size() != 1) {
-    ADD_FAILURE() << shot << ": " << report.frames.size() << " frames rendered";
-    return {};
-  }
-  return report.frames[0].files;
+  ryan::test::FrameOne how;
+  how.view.kind = view;
+  how.samples = samples;
+  how.aovs = std::move(aovs);
+  how.png = png;
+  return ryan::test::renderFrameOne(shot, tag, how);
 }
 
 // The EXR among `files`, read back.
