@@ -82,6 +82,7 @@ void deformOne(const FrameProjection& projection, const Scene& scene, std::size_
   const std::size_t n = mesh.positions.size();
   std::vector<glm::vec3>& p = d.positions[g];
   std::vector<float>& w = d.weights[g];
+  p.reserve(n + 1);  // one vertex of slack: Embree can read the positions in place (trace.h)
   p.resize(n);
   w.resize(n * nLackeys);
   deformMesh(projection, MeshView::of(mesh, scene.materialName(mesh)), p, w);

@@ -73,6 +73,10 @@ double SceneAccels::updateDeformed(std::span<const std::vector<glm::vec3>> posit
     options.quality = BuildQuality::Low;
     options.refittable = !singleFrame_;
     options.shareIndices = !animated_;  // the undeformed scene's, the Scene's own
+    // A single frame's deformed scene is traced only with the deformation it was built from
+    // (Renderer::render checks), so Embree reads those positions, and the Scene's for the
+    // meshes left alone, in place.
+    options.sharePositions = singleFrame_;
     deformed_ = std::make_unique<Accel>(scene_, positions, options, alpha_);
     for (std::size_t g = 0; g < n; ++g) uploaded_[g] = has(positions, g);
   } else {

@@ -57,7 +57,9 @@ class SceneAccels {
 
   // This frame's deformed positions: per mesh, P' or empty (the mesh's own); an empty span:
   // no deformation. Where no mesh has positions, camera rays keep the undeformed scene and
-  // nothing is built or refitted. Returns the milliseconds spent building or refitting.
+  // nothing is built or refitted. For a single frame Embree reads `positions` in place where
+  // they have a vertex of slack (AccelOptions::sharePositions): they must stay unchanged while
+  // the deformed scene is traced. Returns the milliseconds spent building or refitting.
   double updateDeformed(std::span<const std::vector<glm::vec3>> positions);
 
   // This frame's ghost copies (nullptr: none). Returns the milliseconds spent building or

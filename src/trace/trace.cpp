@@ -103,12 +103,10 @@ RTCIntersectContext context(bool coherent) {
 
 // The vertex and index buffers of a triangle geometry: the mesh's own where `options` shares
 // them (docs/rendering.md "Memory"), else copies in Embree's padded buffers.
-void setBuffers(RTCGeometry geom, const Mesh& mesh, std::span<const glm::vec3> points,
+void setBuffers(RTCGeometry geom, const Mesh& mesh, const std::vector<glm::vec3>& points,
                 const AccelOptions& options) {
   const std::size_t nv = points.size(), nt = mesh.triangles.size();
-  const bool ownPoints = points.data() == mesh.positions.data();
-  if (options.sharePositions && !options.refittable && ownPoints &&
-      mesh.positions.capacity() > nv) {
+  if (options.sharePositions && !options.refittable && points.capacity() > nv) {
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, points.data(), 0,
                                sizeof(glm::vec3), nv);
   } else {
@@ -190,12 +188,12 @@ void Accel::build(const Scene& scene, std::span<const std::vector<glm::vec3>> po
   for (std::size_t g = 0; g < n; ++g) {
     const Mesh& mesh = scene.meshes[g];
     im.vertexCounts[g] = mesh.positions.size();
-    std::span<const glm::vec3> points = mesh.positions;
+    const std::vector<glm::vec3>* points = &mesh.positions;
     if (g < positions.size() && !positions[g].empty()) {
       if (positions[g].size() != mesh.positions.size())
         throw RenderError(fmt::format("mesh '{}': {} deformed positions for {} vertices", mesh.name,
                                       positions[g].size(), mesh.positions.size()));
-      points = positions[g];
+      points = &positions[g];
     }
     if (!hasGeometry(mesh)) continue;
     for (const auto& tri : mesh.triangles)
@@ -204,7 +202,7 @@ void Accel::build(const Scene& scene, std::span<const std::vector<glm::vec3>> po
                                      scene.source.string(), mesh.name));
 
     RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
-    setBuffers(geom, mesh, points, options);
+    setBuffers(geom, mesh, *points, options);
     rtcSetGeometryBuildQuality(geom, options.refittable ? RTC_BUILD_QUALITY_REFIT : quality);
 
     GeomFilter& f = im.filters[g];
@@ -223,7 +221,7 @@ void Accel::build(const Scene& scene, std::span<const std::vector<glm::vec3>> po
     rtcReleaseGeometry(geom);
     check("creating an Embree triangle geometry");
 
-    im.geomBounds[g] = boundsOf(points);
+    im.geomBounds[g] = boundsOf(*points);
     im.bounds.extend(im.geomBounds[g]);
     im.triangles += mesh.triangles.size();
   }

@@ -81,9 +81,10 @@ struct AccelOptions {
   // The Scene outlives the Accel and its meshes' triangle lists never change: Embree reads
   // them in place (a shared buffer) instead of a copy (docs/rendering.md "Memory").
   bool shareIndices = false;
-  // Likewise the mesh's own positions, where the scene is not refittable (refits write the
-  // vertex buffer) and the vector has capacity for one vertex more than it holds (Embree's
-  // 16-byte loads read 4 bytes past the last vertex); otherwise they are copied.
+  // Likewise the positions (the mesh's own, or the deformed ones given to the constructor,
+  // which must then outlive the Accel unchanged), where the scene is not refittable (refits
+  // write the vertex buffer) and the vector has capacity for one vertex more than it holds
+  // (Embree's 16-byte loads read 4 bytes past the last vertex); otherwise they are copied.
   bool sharePositions = false;
 };
 

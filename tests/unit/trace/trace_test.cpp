@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 
 namespace ryan::trace {
@@ -138,6 +140,44 @@ TEST(Accel, SharedBuffersTraceAsCopiesDo) {
       hits += ha.valid();
     }
   EXPECT_EQ(hits, 100);  // the 10 x 10 rays inside the quad, all on the nearer one
+}
+
+// Deformed positions given to the constructor are shared the same way (a single frame's
+// deformed scene): with a vertex of slack read in place, without it copied, and the mesh left
+// alone (no positions) shares the Scene's own.
+TEST(Accel, SharedDeformedPositionsTraceAsCopiesDo) {
+  Scene scene;
+  scene.meshes.push_back(quad(0, 0, 1, 1, -1.0f));
+  scene.meshes.push_back(quad(0, 0, 1, 1, -2.0f));
+  scene.meshes.push_back(quad(0, 0, 1, 1, -3.0f));
+  scene.meshes[2].positions.reserve(scene.meshes[2].positions.size() + 1);
+  std::vector<std::vector<glm::vec3>> deformed(3);
+  for (int g = 0; g < 2; ++g) {
+    deformed[g] = scene.meshes[g].positions;
+    for (auto& p : deformed[g]) p = glm::vec3(2.0f * p.x + 0.5f * float(g), p.y, p.z);
+  }
+  deformed[0].reserve(deformed[0].size() + 1);  // shared
+  deformed[1].shrink_to_fit();                  // no slack: copied
+  AccelOptions shared;
+  shared.shareIndices = shared.sharePositions = true;
+  const Accel a(scene, deformed, shared), b(scene, deformed, AccelOptions{});
+  std::array<int, 3> hits{};
+  for (float y = -0.05f; y < 1.1f; y += 0.1f)
+    for (float x = -0.05f; x < 2.6f; x += 0.1f) {
+      Hit ha, hb;
+      a.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, ha);
+      b.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, hb);
+      ASSERT_EQ(ha.geomID, hb.geomID) << x << ", " << y;
+      ASSERT_EQ(ha.primID, hb.primID);
+      EXPECT_EQ(ha.t, hb.t);
+      EXPECT_EQ(ha.u, hb.u);
+      if (ha.valid()) ++hits[ha.geomID];
+    }
+  // Rays at x < 2 hit the stretched quad 0; those at 2 < x < 2.5 the shifted quad 1.
+  EXPECT_EQ(hits[0], 200);
+  EXPECT_EQ(hits[1], 50);
+  EXPECT_EQ(hits[2], 0);
+  EXPECT_EQ(a.bounds().max.x, 2.5f);
 }
 
 TEST(Accel, RejectsOutOfRangeIndices) {
