@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -136,17 +137,49 @@ struct DeformStats {
   bool moves = false;   // ... for a lackey that deforms (not only shade-only ones)
 };
 
-// Meshes of up to this many vertices deform on the calling thread (an OpenMP region's start
-// and barrier cost more than they save; callers such as deformScene share such meshes out
-// between threads instead). Measured on bench_sequence's 99 meshes, docs/rendering.md.
+// Meshes of up to this many vertices deform on the calling thread in deformMesh (an OpenMP
+// region's start and barrier cost more than they save). Measured on bench_sequence's 99
+// meshes, docs/rendering.md.
 inline constexpr std::size_t kSerialDeformVertices = 8192;
 
-// Deforms every vertex (OpenMP over vertices above kSerialDeformVertices), in one pass over the
-// mesh: weights, validity, the blend and the optional outputs. `deformed` has positions.size()
-// entries; `weights` is empty or positions.size() * lackeyCount(): the effective weight of each
-// lackey per vertex (after the validity rule and normalisation; 0 for path-only lackeys);
-// `virtualEyes` is empty or positions.size(): virtualEye of each vertex's weights. Output is
-// always finite: where every term is skipped, P' = P.
+// The vertices a thread deforms at a time: deformMesh's and deformScene's unit of work, small
+// enough that a thread descheduled by another process holds up little at a region's end.
+inline constexpr std::size_t kDeformChunkVertices = 4096;
+
+// One mesh's deformation, planned once (each term's matrices, selection, painted and joint
+// weights on this mesh), then run over ranges of its vertices on the calling thread, so that a
+// caller can share the ranges of many meshes out between threads in one parallel region
+// (deformScene). A vertex's results do not depend on the range it is in or on the thread.
+// The projection and the mesh's buffers must outlive the deformer.
+class MeshDeformer {
+ public:
+  // Throws InputError for a term this mesh cannot take (see deformMesh).
+  MeshDeformer(const FrameProjection& projection, const MeshView& mesh);
+  ~MeshDeformer();
+  MeshDeformer(MeshDeformer&&) noexcept;
+  MeshDeformer& operator=(MeshDeformer&&) noexcept;
+
+  std::size_t vertexCount() const;
+
+  // Vertices [begin, begin + count) into the same entries of the outputs, which span the whole
+  // mesh as deformMesh's do. The stats are those of the range.
+  DeformStats deformRange(std::size_t begin, std::size_t count, std::span<glm::vec3> deformed,
+                          std::span<float> weights = {},
+                          std::span<glm::vec3> virtualEyes = {}) const;
+
+ private:
+  class Impl;
+  std::unique_ptr<const Impl> impl_;
+};
+
+// Deforms every vertex (OpenMP over chunks of kDeformChunkVertices above
+// kSerialDeformVertices), in one pass over the mesh: weights, validity, the blend and the
+// optional outputs. `deformed` has positions.size() entries; `weights` is empty or
+// positions.size() * lackeyCount(): the effective weight of each lackey per vertex (after the
+// validity rule and normalisation; 0 for path-only lackeys); `virtualEyes` is empty or
+// positions.size(): virtualEye of each vertex's weights. Output is always finite: where every
+// term is skipped, P' = P. Throws InputError for a log-blended term with several constraints on
+// the mesh, or blended constraints of different kinds.
 DeformStats deformMesh(const FrameProjection& projection, const MeshView& mesh,
                        std::span<glm::vec3> deformed, std::span<float> weights = {},
                        std::span<glm::vec3> virtualEyes = {});

@@ -181,23 +181,31 @@ TermPlan planTerm(const FrameProjection& projection, const MeshView& mesh, std::
   return plan;
 }
 
+}  // namespace
+
 // The deformation of one mesh: the plans of every term, then P' block by block.
-class MeshDeformer {
+class MeshDeformer::Impl {
  public:
-  MeshDeformer(const FrameProjection& projection, const MeshView& mesh)
+  Impl(const FrameProjection& projection, const MeshView& mesh)
       : mesh_(mesh),
+        nLackeys_(projection.lackeyCount()),
         boss_(bossInfo(projection)),
         bossEye_(projection.boss().eye()),
         normalize_(projection.setup().normalize),
         haveNormals_(mesh.normals.size() == mesh.positions.size()) {
     for (std::size_t t = 0; t < projection.terms().size(); ++t) {
       plans_.push_back(planTerm(projection, mesh, t));
+      lackeyOf_.push_back(static_cast<std::size_t>(projection.terms()[t].lackey));
+      identityColumns_ = identityColumns_ && lackeyOf_.back() == t;
       maxPath_ = std::max(maxPath_, projection.terms()[t].path.size());
       const TermPlan& plan = plans_.back();
       anyLog_ = anyLog_ || (plan.active && plan.log);
       needNormals_ = needNormals_ || (plan.active && plan.lackey->facing);
     }
   }
+
+  std::size_t vertexCount() const { return mesh_.positions.size(); }
+  std::size_t lackeyCount() const { return nLackeys_; }
 
   std::unique_ptr<BlockScratch> scratch() const {
     // Not zeroed: every value is written before it is read.
@@ -259,10 +267,13 @@ class MeshDeformer {
   void writeWeights(const BlockScratch& s, float* rows, std::size_t nLackeys) const {
     const std::size_t n = s.points.size;
     if (plans_.size() < nLackeys) std::fill(rows, rows + n * nLackeys, 0.0f);  // path-only: 0
+    if (identityColumns_ && plans_.size() == nLackeys) {  // term t is lackey t's column
+      detail::interleaveRows(s.w.data(), nLackeys, n, rows);
+      return;
+    }
     for (std::size_t t = 0; t < plans_.size(); ++t) {
-      const std::size_t lackey = static_cast<std::size_t>(plans_[t].term->lackey);
       const float* w = &s.w[t * kBlock];
-      for (std::size_t i = 0; i < n; ++i) rows[i * nLackeys + lackey] = w[i];
+      for (std::size_t i = 0; i < n; ++i) rows[i * nLackeys + lackeyOf_[t]] = w[i];
     }
   }
 
@@ -393,7 +404,8 @@ class MeshDeformer {
     }
   }
 
-  const MeshView& mesh_;
+  MeshView mesh_;  // spans into the caller's mesh
+  std::size_t nLackeys_ = 0;
   BossInfo boss_;
   glm::dvec3 bossEye_;
   bool normalize_ = false;
@@ -401,42 +413,70 @@ class MeshDeformer {
   bool anyLog_ = false;
   bool needNormals_ = false;  // some active term has a facing ratio
   std::vector<TermPlan> plans_;
+  std::vector<std::size_t> lackeyOf_;  // term t's lackey: its column of the weight rows
+  bool identityColumns_ = true;        // lackeyOf_[t] == t for every term
   std::size_t maxPath_ = 1;
 };
 
-}  // namespace
+namespace {
 
-DeformStats deformMesh(const FrameProjection& projection, const MeshView& mesh,
-                       std::span<glm::vec3> deformed, std::span<float> weights,
-                       std::span<glm::vec3> virtualEyes) {
-  const std::size_t count = mesh.positions.size();
-  const std::size_t nLackeys = projection.lackeyCount();
+void checkOutputs(std::size_t count, std::size_t nLackeys, std::span<glm::vec3> deformed,
+                  std::span<float> weights, std::span<glm::vec3> virtualEyes) {
   if (deformed.size() != count)
     throw RenderError("deformMesh: output size differs from the vertex count");
   if (!weights.empty() && weights.size() != count * nLackeys)
     throw RenderError("deformMesh: weight output must be vertexCount * lackeyCount");
   if (!virtualEyes.empty() && virtualEyes.size() != count)
     throw RenderError("deformMesh: virtual eye output size differs from the vertex count");
+}
+
+}  // namespace
+
+MeshDeformer::MeshDeformer(const FrameProjection& projection, const MeshView& mesh)
+    : impl_(std::make_unique<const Impl>(projection, mesh)) {}
+MeshDeformer::~MeshDeformer() = default;
+MeshDeformer::MeshDeformer(MeshDeformer&&) noexcept = default;
+MeshDeformer& MeshDeformer::operator=(MeshDeformer&&) noexcept = default;
+
+std::size_t MeshDeformer::vertexCount() const { return impl_->vertexCount(); }
+
+DeformStats MeshDeformer::deformRange(std::size_t begin, std::size_t count,
+                                      std::span<glm::vec3> deformed, std::span<float> weights,
+                                      std::span<glm::vec3> virtualEyes) const {
+  const std::size_t n = impl_->vertexCount(), nLackeys = impl_->lackeyCount();
+  checkOutputs(n, nLackeys, deformed, weights, virtualEyes);
+  if (begin > n || count > n - begin)
+    throw RenderError("MeshDeformer: vertex range beyond the mesh");
+  const std::unique_ptr<BlockScratch> scratch = impl_->scratch();
+  DeformStats stats;
+  for (std::size_t b = begin; b < begin + count; b += kBlock) {
+    const std::size_t m = std::min(kBlock, begin + count - b);
+    impl_->deform(b, m, *scratch, &deformed[b], stats);
+    if (!weights.empty()) impl_->writeWeights(*scratch, &weights[b * nLackeys], nLackeys);
+    if (!virtualEyes.empty()) impl_->virtualEyes(*scratch, &virtualEyes[b]);
+  }
+  return stats;
+}
+
+DeformStats deformMesh(const FrameProjection& projection, const MeshView& mesh,
+                       std::span<glm::vec3> deformed, std::span<float> weights,
+                       std::span<glm::vec3> virtualEyes) {
+  const std::size_t count = mesh.positions.size();
+  checkOutputs(count, projection.lackeyCount(), deformed, weights, virtualEyes);
   const MeshDeformer deformer(projection, mesh);
 
   std::size_t skipped = 0, logRejected = 0;
   bool weighs = false, moves = false;
-  const auto blocks = static_cast<std::ptrdiff_t>((count + kBlock - 1) / kBlock);
+  const auto chunks =
+      static_cast<std::ptrdiff_t>((count + kDeformChunkVertices - 1) / kDeformChunkVertices);
   // A small mesh is cheaper on one thread than a parallel region's start and barrier (and a
-  // caller may already run meshes in parallel: deformScene).
-#pragma omp parallel reduction(+ : skipped, logRejected) reduction(|| : weighs, moves) \
-    if (count > kSerialDeformVertices)
-  {
-    const std::unique_ptr<BlockScratch> scratch = deformer.scratch();
-    DeformStats stats;
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-      const std::size_t begin = std::size_t(b) * kBlock;
-      const std::size_t n = std::min(kBlock, count - begin);
-      deformer.deform(begin, n, *scratch, &deformed[begin], stats);
-      if (!weights.empty()) deformer.writeWeights(*scratch, &weights[begin * nLackeys], nLackeys);
-      if (!virtualEyes.empty()) deformer.virtualEyes(*scratch, &virtualEyes[begin]);
-    }
+  // caller may already run meshes in parallel).
+#pragma omp parallel for schedule(dynamic) reduction(+ : skipped, logRejected) \
+    reduction(|| : weighs, moves) if (count > kSerialDeformVertices)
+  for (std::ptrdiff_t c = 0; c < chunks; ++c) {
+    const std::size_t begin = std::size_t(c) * kDeformChunkVertices;
+    const DeformStats stats = deformer.deformRange(
+        begin, std::min(kDeformChunkVertices, count - begin), deformed, weights, virtualEyes);
     skipped += stats.skippedInvalid;
     logRejected += stats.logRejected;
     weighs = weighs || stats.weighs;

@@ -113,6 +113,38 @@ RYAN_VECTOR_LOOP void normalizeBlock(float* w, std::size_t terms, std::size_t n,
   }
 }
 
+namespace {
+
+// interleaveRows for a fixed number of terms (the compiler then vectorises the transpose).
+template <std::size_t Terms>
+RYAN_VECTOR_LOOP void interleaveFixed(const float* __restrict w, std::size_t n,
+                                      float* __restrict rows) {
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t t = 0; t < Terms; ++t) rows[i * Terms + t] = w[t * kBlock + i];
+}
+
+}  // namespace
+
+void interleaveRows(const float* w, std::size_t terms, std::size_t n, float* rows) {
+  switch (terms) {
+    case 1:
+      std::copy(w, w + n, rows);
+      return;
+    case 2:
+      interleaveFixed<2>(w, n, rows);
+      return;
+    case 3:
+      interleaveFixed<3>(w, n, rows);
+      return;
+    case 4:
+      interleaveFixed<4>(w, n, rows);
+      return;
+    default:
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t t = 0; t < terms; ++t) rows[i * terms + t] = w[t * kBlock + i];
+  }
+}
+
 RYAN_VECTOR_LOOP std::size_t countPositive(const float* w, std::size_t n) {
   unsigned count = 0;
   for (std::size_t i = 0; i < n; ++i) count += unsigned(w[i] > 0.0f);

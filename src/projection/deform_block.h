@@ -70,6 +70,10 @@ void addEyeTerm(const float* w, const glm::dvec3& bossEye, const glm::dvec3& eye
 // Where the weights of a vertex (terms arrays of kBlock) sum above 1, each is divided by the sum.
 void normalizeBlock(float* w, std::size_t terms, std::size_t n, float* sum);
 
+// rows[i * terms + t] = w[t * kBlock + i] for the n points of a block: the block's weights as
+// one row per vertex, the stores in order.
+void interleaveRows(const float* w, std::size_t terms, std::size_t n, float* rows);
+
 std::size_t countPositive(const float* w, std::size_t n);
 
 // The block's positions (s.points) in double, and d = 0.

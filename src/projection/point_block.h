@@ -23,8 +23,9 @@
 namespace ryan::detail {
 
 // Vertices per block: the block's arrays (positions, normals, weights and path points of a few
-// terms) stay in the first-level cache between the passes over it.
-inline constexpr std::size_t kBlock = 256;
+// terms: about 22 KiB for three) stay in the first-level cache between the passes over it. 256
+// overflowed a 32 KiB cache with three terms (and ran about 5 % slower in bench_deform).
+inline constexpr std::size_t kBlock = 128;
 
 // Up to kBlock points; normals are zeros where the mesh has none (facing terms see N = 0).
 struct PointBlock {

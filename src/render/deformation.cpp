@@ -1,5 +1,6 @@
-// One frame's deformed geometry (docs/projection-model.md): deformMesh per Scene mesh and the
-// virtual eye per vertex. The projection math is src/projection's; this only fills the buffers.
+// One frame's deformed geometry (docs/projection-model.md): P', the weights and the virtual eye
+// of every vertex, in one pass per vertex (MeshDeformer). The projection math is
+// src/projection's; this only shares the meshes' vertices out between the threads.
 #include "render/mesh_patterns.h"
 
 #include <ryan/error.h>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <exception>
+#include <optional>
 #include <span>
 
 namespace ryan {
@@ -54,94 +56,101 @@ Deformation frameViews(const FrameProjection& projection, std::size_t meshCount)
   return d;
 }
 
-// What a mesh's weights do: some is positive (`weighs`), and some positive weight belongs to
-// a lackey that moves points (`moves`; the others only shade).
-struct WeightUse {
-  bool weighs = false;
-  bool moves = false;
+// A run of one mesh's vertices: what a thread deforms at a time.
+struct Chunk {
+  std::size_t mesh = 0, begin = 0, count = 0;
 };
 
-WeightUse weightUse(const FrameProjection& projection, const std::vector<float>& w) {
-  const std::size_t nLackeys = projection.lackeyCount();
-  WeightUse use;
-  for (std::size_t v = 0; v < w.size() / nLackeys; ++v)
-    for (std::size_t i = 0; i < nLackeys; ++i)
-      if (w[v * nLackeys + i] > 0.0f) {
-        use.weighs = true;
-        use.moves = use.moves || projection.setup().lackeys[i].deform;
-      }
-  return use;
+// Mesh g's buffers of `d` for its n vertices.
+void allocate(std::size_t g, std::size_t n, std::size_t nLackeys, Deformation& d) {
+  d.positions[g].resize(n);
+  d.weights[g].resize(n * nLackeys);
+  d.virtualEyes[g].resize(n);
 }
 
-// One mesh: weights and P' (deformMesh), then the virtual eye per vertex, into mesh g's
-// buffers of `d`.
-void deformOne(const FrameProjection& projection, const Scene& scene, std::size_t g,
-               Deformation& d) {
-  const Mesh& mesh = scene.meshes[g];
-  const std::size_t nLackeys = projection.lackeyCount();
-  const std::size_t n = mesh.positions.size();
-  std::vector<glm::vec3>& p = d.positions[g];
-  std::vector<float>& w = d.weights[g];
-  p.resize(n);
-  w.resize(n * nLackeys);
-  deformMesh(projection, MeshView::of(mesh, scene.materialName(mesh)), p, w);
-
-  const WeightUse use = weightUse(projection, w);
-  if (!use.weighs) {  // every weight 0 (e.g. outside every centre of interest): P' = P
-    std::vector<glm::vec3>().swap(p);
-    std::vector<float>().swap(w);
+// What mesh g's chunks found: where nothing weighs (e.g. outside every centre of interest)
+// P' = P and every weight is 0, so no buffer is kept; where only shade-only lackeys weigh,
+// P' = P (weights and eyes for the illumination, no positions: the renderer neither copies
+// nor refits the mesh).
+void keepWhatWeighs(std::size_t g, const DeformStats& use, Deformation& d) {
+  if (!use.weighs) {
+    std::vector<glm::vec3>().swap(d.positions[g]);
+    std::vector<float>().swap(d.weights[g]);
+    std::vector<glm::vec3>().swap(d.virtualEyes[g]);
     return;
   }
-  // Only shade-only lackeys weigh here (deformMesh leaves P' = P): weights and eyes for the
-  // illumination, no positions, so the renderer neither copies nor refits this mesh.
-  if (!use.moves) std::vector<glm::vec3>().swap(p);
-  std::vector<glm::vec3>& eyes = d.virtualEyes[g];
-  eyes.resize(n);
-  const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (n > kSerialDeformVertices)
-  for (std::ptrdiff_t vi = 0; vi < count; ++vi) {
-    const auto v = static_cast<std::size_t>(vi);
-    eyes[v] = virtualEye(projection, std::span<const float>(&w[v * nLackeys], nLackeys));
-  }
+  if (!use.moves) std::vector<glm::vec3>().swap(d.positions[g]);
 #ifndef NDEBUG
-  for (std::size_t v = 0; v < n; ++v) assert((p.empty() || finite(p[v])) && finite(eyes[v]));
+  const std::vector<glm::vec3>& p = d.positions[g];
+  for (std::size_t v = 0; v < d.virtualEyes[g].size(); ++v)
+    assert((p.empty() || finite(p[v])) && finite(d.virtualEyes[g][v]));
 #endif
-}
-
-// Runs `f(i)` for every entry of `items` across the threads (dynamic schedule). Exceptions
-// must not leave an OpenMP region: the first one is rethrown after it.
-template <class F>
-void parallelEach(const std::vector<std::size_t>& items, F f) {
-  const auto n = static_cast<std::ptrdiff_t>(items.size());
-  std::exception_ptr failure;
-#pragma omp parallel for schedule(dynamic) if (n > 1)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    try {
-      f(items[static_cast<std::size_t>(i)]);
-    } catch (...) {
-#pragma omp critical(ryan_deform_failure)
-      if (!failure) failure = std::current_exception();
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace
 
+// One OpenMP region for the frame: every touched mesh allocated and planned (a mesh a thread),
+// then every chunk of every mesh deformed, the threads taking chunks as they come free
+// (dynamic), so that no thread waits at a barrier per mesh for one that another process has
+// descheduled. Each vertex is computed the same on any thread and in any chunk, so the result
+// does not depend on the thread count.
 Deformation deformScene(const FrameProjection& projection, const Scene& scene) {
   Deformation d = frameViews(projection, scene.meshes.size());
-  if (projection.lackeyCount() == 0) return d;
+  const std::size_t nLackeys = projection.lackeyCount();
+  if (nLackeys == 0) return d;
 
-  // Large meshes one at a time, each over every thread; small ones (which deform serially)
-  // shared out between the threads in one parallel region, not one region per mesh.
-  std::vector<std::size_t> small, large;
+  std::vector<std::size_t> meshes;
+  std::vector<Chunk> chunks;
   for (std::size_t g = 0; g < scene.meshes.size(); ++g) {
     const std::size_t n = scene.meshes[g].positions.size();
     if (n == 0 || !touched(projection, scene, scene.meshes[g])) continue;
-    (n > kSerialDeformVertices ? large : small).push_back(g);
+    meshes.push_back(g);
+    for (std::size_t b = 0; b < n; b += kDeformChunkVertices)
+      chunks.push_back({g, b, std::min(kDeformChunkVertices, n - b)});
   }
-  for (std::size_t g : large) deformOne(projection, scene, g, d);
-  parallelEach(small, [&](std::size_t g) { deformOne(projection, scene, g, d); });
+  std::vector<std::optional<MeshDeformer>> deformers(scene.meshes.size());
+  std::vector<DeformStats> stats(chunks.size());
+  std::vector<std::exception_ptr> failure(scene.meshes.size());
+  const auto nMeshes = static_cast<std::ptrdiff_t>(meshes.size());
+  const auto nChunks = static_cast<std::ptrdiff_t>(chunks.size());
+  // Exceptions must not leave the region: each is kept by its mesh, and the first in mesh
+  // order rethrown after it (as a serial run would).
+#pragma omp parallel if (nChunks > 1)
+  {
+#pragma omp for schedule(dynamic)
+    for (std::ptrdiff_t i = 0; i < nMeshes; ++i) {
+      const std::size_t g = meshes[std::size_t(i)];
+      const Mesh& mesh = scene.meshes[g];
+      try {
+        allocate(g, mesh.positions.size(), nLackeys, d);  // the zero fill shared out too
+        deformers[g].emplace(projection, MeshView::of(mesh, scene.materialName(mesh)));
+      } catch (...) {
+        failure[g] = std::current_exception();
+      }
+    }
+#pragma omp for schedule(dynamic)
+    for (std::ptrdiff_t i = 0; i < nChunks; ++i) {
+      const Chunk& c = chunks[std::size_t(i)];
+      if (!deformers[c.mesh]) continue;  // its plan failed
+      try {
+        stats[std::size_t(i)] = deformers[c.mesh]->deformRange(
+            c.begin, c.count, d.positions[c.mesh], d.weights[c.mesh], d.virtualEyes[c.mesh]);
+      } catch (...) {
+#pragma omp critical(ryan_deform_failure)
+        if (!failure[c.mesh]) failure[c.mesh] = std::current_exception();
+      }
+    }
+  }
+  for (const std::exception_ptr& e : failure)
+    if (e) std::rethrow_exception(e);
+
+  std::vector<DeformStats> use(scene.meshes.size());
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    DeformStats& u = use[chunks[i].mesh];
+    u.weighs = u.weighs || stats[i].weighs;
+    u.moves = u.moves || stats[i].moves;
+  }
+  for (std::size_t g : meshes) keepWhatWeighs(g, use[g], d);
   return d;
 }
 

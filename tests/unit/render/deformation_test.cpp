@@ -8,6 +8,7 @@
 #include <ryan/render.h>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
@@ -409,6 +410,63 @@ TEST(DeformScene, FiniteForALackeyFacingTheBossAndPointsOnItsEyePlane) {
   r.setDeformation(&d);
   const Film f = renderWith(r, setup.boss, settings(32, 20, 1));
   for (const glm::vec4& c : f.color) EXPECT_TRUE(std::isfinite(c.x + c.y + c.z + c.w));
+}
+
+// deformScene shares every mesh's chunks of vertices out between the threads in one region:
+// each vertex is computed the same on any thread and in any chunk, so 1 and 2 threads give the
+// same bits, equal to deformMesh of each mesh alone with virtualEye of its weights.
+TEST(DeformScene, SameBitsAtOneAndTwoThreadsAsDeformMeshPerMesh) {
+  Scene scene = projectionScene();
+  // Several chunks (above kDeformChunkVertices and kSerialDeformVertices), between small meshes.
+  scene.meshes.insert(scene.meshes.begin() + 1, sphere({0.5f, 1.2f, -0.5f}, 1.5f, 0, 90, 160));
+  scene.meshes[1].name = "big";
+  scene.meshes.push_back(testing::quad({6, 0, -3}, {0.5f, 0, 0}, {0, 0.5f, 0}, 0, 6, "far"));
+  testing::finish(scene);
+  ASSERT_GT(scene.meshes[1].positions.size(), 3 * kDeformChunkVertices);
+  ASSERT_GT(scene.meshes[1].positions.size(), kSerialDeformVertices);
+  ProjectionSetup setup;
+  setup.boss = testBoss();
+  Lackey a = everywhere("side", {2.0f, 1.6f, 7.0f});
+  // Weight 1 within 0.8 of this point, 0 beyond 1.6: some vertices of the big sphere weigh,
+  // others not, and the quad "far" (5 and more from both centres) not at all.
+  a.centreOfInterest = CentreOfInterest{{0.8f, 1.5f, 0.0f}, 0.8f, 1.6f, Falloff::Smooth};
+  Lackey b = everywhere("up", {-1.5f, 3.0f, 7.5f});
+  b.centreOfInterest = CentreOfInterest{{0.0f, 0.5f, -0.5f}, 0.5f, 2.0f, Falloff::Linear};
+  setup.lackeys = {a, b};
+  setup.normalize = true;
+  const FrameProjection frame = FrameProjection::build(setup, {}, false);
+
+  omp_set_num_threads(1);
+  const Deformation one = deformScene(frame, scene);
+  omp_set_num_threads(2);
+  const Deformation two = deformScene(frame, scene);
+  omp_set_num_threads(omp_get_num_procs());
+  const std::size_t n = frame.lackeyCount();
+  bool someMoved = false, someEmpty = false;
+  for (std::size_t g = 0; g < scene.meshes.size(); ++g) {
+    EXPECT_TRUE(sameBits(one.positions[g], two.positions[g])) << g;
+    EXPECT_TRUE(sameBits(one.weights[g], two.weights[g])) << g;
+    EXPECT_TRUE(sameBits(one.virtualEyes[g], two.virtualEyes[g])) << g;
+    const Mesh& m = scene.meshes[g];
+    std::vector<glm::vec3> p(m.positions.size());
+    std::vector<float> w(m.positions.size() * n);
+    const DeformStats st = deformMesh(frame, MeshView::of(m), p, w);
+    if (!st.weighs) {  // nothing weighs: no buffer kept
+      EXPECT_TRUE(two.positions[g].empty() && two.weights[g].empty() && two.virtualEyes[g].empty())
+          << g;
+      someEmpty = true;
+      continue;
+    }
+    EXPECT_TRUE(sameBits(two.positions[g], p)) << g;
+    EXPECT_TRUE(sameBits(two.weights[g], w)) << g;
+    ASSERT_EQ(two.virtualEyes[g].size(), m.positions.size());
+    for (std::size_t v = 0; v < m.positions.size(); ++v)
+      ASSERT_EQ(two.virtualEyes[g][v], virtualEye(frame, std::span<const float>(&w[v * n], n)))
+          << g << " " << v;
+    someMoved = true;
+  }
+  EXPECT_TRUE(someMoved);
+  EXPECT_TRUE(someEmpty);
 }
 
 }  // namespace
