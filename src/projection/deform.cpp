@@ -219,14 +219,13 @@ class MeshDeformer::Impl {
   // P' of vertices [begin, begin + n), n <= kBlock, and each term's effective weight in s.w.
   void deform(std::size_t begin, std::size_t n, BlockScratch& s, glm::vec3* out,
               DeformStats& stats) const {
-    s.points.loadPositions(&mesh_.positions[begin], n);
+    detail::loadBlock(&mesh_.positions[begin], n, s);
     if (needNormals_) s.points.loadNormals(haveNormals_ ? &mesh_.normals[begin] : nullptr);
-    detail::loadDouble(s);
     for (std::size_t t = 0; t < plans_.size(); ++t)
       stats.skippedInvalid += termWeights(t, begin, s);
     if (normalize_)
-      detail::normalizeBlock(s.w.data(), plans_.size(), n, s.sum);  // a chain counts once
-    for (std::size_t t = 0; t < plans_.size(); ++t) {
+      detail::normalizeBlock(s.w.data(), plans_.size(), n, s.sum);     // a chain counts once
+    for (std::size_t t = 0; t < plans_.size() && !stats.moves; ++t) {  // moves: weighs too
       if (!plans_[t].active || detail::countPositive(&s.w[t * kBlock], n) == 0) continue;
       stats.weighs = true;
       stats.moves = stats.moves || plans_[t].deform;
@@ -303,14 +302,15 @@ class MeshDeformer::Impl {
     if (!plan.deform) return 0;
     const std::size_t positive = detail::countPositive(w, n);
     if (positive == 0) return 0;
+    std::size_t valid = positive;  // the weights only fall to 0 along the path
     if (plan.mode == ConstraintMode::PerVertex) {
       pathPointsPerVertex(t, s);
+      valid = detail::countPositive(w, n);
     } else {
-      for (std::size_t c = 0; c < plan.a.size(); ++c) {
-        detail::projectBlock(plan.a[c], boss_, s, q(s, t, c, 0), q(s, t, c, 1), q(s, t, c, 2), w);
-      }
+      for (std::size_t c = 0; c < plan.a.size(); ++c)
+        valid = detail::projectBlock(plan.a[c], boss_, s, q(s, t, c, 0), q(s, t, c, 1),
+                                     q(s, t, c, 2), w);
     }
-    const std::size_t valid = detail::countPositive(w, n);
     s.moves[t] = valid > 0;
     return positive - valid;
   }

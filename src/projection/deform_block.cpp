@@ -19,15 +19,16 @@ PathMatrix pathMatrix(const glm::dmat4& a, const glm::dmat4& s) {
 namespace {
 
 // P_c = dehom(A P~) for one path camera over a block, with the validity rule: where it fails,
-// the term's weight becomes 0. h = A P~ is
+// the term's weight becomes 0; returns how many weights stay positive. h = A P~ is
 // summed as GLM's mat4 * vec4 does, ((a0 x + a1 y) + (a2 z + a3 w)), and (S P~).w as
 // ((s0 x + s1 y) + s2 z) + s3 w, with w = 1.
 template <bool Perspective>
-RYAN_VECTOR_LOOP void projectBlockFor(const PathMatrix& m, const BossInfo& boss,
-                                      const double* __restrict px, const double* __restrict py,
-                                      const double* __restrict pz, std::size_t n,
-                                      double* __restrict qx, double* __restrict qy,
-                                      double* __restrict qz, float* __restrict w) {
+RYAN_VECTOR_LOOP std::size_t projectBlockFor(const PathMatrix& m, const BossInfo& boss,
+                                             const double* __restrict px,
+                                             const double* __restrict py,
+                                             const double* __restrict pz, std::size_t n,
+                                             double* __restrict qx, double* __restrict qy,
+                                             double* __restrict qz, float* __restrict w) {
   const double a00 = m.a[0][0], a01 = m.a[0][1], a02 = m.a[0][2], a03 = m.a[0][3];
   const double a10 = m.a[1][0], a11 = m.a[1][1], a12 = m.a[1][2], a13 = m.a[1][3];
   const double a20 = m.a[2][0], a21 = m.a[2][1], a22 = m.a[2][2], a23 = m.a[2][3];
@@ -36,6 +37,7 @@ RYAN_VECTOR_LOOP void projectBlockFor(const PathMatrix& m, const BossInfo& boss,
   const double far = boss.far;
   const double ex = boss.eye.x, ey = boss.eye.y, ez = boss.eye.z;
   const double fx = boss.forward.x, fy = boss.forward.y, fz = boss.forward.z;
+  unsigned positive = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double x = px[i], y = py[i], z = pz[i];
     const double hx = (a00 * x + a10 * y) + (a20 * z + a30);
@@ -58,9 +60,11 @@ RYAN_VECTOR_LOOP void projectBlockFor(const PathMatrix& m, const BossInfo& boss,
     qx[i] = ox;
     qy[i] = oy;
     qz[i] = oz;
-    const float wi = w[i];
-    w[i] = ok ? wi : 0.0f;
+    const float wi = ok ? w[i] : 0.0f;
+    w[i] = wi;
+    positive += unsigned(wi > 0.0f);
   }
+  return positive;
 }
 
 // d += w (P_1 - P) for a one-camera term over a block (Eq. 2, 4); a term with w = 0 adds +0,
@@ -84,13 +88,11 @@ RYAN_VECTOR_LOOP void addLinearTermFor(const float* __restrict w, const double* 
 
 }  // namespace
 
-void projectBlock(const PathMatrix& m, const BossInfo& boss, const BlockScratch& s, double* qx,
-                  double* qy, double* qz, float* w) {
+std::size_t projectBlock(const PathMatrix& m, const BossInfo& boss, const BlockScratch& s,
+                         double* qx, double* qy, double* qz, float* w) {
   const std::size_t n = s.points.size;
-  if (boss.perspective)
-    projectBlockFor<true>(m, boss, s.px, s.py, s.pz, n, qx, qy, qz, w);
-  else
-    projectBlockFor<false>(m, boss, s.px, s.py, s.pz, n, qx, qy, qz, w);
+  if (boss.perspective) return projectBlockFor<true>(m, boss, s.px, s.py, s.pz, n, qx, qy, qz, w);
+  return projectBlockFor<false>(m, boss, s.px, s.py, s.pz, n, qx, qy, qz, w);
 }
 
 void addLinearTerm(const float* w, const double* qx, const double* qy, const double* qz,
@@ -151,17 +153,22 @@ RYAN_VECTOR_LOOP std::size_t countPositive(const float* w, std::size_t n) {
   return count;
 }
 
-// The block's positions in double, and d = 0.
-RYAN_VECTOR_LOOP void loadDouble(BlockScratch& s) {
-  const detail::PointBlock& b = s.points;
-  for (std::size_t i = 0; i < b.size; ++i) {
-    s.px[i] = b.x[i];
-    s.py[i] = b.y[i];
-    s.pz[i] = b.z[i];
+// The block's positions in float (s.points, what the weights read) and in double, and d = 0.
+RYAN_VECTOR_LOOP void loadBlock(const glm::vec3* __restrict p, std::size_t n, BlockScratch& s) {
+  detail::PointBlock& b = s.points;
+  b.size = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float x = p[i].x, y = p[i].y, z = p[i].z;
+    b.x[i] = x;
+    b.y[i] = y;
+    b.z[i] = z;
+    s.px[i] = x;
+    s.py[i] = y;
+    s.pz[i] = z;
   }
-  std::fill(s.dx, s.dx + b.size, 0.0);
-  std::fill(s.dy, s.dy + b.size, 0.0);
-  std::fill(s.dz, s.dz + b.size, 0.0);
+  std::fill(s.dx, s.dx + n, 0.0);
+  std::fill(s.dy, s.dy + n, 0.0);
+  std::fill(s.dz, s.dz + n, 0.0);
 }
 
 // P' = P + d in float; where that is not finite, P (the last guard).

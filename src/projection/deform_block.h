@@ -56,8 +56,9 @@ struct BlockScratch {
 
 // P_c = dehom(A P~) of camera `m` for every point of the block into qx, qy, qz, with the
 // validity rule (docs/projection-model.md "Where a lackey is valid"): where it fails, w = 0.
-void projectBlock(const PathMatrix& m, const BossInfo& boss, const BlockScratch& s, double* qx,
-                  double* qy, double* qz, float* w);
+// Returns the number of weights still positive.
+std::size_t projectBlock(const PathMatrix& m, const BossInfo& boss, const BlockScratch& s,
+                         double* qx, double* qy, double* qz, float* w);
 
 // d += w (P_1 - P) where w > 0: a one-camera term of the blend (Eq. 2, 4).
 void addLinearTerm(const float* w, const double* qx, const double* qy, const double* qz,
@@ -76,8 +77,9 @@ void interleaveRows(const float* w, std::size_t terms, std::size_t n, float* row
 
 std::size_t countPositive(const float* w, std::size_t n);
 
-// The block's positions (s.points) in double, and d = 0.
-void loadDouble(BlockScratch& s);
+// Points [0, n) of p (n <= kBlock) into the block: s.points in float, px, py, pz in double;
+// and d = 0.
+void loadBlock(const glm::vec3* p, std::size_t n, BlockScratch& s);
 
 // P' = P + d in float, or P where that is not finite (the last guard), into out.
 void store(BlockScratch& s, glm::vec3* out);
