@@ -109,51 +109,53 @@ void BM_Weights(benchmark::State& state) {
   }
   std::vector<std::vector<float>> weights;
   for (const Mesh& m : s.refined[0].meshes) weights.emplace_back(m.positions.size() * nLackeys);
-  // The scheduling of deformScene: meshes above kSerialDeformVertices one at a time over every
-  // thread, the small ones shared out in one region, each on one thread.
-  // Each lackey's weights over a run of vertices at once (lackeyWeights, as deformMesh does
-  // per block), in runs the threads share out.
-  constexpr std::size_t kRun = 256;
-  auto weigh = [&](std::size_t g) {
+  // The scheduling of deformScene: every mesh's chunks of kDeformChunkVertices in one region,
+  // dynamic. Each lackey's weights over a run of vertices at once (lackeyWeights, as deformMesh
+  // does per block).
+  constexpr std::size_t kRun = 128;
+  struct Chunk {
+    std::size_t mesh, begin, count;
+  };
+  std::vector<Chunk> chunks;
+  std::vector<std::vector<char>> sel;
+  for (std::size_t g = 0; g < s.refined[0].meshes.size(); ++g) {
     const Mesh& m = s.refined[0].meshes[g];
-    float* w = weights[g].data();
-    const std::size_t n = m.positions.size();
-    const bool normals = m.normals.size() == n;
-    std::vector<char> sel(nLackeys);
+    sel.emplace_back(nLackeys);
     for (std::size_t i = 0; i < nLackeys; ++i)
-      sel[i] = selected(projection.setup().lackeys[i], m.name);
-    const bool normalize = projection.setup().normalize;
-    const auto runs = std::ptrdiff_t((n + kRun - 1) / kRun);
-#pragma omp parallel if (n > kSerialDeformVertices)
-    {
-      std::vector<float> run(kRun);
-#pragma omp for schedule(static)
-      for (std::ptrdiff_t r = 0; r < runs; ++r) {
-        const std::size_t begin = std::size_t(r) * kRun, count = std::min(kRun, n - begin);
-        for (std::size_t i = 0; i < nLackeys; ++i) {
-          if (sel[i])
-            lackeyWeights(
-                projection.setup().lackeys[i], eyes[i], axes[i],
-                std::span(m.positions).subspan(begin, count),
-                normals ? std::span(m.normals).subspan(begin, count) : std::span<const glm::vec3>(),
-                {}, 1, std::span(run).first(count));
-          for (std::size_t v = 0; v < count; ++v)
-            w[(begin + v) * nLackeys + i] = sel[i] ? run[v] : 0.0f;
-        }
-        if (normalize)
-          for (std::size_t v = begin; v < begin + count; ++v)
-            normalizeWeights(std::span(w + v * nLackeys, nLackeys));
+      sel[g][i] = selected(projection.setup().lackeys[i], m.name);
+    for (std::size_t b = 0; b < m.positions.size(); b += kDeformChunkVertices)
+      chunks.push_back({g, b, std::min(kDeformChunkVertices, m.positions.size() - b)});
+  }
+  const bool normalize = projection.setup().normalize;
+  auto weigh = [&](const Chunk& c, std::vector<float>& run) {
+    const Mesh& m = s.refined[0].meshes[c.mesh];
+    float* w = weights[c.mesh].data();
+    const bool normals = m.normals.size() == m.positions.size();
+    for (std::size_t begin = c.begin; begin < c.begin + c.count; begin += kRun) {
+      const std::size_t count = std::min(kRun, c.begin + c.count - begin);
+      for (std::size_t i = 0; i < nLackeys; ++i) {
+        const bool on = sel[c.mesh][i] != 0;
+        if (on)
+          lackeyWeights(
+              projection.setup().lackeys[i], eyes[i], axes[i],
+              std::span(m.positions).subspan(begin, count),
+              normals ? std::span(m.normals).subspan(begin, count) : std::span<const glm::vec3>(),
+              {}, 1, std::span(run).first(count));
+        for (std::size_t v = 0; v < count; ++v) w[(begin + v) * nLackeys + i] = on ? run[v] : 0.0f;
       }
+      if (normalize)
+        for (std::size_t v = begin; v < begin + count; ++v)
+          normalizeWeights(std::span(w + v * nLackeys, nLackeys));
     }
   };
-  std::vector<std::size_t> small, large;
-  for (std::size_t g = 0; g < s.refined[0].meshes.size(); ++g)
-    (s.refined[0].meshes[g].positions.size() > kSerialDeformVertices ? large : small).push_back(g);
-  const auto nSmall = std::ptrdiff_t(small.size());
+  const auto nChunks = std::ptrdiff_t(chunks.size());
   for (auto _ : state) {
-    for (std::size_t g : large) weigh(g);
-#pragma omp parallel for schedule(dynamic)
-    for (std::ptrdiff_t i = 0; i < nSmall; ++i) weigh(small[std::size_t(i)]);
+#pragma omp parallel
+    {
+      std::vector<float> run(kRun);
+#pragma omp for schedule(dynamic)
+      for (std::ptrdiff_t i = 0; i < nChunks; ++i) weigh(chunks[std::size_t(i)], run);
+    }
     benchmark::DoNotOptimize(weights.data());
     benchmark::ClobberMemory();
   }
@@ -171,9 +173,10 @@ void BM_DeformScene(benchmark::State& state) {
   state.counters["vertices"] = double(s.vertices);
 }
 
-// deformScene's work as one pass per mesh: deformMesh writing P', the weights and the virtual
-// eyes (no separate virtualEye pass, no scan of the weights: DeformStats says whether anything
-// weighs), under deformScene's scheduling. What deformScene costs once it calls deformMesh so.
+// deformScene's work into buffers kept between frames: MeshDeformer over every mesh's chunks
+// in one region (P', the weights and the virtual eyes in one pass), without deformScene's
+// allocation of the buffers and the planning of each mesh. What deformScene costs beyond that
+// is those.
 void BM_DeformMeshesOnePass(benchmark::State& state) {
   threads(state);
   const Sequence& s = sequence();
@@ -182,23 +185,29 @@ void BM_DeformMeshesOnePass(benchmark::State& state) {
   const std::vector<Mesh>& meshes = s.refined[0].meshes;
   std::vector<std::vector<glm::vec3>> positions(meshes.size()), eyes(meshes.size());
   std::vector<std::vector<float>> weights(meshes.size());
-  std::vector<std::size_t> small, large;
-  for (std::size_t g = 0; g < meshes.size(); ++g) {
-    positions[g].resize(meshes[g].positions.size());
-    eyes[g].resize(meshes[g].positions.size());
-    weights[g].resize(meshes[g].positions.size() * nLackeys);
-    (meshes[g].positions.size() > kSerialDeformVertices ? large : small).push_back(g);
-  }
-  auto deformOne = [&](std::size_t g) {
-    const DeformStats st =
-        deformMesh(projection, MeshView::of(meshes[g]), positions[g], weights[g], eyes[g]);
-    benchmark::DoNotOptimize(st.weighs);
+  std::vector<MeshDeformer> deformers;
+  struct Chunk {
+    std::size_t mesh, begin, count;
   };
-  const auto nSmall = std::ptrdiff_t(small.size());
+  std::vector<Chunk> chunks;
+  for (std::size_t g = 0; g < meshes.size(); ++g) {
+    const std::size_t n = meshes[g].positions.size();
+    positions[g].resize(n);
+    eyes[g].resize(n);
+    weights[g].resize(n * nLackeys);
+    deformers.emplace_back(projection, MeshView::of(meshes[g]));
+    for (std::size_t b = 0; b < n; b += kDeformChunkVertices)
+      chunks.push_back({g, b, std::min(kDeformChunkVertices, n - b)});
+  }
+  const auto nChunks = std::ptrdiff_t(chunks.size());
   for (auto _ : state) {
-    for (std::size_t g : large) deformOne(g);
 #pragma omp parallel for schedule(dynamic)
-    for (std::ptrdiff_t i = 0; i < nSmall; ++i) deformOne(small[std::size_t(i)]);
+    for (std::ptrdiff_t i = 0; i < nChunks; ++i) {
+      const Chunk& c = chunks[std::size_t(i)];
+      const DeformStats st = deformers[c.mesh].deformRange(c.begin, c.count, positions[c.mesh],
+                                                           weights[c.mesh], eyes[c.mesh]);
+      benchmark::DoNotOptimize(st.weighs);
+    }
     benchmark::ClobberMemory();
   }
   state.counters["evals"] = benchmark::Counter(double(s.vertices * nLackeys),
@@ -259,7 +268,7 @@ void BM_RefitDeformed(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PoseScene)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Subdivide)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Subdivide)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Weights)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DeformScene)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DeformMeshesOnePass)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);

@@ -174,8 +174,8 @@ def main():
               "(goal: never above 1)")
 
     # The deform stage split by the Google Benchmark ratio of the work itself: one thread,
-    # since with 2 threads on a shared machine deformScene's per-mesh parallel regions mostly
-    # measure waits for a descheduled thread (printed below for comparison).
+    # since with 2 threads on a shared machine the figures also measure waits for a
+    # descheduled thread (printed below for comparison).
     def split(threads):
         w, d = ms.get(f"BM_Weights/{threads}"), ms.get(f"BM_DeformScene/{threads}")
         return min(1.0, w / d) if w and d else None
@@ -199,7 +199,8 @@ def main():
 
     if ms:
         print("\nbench_sequence (one posed frame, Google Benchmark, ms):")
-        for name in ("BM_PoseScene/2", "BM_Subdivide/2", "BM_Weights/1", "BM_Weights/2",
+        for name in ("BM_PoseScene/2", "BM_Subdivide/1", "BM_Subdivide/2", "BM_Weights/1",
+                     "BM_Weights/2",
                      "BM_DeformScene/1", "BM_DeformScene/2", "BM_BuildUndeformed",
                      "BM_RefitUndeformed", "BM_BuildDeformed", "BM_RefitDeformed"):
             if name in ms:

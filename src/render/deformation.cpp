@@ -89,60 +89,45 @@ void keepWhatWeighs(std::size_t g, const DeformStats& use, Deformation& d) {
 
 }  // namespace
 
-// One OpenMP region for the frame: every touched mesh allocated and planned (a mesh a thread),
-// then every chunk of every mesh deformed, the threads taking chunks as they come free
-// (dynamic), so that no thread waits at a barrier per mesh for one that another process has
-// descheduled. Each vertex is computed the same on any thread and in any chunk, so the result
-// does not depend on the thread count.
+// One OpenMP region for the frame, with no barrier but its end: every chunk of every mesh
+// deformed, the threads taking chunks as they come free (dynamic), so that no thread waits at a
+// barrier per mesh for one that another process has descheduled. Each vertex is computed the
+// same on any thread and in any chunk, so the result does not depend on the thread count.
 Deformation deformScene(const FrameProjection& projection, const Scene& scene) {
   Deformation d = frameViews(projection, scene.meshes.size());
   const std::size_t nLackeys = projection.lackeyCount();
   if (nLackeys == 0) return d;
 
+  // Planned and allocated here, in mesh order (so a bad mesh's error is the first): a
+  // planning loop inside the region would end in a barrier.
   std::vector<std::size_t> meshes;
+  std::vector<std::optional<MeshDeformer>> deformers(scene.meshes.size());
   std::vector<Chunk> chunks;
   for (std::size_t g = 0; g < scene.meshes.size(); ++g) {
-    const std::size_t n = scene.meshes[g].positions.size();
-    if (n == 0 || !touched(projection, scene, scene.meshes[g])) continue;
+    const Mesh& mesh = scene.meshes[g];
+    const std::size_t n = mesh.positions.size();
+    if (n == 0 || !touched(projection, scene, mesh)) continue;
     meshes.push_back(g);
+    deformers[g].emplace(projection, MeshView::of(mesh, scene.materialName(mesh)));
+    allocate(g, n, nLackeys, d);
     for (std::size_t b = 0; b < n; b += kDeformChunkVertices)
       chunks.push_back({g, b, std::min(kDeformChunkVertices, n - b)});
   }
-  std::vector<std::optional<MeshDeformer>> deformers(scene.meshes.size());
   std::vector<DeformStats> stats(chunks.size());
-  std::vector<std::exception_ptr> failure(scene.meshes.size());
-  const auto nMeshes = static_cast<std::ptrdiff_t>(meshes.size());
+  std::exception_ptr failure;  // must not leave the region: rethrown after it
   const auto nChunks = static_cast<std::ptrdiff_t>(chunks.size());
-  // Exceptions must not leave the region: each is kept by its mesh, and the first in mesh
-  // order rethrown after it (as a serial run would).
-#pragma omp parallel if (nChunks > 1)
-  {
-#pragma omp for schedule(dynamic)
-    for (std::ptrdiff_t i = 0; i < nMeshes; ++i) {
-      const std::size_t g = meshes[std::size_t(i)];
-      const Mesh& mesh = scene.meshes[g];
-      try {
-        allocate(g, mesh.positions.size(), nLackeys, d);  // the zero fill shared out too
-        deformers[g].emplace(projection, MeshView::of(mesh, scene.materialName(mesh)));
-      } catch (...) {
-        failure[g] = std::current_exception();
-      }
-    }
-#pragma omp for schedule(dynamic)
-    for (std::ptrdiff_t i = 0; i < nChunks; ++i) {
-      const Chunk& c = chunks[std::size_t(i)];
-      if (!deformers[c.mesh]) continue;  // its plan failed
-      try {
-        stats[std::size_t(i)] = deformers[c.mesh]->deformRange(
-            c.begin, c.count, d.positions[c.mesh], d.weights[c.mesh], d.virtualEyes[c.mesh]);
-      } catch (...) {
+#pragma omp parallel for schedule(dynamic) if (nChunks > 1)
+  for (std::ptrdiff_t i = 0; i < nChunks; ++i) {
+    const Chunk& c = chunks[std::size_t(i)];
+    try {
+      stats[std::size_t(i)] = deformers[c.mesh]->deformRange(
+          c.begin, c.count, d.positions[c.mesh], d.weights[c.mesh], d.virtualEyes[c.mesh]);
+    } catch (...) {
 #pragma omp critical(ryan_deform_failure)
-        if (!failure[c.mesh]) failure[c.mesh] = std::current_exception();
-      }
+      if (!failure) failure = std::current_exception();
     }
   }
-  for (const std::exception_ptr& e : failure)
-    if (e) std::rethrow_exception(e);
+  if (failure) std::rethrow_exception(failure);
 
   std::vector<DeformStats> use(scene.meshes.size());
   for (std::size_t i = 0; i < chunks.size(); ++i) {
