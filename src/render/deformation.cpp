@@ -63,6 +63,7 @@ struct Chunk {
 
 // Mesh g's buffers of `d` for its n vertices.
 void allocate(std::size_t g, std::size_t n, std::size_t nLackeys, Deformation& d) {
+  d.positions[g].reserve(n + 1);  // one vertex of slack: Embree can read them in place (trace.h)
   d.positions[g].resize(n);
   d.weights[g].resize(n * nLackeys);
   d.virtualEyes[g].resize(n);
