@@ -204,8 +204,8 @@ def weights_ratio(ms: dict[str, float], threads: int) -> float | None:
 def print_shares(shares: list[tuple[int, list[dict[str, float]]]], ms: dict[str, float],
                  frames: int, have_stages: bool) -> None:
     # The deform stage split by the Google Benchmark ratio of the work itself: one thread,
-    # since with 2 threads on a shared machine deformScene's per-mesh parallel regions mostly
-    # measure waits for a descheduled thread (printed below for comparison).
+    # since with 2 threads on a shared machine the figures also measure waits for a
+    # descheduled thread (printed below for comparison).
     ratio = weights_ratio(ms, 1)
     print("\nshare of each stage, frames 2-{0} (frame 1 builds both BVHs){1}:".format(
         frames, "; deform = weights + deformation" if not ms else ""))
@@ -226,7 +226,8 @@ def print_shares(shares: list[tuple[int, list[dict[str, float]]]], ms: dict[str,
 
 def print_google(ms: dict[str, float]) -> None:
     print("\nbench_sequence (one posed frame, Google Benchmark, ms):")
-    for name in ("BM_PoseScene/2", "BM_Subdivide/2", "BM_Weights/1", "BM_Weights/2",
+    for name in ("BM_PoseScene/2", "BM_Subdivide/1", "BM_Subdivide/2", "BM_Weights/1",
+                 "BM_Weights/2",
                  "BM_DeformScene/1", "BM_DeformScene/2", "BM_BuildUndeformed",
                  "BM_RefitUndeformed", "BM_BuildDeformed", "BM_RefitDeformed"):
         if name in ms:
