@@ -288,10 +288,11 @@ void TileRenderer::deformedSurface(unsigned g, const glm::uvec3& tri, shade::Sha
   }
   const Illumination mode = modeOf(g);
   if (mode == Illumination::Virtual && g < d.virtualEyes.size() && !d.virtualEyes[g].empty()) {
-    // The eyes' offset from the boss eye they were built with (Deformation::bossEye, as for
-    // a ghost), added to the view's eye.
-    l.views.dir[0] = virtualEyeView(d.virtualEyes[g], tri, l.u, l.v, d.bossEye, in_.camera->eye(),
-                                    l.position, l.views.dir[0]);
+    // The eyes' offset from the view's eye (the boss's, which the frame's eyes were built
+    // with: Deformation::bossEye).
+    const glm::vec3 eye = in_.camera->eye();
+    l.views.dir[0] =
+        virtualEyeView(d.virtualEyes[g], tri, l.u, l.v, eye, eye, l.position, l.views.dir[0]);
   } else if (mode == Illumination::Blend && g < d.weights.size()) {
     blendViews(d.weights[g], d.lackeys.size(), d.terms, tri, l.u, l.v, l.position, l.views);
   }

@@ -23,13 +23,11 @@ using testing::quadZ;
 using testing::settings;
 using testing::sphere;
 
-// The identity deformation: P' = P, weight 0 for every lackey, virtual eyes at `eye`; the
-// boss eye `boss`'s, as deformScene sets it.
+// The identity deformation: P' = P, weight 0 for every lackey, virtual eyes at `eye`.
 Deformation identity(const Scene& scene, const std::vector<std::string>& lackeys,
-                     const Camera& boss, const glm::vec3& eye) {
+                     const glm::vec3& eye) {
   Deformation d;
   d.lackeys = lackeys;
-  d.bossEye = boss.eye();
   for (const Mesh& m : scene.meshes) {
     d.positions.push_back(m.positions);
     d.weights.emplace_back(m.positions.size() * lackeys.size(), 0.0f);
@@ -82,7 +80,7 @@ TEST(Deformation, PositionsEqualToTheUndeformedGiveTheSameImageBitForBit) {
   rs.aovs = {Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId, Aov::Displacement};
   testing::RendererRig r(scene, {directional({1, 0.3f, -1}, 2.0f)});
   const Film plain = renderWith(r, cam, rs);
-  const Deformation d = identity(scene, {"lackey"}, cam, cam.eye());
+  const Deformation d = identity(scene, {"lackey"}, cam.eye());
   r.setDeformation(&d);
   expectSameImage(renderWith(r, cam, rs), plain);
   expectSameImage(renderWith(r, cam, rs, Illumination::Virtual), plain);
@@ -238,11 +236,11 @@ TEST(Deformation, VirtualIlluminationMovesTheHighlightAndEqualsBossForTheBossEye
   testing::RendererRig r(scene, {point});
   const Film boss = renderWith(r, cam, rs);
 
-  const Deformation same = identity(scene, {"lackey"}, cam, cam.eye());
+  const Deformation same = identity(scene, {"lackey"}, cam.eye());
   r.setDeformation(&same);
   EXPECT_TRUE(sameBits(renderWith(r, cam, rs, Illumination::Virtual).color, boss.color));
 
-  const Deformation side = identity(scene, {"lackey"}, cam, glm::vec3(4, 0, 3));
+  const Deformation side = identity(scene, {"lackey"}, glm::vec3(4, 0, 3));
   r.setDeformation(&side);
   EXPECT_TRUE(sameBits(renderWith(r, cam, rs, Illumination::Boss).color, boss.color));
   const Film virt = renderWith(r, cam, rs, Illumination::Virtual);

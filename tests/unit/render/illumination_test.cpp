@@ -31,12 +31,10 @@ Material glossy(const glm::vec3& base, float metallic, float roughness) {
 Material mirror() { return glossy(glm::vec3(1.0f), 1.0f, 0.0f); }
 
 // Shade-only lackeys: every mesh gets `w` for each lackey, no positions; `terms` as given;
-// virtual eyes at `virtualEye` (for the Virtual references); the boss eye `boss`'s, as
-// deformScene sets it.
-Deformation shadeOnly(const Scene& scene, const Camera& boss, const std::vector<float>& w,
-                      std::vector<BlendTerm> terms, const glm::vec3& virtualEye) {
+// virtual eyes at `virtualEye` (for the Virtual references).
+Deformation shadeOnly(const Scene& scene, const std::vector<float>& w, std::vector<BlendTerm> terms,
+                      const glm::vec3& virtualEye) {
   Deformation d;
-  d.bossEye = boss.eye();
   for (std::size_t i = 0; i < w.size(); ++i) d.lackeys.push_back("l" + std::to_string(i));
   for (const Mesh& m : scene.meshes) {
     d.positions.emplace_back();
@@ -108,18 +106,18 @@ TEST(Blend, WeightZeroIsTheBossOneIsTheLackeyAndLinearBetween) {
   testing::RendererRig r(s.scene, {s.light});
   const glm::vec3 eye(2.5f, 0.0f, 4.0f);
   const Film boss = renderWith(r, s.cam, s.rs, Illumination::Boss);
-  const Deformation lackeyEye = shadeOnly(s.scene, s.cam, {1.0f}, {}, eye);
+  const Deformation lackeyEye = shadeOnly(s.scene, {1.0f}, {}, eye);
   r.setDeformation(&lackeyEye);
   const Film lackey = renderWith(r, s.cam, s.rs, Illumination::Virtual);
   ASSERT_GT(maxDiff(boss, lackey), 0.05f);  // the two views differ: the test can fail
 
   const std::vector<BlendTerm> terms = {{0, {eye}}};
-  const Deformation w0 = shadeOnly(s.scene, s.cam, {0.0f}, terms, eye);
+  const Deformation w0 = shadeOnly(s.scene, {0.0f}, terms, eye);
   r.setDeformation(&w0);
   EXPECT_TRUE(sameBits(renderWith(r, s.cam, s.rs, Illumination::Blend).color, boss.color));
   for (float w : {1.0f, 0.25f, 0.6f}) {
     SCOPED_TRACE(w);
-    const Deformation d = shadeOnly(s.scene, s.cam, {w}, terms, eye);
+    const Deformation d = shadeOnly(s.scene, {w}, terms, eye);
     r.setDeformation(&d);
     expectMix(renderWith(r, s.cam, s.rs, Illumination::Blend), {{1.0f - w, &boss}, {w, &lackey}});
   }
@@ -130,20 +128,20 @@ TEST(Blend, TwoLackeysMixWithTheirWeightsAndPastOneTheBossDropsOut) {
   testing::RendererRig r(s.scene, {s.light});
   const glm::vec3 e1(2.5f, 0.0f, 4.0f), e2(-1.0f, 2.0f, 3.0f);
   const Film boss = renderWith(r, s.cam, s.rs, Illumination::Boss);
-  const Deformation v1 = shadeOnly(s.scene, s.cam, {1.0f, 0.0f}, {}, e1);
+  const Deformation v1 = shadeOnly(s.scene, {1.0f, 0.0f}, {}, e1);
   r.setDeformation(&v1);
   const Film l1 = renderWith(r, s.cam, s.rs, Illumination::Virtual);
-  const Deformation v2 = shadeOnly(s.scene, s.cam, {0.0f, 1.0f}, {}, e2);
+  const Deformation v2 = shadeOnly(s.scene, {0.0f, 1.0f}, {}, e2);
   r.setDeformation(&v2);
   const Film l2 = renderWith(r, s.cam, s.rs, Illumination::Virtual);
   const std::vector<BlendTerm> terms = {{0, {e1}}, {1, {e2}}};
 
-  const Deformation d = shadeOnly(s.scene, s.cam, {0.5f, 0.25f}, terms, e1);
+  const Deformation d = shadeOnly(s.scene, {0.5f, 0.25f}, terms, e1);
   r.setDeformation(&d);
   expectMix(renderWith(r, s.cam, s.rs, Illumination::Blend),
             {{0.25f, &boss}, {0.5f, &l1}, {0.25f, &l2}});
   // Σw = 1.5: normalised to (0.6, 0.4)... of (0.9, 0.6), the boss term 0.
-  const Deformation over = shadeOnly(s.scene, s.cam, {0.9f, 0.6f}, terms, e1);
+  const Deformation over = shadeOnly(s.scene, {0.9f, 0.6f}, terms, e1);
   r.setDeformation(&over);
   expectMix(renderWith(r, s.cam, s.rs, Illumination::Blend), {{0.6f, &l1}, {0.4f, &l2}});
 }
@@ -153,7 +151,7 @@ TEST(Blend, AChainBlendsOnlyTheTwoPathCamerasAroundItsWeight) {
   testing::RendererRig r(s.scene, {s.light});
   const glm::vec3 c1(1.5f, 0.0f, 4.0f), c2(3.0f, 1.0f, 3.5f);
   auto virt = [&](const glm::vec3& eye) {
-    const Deformation d = shadeOnly(s.scene, s.cam, {1.0f}, {}, eye);
+    const Deformation d = shadeOnly(s.scene, {1.0f}, {}, eye);
     r.setDeformation(&d);
     Film f = renderWith(r, s.cam, s.rs, Illumination::Virtual);
     r.setDeformation(nullptr);  // d dies here
@@ -164,11 +162,11 @@ TEST(Blend, AChainBlendsOnlyTheTwoPathCamerasAroundItsWeight) {
   ASSERT_GT(maxDiff(f1, f2), 0.02f);
   const std::vector<BlendTerm> chain = {{0, {c1, c2}}};
   // w = 0.75 on 2 links: s = 1.5, between c1 and c2 halfway; the boss takes no part.
-  const Deformation d = shadeOnly(s.scene, s.cam, {0.75f}, chain, c1);
+  const Deformation d = shadeOnly(s.scene, {0.75f}, chain, c1);
   r.setDeformation(&d);
   expectMix(renderWith(r, s.cam, s.rs, Illumination::Blend), {{0.5f, &f1}, {0.5f, &f2}});
   // w = 0.25: between the boss (c0) and c1 halfway; c2 takes no part.
-  const Deformation q = shadeOnly(s.scene, s.cam, {0.25f}, chain, c1);
+  const Deformation q = shadeOnly(s.scene, {0.25f}, chain, c1);
   r.setDeformation(&q);
   expectMix(renderWith(r, s.cam, s.rs, Illumination::Blend), {{0.5f, &boss}, {0.5f, &f1}});
 }
@@ -190,7 +188,7 @@ TEST(Blend, PerObjectModesApplyPerMesh) {
   testing::RendererRig r(s.scene, {s.light});
   const glm::vec3 eye(2.5f, 0.0f, 4.0f);
   const Film boss = renderWith(r, s.cam, s.rs, Illumination::Boss);
-  const Deformation d = shadeOnly(s.scene, s.cam, {1.0f}, {{0, {eye}}}, eye);
+  const Deformation d = shadeOnly(s.scene, {1.0f}, {{0, {eye}}}, eye);
   r.setDeformation(&d);
   const Film lackey = renderWith(r, s.cam, s.rs, Illumination::Virtual);
   RenderOptions o;
@@ -339,10 +337,10 @@ TEST(Reflections, BlendedIlluminationShowsTheReflectionTwice) {
   testing::RendererRig r(m.scene, {});
   const glm::vec3 eye(-2.0f, 0.0f, 5.0f);
   const Film boss = renderWith(r, m.cam, m.rs, Illumination::Boss);
-  const Deformation lv = shadeOnly(m.scene, m.cam, {1.0f}, {}, eye);
+  const Deformation lv = shadeOnly(m.scene, {1.0f}, {}, eye);
   r.setDeformation(&lv);
   const Film lackey = renderWith(r, m.cam, m.rs, Illumination::Virtual);
-  const Deformation d = shadeOnly(m.scene, m.cam, {0.5f}, {{0, {eye}}}, eye);
+  const Deformation d = shadeOnly(m.scene, {0.5f}, {{0, {eye}}}, eye);
   r.setDeformation(&d);
   const Film blend = renderWith(r, m.cam, m.rs, Illumination::Blend);
   expectMix(blend, {{0.5f, &boss}, {0.5f, &lackey}});
