@@ -52,6 +52,9 @@ ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
 ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
 ryan_stage(shade DEPS ryan_scene ryan_trace)
+# The 8-lane BRDF (src/shade/bsdf_lanes.cpp) vectorises on the same terms as the
+# deformation's loops above: no value changes.
+target_compile_options(ryan_shade PRIVATE -fno-math-errno -fno-trapping-math)
 ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
 ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_trace ryan_shade
                        ryan_io OpenMP::OpenMP_CXX)

@@ -66,18 +66,13 @@ void Integrator::shade(const trace::Valid8& hits, ShadePoint points[8], RayCount
   directLight(hits, points, c);
 }
 
-// Lane `lane`'s unshadowed contribution of `light`, summed over its views, and its shadow
-// ray (inline: per lane and light, inlined into directLight). False where there is no shadow ray to
-// trace: the light brings nothing, or (a ghost under Fig. 9's deformed shadows) it was added
-// unshadowed.
-inline bool Integrator::shadowRayOf(const Light& light, ShadePoint& p, glm::vec3& contribution,
+// Lane `lane`'s shadow ray towards `light`, given its unshadowed BRDF summed over its views
+// (inline: per lane and light, inlined into shadowRays). False where there is no shadow
+// ray to trace: the light brings nothing, or (a ghost under Fig. 9's deformed shadows) it
+// was added unshadowed.
+inline bool Integrator::shadowRayOf(const PreparedLight& light, const LightSample& ls,
+                                    ShadePoint& p, const glm::vec3& brdf, glm::vec3& contribution,
                                     trace::Ray8& rays, int lane) const {
-  const LightSample ls = sampleLight(light, p.position);
-  if (glm::dot(p.s.normal, ls.toLight) <= 0.0f) return false;
-  if (ls.radiance.x <= 0.0f && ls.radiance.y <= 0.0f && ls.radiance.z <= 0.0f) return false;
-  glm::vec3 brdf(0.0f);
-  for (int i = 0; i < p.views.count; ++i)
-    if (p.views.coef[i] > 0.0f) brdf += p.views.coef[i] * bsdfCos(p.s, p.views.dir[i], ls.toLight);
   contribution = brdf * ls.radiance;
   // Nothing to gain (e.g. a single-sided surface seen from behind): no shadow ray.
   if (!positive(contribution)) return false;
@@ -98,17 +93,62 @@ inline bool Integrator::shadowRayOf(const Light& light, ShadePoint& p, glm::vec3
   return true;
 }
 
+// The shadow-ray packet of one light: each lit lane's light sample, the BRDF of all lanes
+// at once per view (bsdfCos8; `views` = the most views of a lane), the contributions.
+// Returns the lanes with a shadow ray in `rays`.
+trace::Valid8 Integrator::shadowRays(const PreparedLight& light, const trace::Valid8& lit,
+                                     ShadePoint points[8], BsdfLanes& lanes, int views,
+                                     glm::vec3 contribution[8], trace::Ray8& rays) const {
+  LightSample ls[8];
+  bool facing[8];
+  for (int k = 0; k < 8; ++k) {
+    facing[k] = false;
+    if (lit.lane[k]) {
+      ls[k] = sampleLight(light, points[k].position);
+      const glm::vec3& e = ls[k].radiance;
+      facing[k] = glm::dot(points[k].s.normal, ls[k].toLight) > 0.0f &&
+                  !(e.x <= 0.0f && e.y <= 0.0f && e.z <= 0.0f);
+    }
+    lanes.setLight(k, ls[k].toLight);
+  }
+  glm::vec3 brdf[8];
+  for (int k = 0; k < 8; ++k) brdf[k] = glm::vec3(0.0f);
+  float r[8], g[8], b[8];
+  for (int i = 0; i < views; ++i) {
+    for (int k = 0; k < 8; ++k)
+      lanes.setView(k, facing[k] && i < points[k].views.count ? points[k].views.dir[i]
+                                                                : glm::vec3(0.0f, 0.0f, 1.0f));
+    bsdfCos8(lanes, r, g, b);
+    for (int k = 0; k < 8; ++k)
+      if (facing[k] && i < points[k].views.count && points[k].views.coef[i] > 0.0f)
+        brdf[k] += points[k].views.coef[i] * glm::vec3(r[k], g[k], b[k]);
+  }
+  trace::Valid8 valid;
+  for (int k = 0; k < 8; ++k)
+    if (facing[k] && shadowRayOf(light, ls[k], points[k], brdf[k], contribution[k], rays, k))
+      valid.lane[k] = -1;
+  return valid;
+}
+
 void Integrator::directLight(const trace::Valid8& hits, ShadePoint points[8], RayCounts& c) const {
   const trace::Accel& shadows =
       setup_.deformedShadows ? *setup_.deformedShadows : *setup_.undeformed;
+  // The lanes' surfaces once, for every light.
+  BsdfLanes lanes;
+  trace::Valid8 lit;
+  int views = 0;
+  for (int k = 0; k < 8; ++k) {
+    const bool on = hits.lane[k] && !(points[k].alpha <= 0.0f);
+    lanes.setSurface(k, on ? points[k].s : SurfaceSample{});
+    if (!on) continue;
+    lit.lane[k] = -1;
+    views = std::max(views, points[k].views.count);
+  }
+  if (lit.count() == 0) return;
   trace::Ray8 rays;
   glm::vec3 contribution[8];
-  for (const Light& light : lights_.lights) {
-    trace::Valid8 valid;
-    for (int k = 0; k < 8; ++k)
-      if (hits.lane[k] && !(points[k].alpha <= 0.0f) &&
-          shadowRayOf(light, points[k], contribution[k], rays, k))
-        valid.lane[k] = -1;
+  for (const PreparedLight& light : lights_.lights) {
+    const trace::Valid8 valid = shadowRays(light, lit, points, lanes, views, contribution, rays);
     const int n = valid.count();
     if (n == 0) continue;
     shadows.occluded8(valid, rays, true);
@@ -143,7 +183,7 @@ glm::vec3 Integrator::traceReflection(const glm::vec3& org, const glm::vec3& dir
     if (alpha > 0.0f) {
       const float k = depth < setup_.maxBounces ? reflectWeight(s) : 0.0f;
       glm::vec3 radiance = emittedAndAmbient(s, k);
-      for (const Light& light : lights_.lights) {
+      for (const PreparedLight& light : lights_.lights) {
         const LightSample ls = sampleLight(light, in.position);
         if (glm::dot(s.normal, ls.toLight) <= 0.0f) continue;
         const glm::vec3 contribution = bsdfCos(s, toViewer, ls.toLight) * ls.radiance;

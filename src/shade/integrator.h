@@ -1,11 +1,13 @@
 // The light a camera ray's hit sends back (pbrt's RayIntegrator::Li; docs/rendering.md
 // "Shading a hit", docs/rendering-model.md): emission, ambient, mirror reflections and
 // direct light from punctual lights with shadow rays. The tile renderer (src/render/) finds
-// the hits and fills their ShadePoints; the integrator works on a packet of 8 of them, so
-// that the lanes can later be shaded together.
+// the hits and fills their ShadePoints; the integrator works on a packet of 8 of them and
+// evaluates the BRDF of its lanes together (shade/bsdf_lanes.h), one shadow-ray packet per
+// light.
 #pragma once
 
 #include "projection/views.h"
+#include "shade/bsdf_lanes.h"
 #include "shade/shading.h"
 #include "trace/trace.h"
 
@@ -24,14 +26,17 @@ struct RayCounts {
   std::uint64_t primary = 0, shadow = 0, reflection = 0;
 };
 
-// The lights of one frame, prepared once before any ray is traced. Today they are kept as
-// given (world space, in the order their contributions are summed); this is where constants
-// sampleLight recomputes per call would be precomputed.
+// The lights of one frame, prepared once before any ray is traced (prepareLight: the
+// constants sampleLight would recompute per call), in the order their contributions are
+// summed.
 struct PreparedLights {
-  std::vector<Light> lights;
+  std::vector<PreparedLight> lights;
 
   PreparedLights() = default;
-  explicit PreparedLights(std::vector<Light> l) : lights(std::move(l)) {}
+  explicit PreparedLights(const std::vector<Light>& l) {
+    lights.reserve(l.size());
+    for (const Light& light : l) lights.push_back(prepareLight(light));
+  }
 };
 
 // One camera-ray hit being shaded: a lane of a packet. The tile renderer fills everything
@@ -87,7 +92,11 @@ class Integrator {
                         const float* coef, int n, int depth, RayCounts& counts) const;
   glm::vec3 traceReflection(const glm::vec3& org, const glm::vec3& dir, int depth,
                             RayCounts& counts) const;
-  bool shadowRayOf(const Light& light, ShadePoint& p, glm::vec3& contribution, trace::Ray8& rays,
+  trace::Valid8 shadowRays(const PreparedLight& light, const trace::Valid8& lit,
+                           ShadePoint points[8], BsdfLanes& lanes, int views,
+                           glm::vec3 contribution[8], trace::Ray8& rays) const;
+  bool shadowRayOf(const PreparedLight& light, const LightSample& ls, ShadePoint& p,
+                   const glm::vec3& brdf, glm::vec3& contribution, trace::Ray8& rays,
                    int lane) const;
 
   Setup setup_;

@@ -4,6 +4,7 @@
 
 #include "shade/brdf.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -182,12 +183,32 @@ SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
   return s;
 }
 
+PreparedLight prepareLight(const Light& light) {
+  PreparedLight p;
+  p.light = light;
+  p.axis = safeNormalize(light.direction, glm::vec3(0.0f, 0.0f, -1.0f));
+  p.directionalRadiance = light.color * light.intensity;  // lux
+  if (light.type == LightType::Spot) {
+    // The extension's reference cone: smooth between cos(outer) and cos(inner), squared.
+    const float cosOuter = std::cos(light.outerConeAngle);
+    const float cosInner = std::cos(light.innerConeAngle);
+    p.coneScale = 1.0f / std::max(0.001f, cosInner - cosOuter);
+    p.coneOffset = -cosOuter * p.coneScale;
+  }
+  return p;
+}
+
 LightSample sampleLight(const Light& light, const glm::vec3& position) {
+  return sampleLight(prepareLight(light), position);
+}
+
+LightSample sampleLight(const PreparedLight& prepared, const glm::vec3& position) {
+  const Light& light = prepared.light;
   LightSample ls;
   if (light.type == LightType::Directional) {
-    ls.toLight = -safeNormalize(light.direction, glm::vec3(0.0f, 0.0f, -1.0f));
+    ls.toLight = -prepared.axis;
     ls.distance = std::numeric_limits<float>::infinity();
-    ls.radiance = light.color * light.intensity;  // lux
+    ls.radiance = prepared.directionalRadiance;
     return ls;
   }
   const glm::vec3 d = light.position - position;
@@ -205,14 +226,8 @@ LightSample sampleLight(const Light& light, const glm::vec3& position) {
     atten *= w * w;
   }
   if (light.type == LightType::Spot) {
-    // The extension's reference cone: smooth between cos(outer) and cos(inner), squared.
-    const float cosOuter = std::cos(light.outerConeAngle);
-    const float cosInner = std::cos(light.innerConeAngle);
-    const float scale = 1.0f / std::max(0.001f, cosInner - cosOuter);
-    const float offset = -cosOuter * scale;
-    const glm::vec3 axis = safeNormalize(light.direction, glm::vec3(0.0f, 0.0f, -1.0f));
-    const float cd = glm::dot(axis, -ls.toLight);
-    const float t = std::clamp(cd * scale + offset, 0.0f, 1.0f);
+    const float cd = glm::dot(prepared.axis, -ls.toLight);
+    const float t = std::clamp(cd * prepared.coneScale + prepared.coneOffset, 0.0f, 1.0f);
     atten *= t * t;
   }
   ls.radiance = light.color * atten;

@@ -56,6 +56,19 @@ struct LightSample {
 };
 LightSample sampleLight(const Light& light, const glm::vec3& position);
 
+// A light with what sampleLight would otherwise recompute on every call (the unit axis, the
+// spot cone's smoothstep scale and offset from cos(inner), cos(outer); a directional
+// light's colour x intensity), prepared once per frame. Sampling it gives bit for bit the
+// same LightSample as sampling `light`.
+struct PreparedLight {
+  Light light;
+  glm::vec3 axis{0.0f, 0.0f, -1.0f};  // unit, the way the light travels
+  glm::vec3 directionalRadiance{0.0f};
+  float coneScale = 1.0f, coneOffset = 0.0f;  // spot: t = cos(angle to axis) scale + offset
+};
+PreparedLight prepareLight(const Light& light);
+LightSample sampleLight(const PreparedLight& light, const glm::vec3& position);
+
 // GGX (Trowbridge-Reitz) specular + Lambert diffuse, glTF 2.0 Appendix B model, times the
 // cosine term: returns the reflected radiance per unit incident irradiance, so
 // radiance_out = bsdfCos(...) * lightSample.radiance. All vectors unit, from the point.

@@ -1,10 +1,13 @@
 // The Appendix B BRDF: energy bounds by numerical hemisphere integration, reciprocity.
 #include "shade/brdf.h"
+#include "shade/bsdf_lanes.h"
 #include "shade/shading.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 namespace ryan::shade {
 namespace {
@@ -111,6 +114,41 @@ TEST(Brdf, LambertLimitAndSpecularPeak) {
   // Roughness 0 is clamped: finite.
   const SurfaceSample mirror = surface(glm::vec3(1.0f), 1.0f, 0.0f);
   EXPECT_TRUE(std::isfinite(bsdfCos(mirror, v, dir(0.5f, kPi)).x));
+}
+
+bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(Brdf, EightLanesEqualTheScalarBsdfBitForBit) {
+  // Random surfaces and directions, including viewers and lights below the horizon, v = -l
+  // (no half vector) and roughness outside [0, 1]: every lane must be bsdfCos exactly.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  auto unit = [&] { return dir(std::acos(2.0f * u(rng) - 1.0f), 2.0f * kPi * u(rng)); };
+  int lit = 0;
+  for (int round = 0; round < 200; ++round) {
+    BsdfLanes lanes;
+    SurfaceSample s[kLanes];
+    glm::vec3 v[kLanes], l[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      s[k] = surface({u(rng), u(rng), u(rng)}, u(rng), 1.2f * u(rng) - 0.1f);
+      s[k].normal = glm::normalize(glm::vec3(0.3f * u(rng), 0.2f * u(rng), 1.0f));
+      v[k] = unit();
+      l[k] = k == 7 ? -v[k] : unit();
+      lanes.setSurface(k, s[k]);
+      lanes.setView(k, v[k]);
+      lanes.setLight(k, l[k]);
+    }
+    float r[kLanes], g[kLanes], b[kLanes];
+    bsdfCos8(lanes, r, g, b);
+    for (int k = 0; k < kLanes; ++k) {
+      const glm::vec3 e = bsdfCos(s[k], v[k], l[k]);
+      lit += e.x > 0.0f;
+      ASSERT_TRUE(sameBits(r[k], e.x) && sameBits(g[k], e.y) && sameBits(b[k], e.z))
+          << "round " << round << " lane " << k << ": " << r[k] << " " << g[k] << " " << b[k]
+          << " vs " << e.x << " " << e.y << " " << e.z;
+    }
+  }
+  EXPECT_GT(lit, 200);  // the comparison saw lit lanes, not only zeros
 }
 
 }  // namespace
