@@ -51,13 +51,15 @@ target_compile_options(ryan_projection PRIVATE -fno-math-errno -fno-trapping-mat
 ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
 ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
-ryan_stage(shade DEPS ryan_scene ryan_trace)
+ryan_stage(shade DEPS ryan_scene ryan_trace ryan_io)
 # The 8-lane BRDF (src/shade/bsdf_lanes.cpp) vectorises on the same terms as the
 # deformation's loops above: no value changes.
 target_compile_options(ryan_shade PRIVATE -fno-math-errno -fno-trapping-math)
 ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
 ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_trace ryan_shade
                        ryan_io OpenMP::OpenMP_CXX)
+# The packets' camera rays (src/render/camera_rays.h): as ryan_shade.
+target_compile_options(ryan_render PRIVATE -fno-math-errno -fno-trapping-math)
 
 # The command line: its string parsers in ryan_cli (the tests link them), main() beside them.
 add_library(ryan_cli STATIC src/cli/arguments.cpp)

@@ -66,6 +66,10 @@ struct RenderSettings {
   // Mirror bounces of metallic smooth surfaces (`render.max_bounces`, 0 turns reflections
   // off; at most RenderOptions::kMaxBounces).
   int maxBounces = 1;
+  // Textures filtered over each pixel's footprint (MIP-mapped, OpenImageIO's TextureSystem):
+  // a minified texture averages instead of aliasing. Off: the point lookup (bilinear or
+  // nearest at every scale), which the golden references were made with.
+  bool filteredTextures = false;
 };
 
 enum class DefaultLights { Auto, On, Off };  // Auto: the rig only when there is no light

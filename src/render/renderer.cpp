@@ -3,6 +3,7 @@
 #include <ryan/error.h>
 #include <ryan/render.h>
 
+#include "io/texture_lookup.h"
 #include "render/film.h"
 #include "render/tile_renderer.h"
 #include "shade/integrator.h"
@@ -16,6 +17,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 
 namespace ryan {
 
@@ -74,6 +76,9 @@ struct Renderer::Impl {
   const Scene& scene;
   std::vector<const Material*> materials;  // per mesh
   std::unique_ptr<trace::SceneAccels> accels;
+  // Filtered lookups (RenderSettings::filteredTextures), made on the first render asking.
+  mutable std::once_flag texturesOnce;
+  mutable std::unique_ptr<io::TextureLookup> textures;
   // What the last updateBvh was given: render() checks its frame against them, and the
   // ghosts' alpha filter reads the copies.
   const Deformation* deformation = nullptr;
@@ -203,6 +208,11 @@ Film Renderer::render(const FrameInput& frame, RenderStats& stats) const {
   ti.meshIllumination = options.meshIllumination;
   ti.deformedShadows = deformedShadows;
   ti.aovs = aovs;
+  if (rs.filteredTextures && !im.scene.images.empty()) {
+    std::call_once(im.texturesOnce,
+                   [&im] { im.textures = std::make_unique<io::TextureLookup>(im.scene.images); });
+    ti.textures = im.textures.get();
+  }
   const render::TileRenderer tiles(ti, film);
 
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();

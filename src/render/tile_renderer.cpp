@@ -20,6 +20,11 @@ constexpr int kMaxLayers = 16;           // BLEND layers a camera ray passes thr
 constexpr float kOpaque = 0.999f;        // accumulated alpha at which a ray stops
 constexpr int kBlockW = 4, kBlockH = 2;  // a packet: 4x2 pixels
 
+bool hasTextures(const Material& m) {
+  return m.baseColorTexture.valid() || m.metallicRoughnessTexture.valid() ||
+         m.occlusionTexture.valid() || m.emissiveTexture.valid() || m.normalTexture.valid();
+}
+
 }  // namespace
 
 // The per-ray helpers of tracePacket below are defined `inline`: GCC then inlines them into
@@ -30,6 +35,7 @@ TileRenderer::TileRenderer(const Inputs& inputs, Film& film)
     : in_(inputs),
       film_(film),
       strata_(strataPerSide(inputs.settings->samples)),
+      cameraRays_(*inputs.camera, film.width, film.height, strata_),
       bounds_(inputs.accels->undeformed().bounds()),
       cameraBounds_(inputs.accels->camera().bounds()) {
   if (in_.ghosts) cameraBounds_.extend(in_.accels->ghosts()->bounds());
@@ -88,18 +94,9 @@ void TileRenderer::renderTile(int x0, int y0, int x1, int y1, shade::RayCounts& 
 }
 
 inline void TileRenderer::cameraRays(const int px[8], const int py[8], int sample,
-                                     const trace::Valid8& valid, trace::Ray8& rays) const {
-  for (int k = 0; k < 8; ++k) {
-    if (!valid.lane[k]) {
-      rays.set(k, glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, -1.0f), 0.0f, -1.0f);
-      continue;
-    }
-    const glm::vec2 o = pixelSample(px[k], py[k], sample, strata_);
-    // Row 0 is the top of the image; screen y goes up.
-    const Ray r = in_.camera->generateRay((float(px[k]) + o.x) / float(film_.width),
-                                          1.0f - (float(py[k]) + o.y) / float(film_.height));
-    rays.set(k, r.origin, r.direction, r.tnear, r.tfar);
-  }
+                                     const trace::Valid8& valid, trace::Ray8& rays, float x[8],
+                                     float y[8]) const {
+  cameraRays_.generate(px, py, sample, valid, rays, x, y);
 }
 
 // The same rays against the ghost copies, up to the scene's hit: a nearer copy is this layer
@@ -128,7 +125,8 @@ void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
                                const trace::Valid8& valid, PixelAccum acc[8],
                                shade::ShadePoint st[8], shade::RayCounts& c) const {
   trace::RayHit8 rh;
-  cameraRays(px, py, sample, valid, rh.ray);
+  float sx[8], sy[8];
+  cameraRays(px, py, sample, valid, rh.ray, sx, sy);
   float tfar0[8];
   for (int k = 0; k < 8; ++k) tfar0[k] = rh.ray.tfar[k];
   glm::vec3 color[8];
@@ -156,7 +154,7 @@ void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
     }
     if (hits.count() == 0) break;
     for (int k = 0; k < 8; ++k)
-      if (hits.lane[k]) surfaceAt(rh, k, ghost[k], st[k]);
+      if (hits.lane[k]) surfaceAt(rh, k, ghost[k], {sx[k], sy[k]}, st[k]);
     in_.integrator->shade(hits, st, c);
 
     // Front-to-back "over": this layer covers what the layers before it left uncovered.
@@ -221,7 +219,7 @@ inline Illumination TileRenderer::modeOf(unsigned g) const {
 // barycentrics whatever scene the ray hit (same topology), the material seen along
 // views.dir[0], the layer's coverage.
 inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
-                                    shade::ShadePoint& l) const {
+                                    const glm::vec2& screen, shade::ShadePoint& l) const {
   const unsigned g = rh.geomID[k], prim = rh.primID[k];
   // A ghost lane hit copy g of the ghosts: shaded as its source mesh, at the copy's pose.
   const GhostCopy* copy = ghost ? &in_.ghosts->copies[g] : nullptr;
@@ -229,7 +227,17 @@ inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
   const Mesh& mesh = copy ? in_.ghosts->scene.meshes[g] : in_.scene->meshes[g];
   const Material& mat = *in_.materials[src];
   const float u = rh.u[k], v = rh.v[k];
-  const shade::SurfaceInputs in = shade::surfaceInputs(mesh, prim, u, v);
+  shade::SurfaceInputs in = shade::surfaceInputs(mesh, prim, u, v);
+  if (in_.textures && hasTextures(mat)) {
+    // The footprint on the triangle the ray hit: the deformed one where the view sees it.
+    const std::vector<glm::vec3>* seen = &mesh.positions;
+    if (copy && !in_.ghosts->deformed[g].empty())
+      seen = &in_.ghosts->deformed[g];
+    else if (!copy && in_.deformation && g < in_.deformation->positions.size() &&
+             !in_.deformation->positions[g].empty())
+      seen = &in_.deformation->positions[g];
+    uvFootprint(*seen, mesh, prim, u, v, screen, in);
+  }
   l.mesh = src;
   l.ghost = ghost;
   l.prim = prim, l.u = u, l.v = v;
@@ -245,7 +253,7 @@ inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
   else if (in_.deformation)
     deformedSurface(g, mesh.triangles[prim], l);
   // The material once, seen from the boss (or virtual eye); the BRDF per view (integrator).
-  l.s = shade::evaluateMaterial(*in_.scene, mat, in, l.views.dir[0]);
+  l.s = shade::evaluateMaterial(*in_.scene, mat, in, l.views.dir[0], in_.textures);
   l.geometricNormal = in.geometricNormal;
   l.eps = trace::rayEpsilon(bounds_, l.position, l.t);
   if (!in_.deformation && !copy) l.seenEps = l.eps;
@@ -254,6 +262,41 @@ inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
   if (copy) {  // a ghost is a BLEND layer of its opacity times the material's coverage
     l.blend = true;
     l.alpha *= std::clamp(copy->opacity, 0.0f, 1.0f);
+  }
+}
+
+// The pixel's footprint in texture space (pbrt's ray differentials): the camera rays one
+// pixel step right and down meet the plane of the triangle hit (positions `seen`); the
+// change of their barycentrics there times the triangle's texture coordinates is each
+// TEXCOORD_n's change per pixel ((u, v): the hit's own barycentrics). Left zero (a point lookup)
+// where a ray runs along the plane.
+void TileRenderer::uvFootprint(const std::vector<glm::vec3>& seen, const Mesh& mesh, unsigned prim,
+                               float u, float v, const glm::vec2& screen,
+                               shade::SurfaceInputs& in) const {
+  const glm::uvec3 t = mesh.triangles[prim];
+  const glm::vec3 p0 = seen[t.x], e1 = seen[t.y] - p0, e2 = seen[t.z] - p0;
+  const glm::vec3 n = glm::cross(e1, e2);
+  const float d00 = glm::dot(e1, e1), d01 = glm::dot(e1, e2), d11 = glm::dot(e2, e2);
+  const float denom = d00 * d11 - d01 * d01;
+  if (!(std::abs(denom) > 0.0f)) return;
+  glm::vec2 bary[2];  // (u, v) where the offset rays meet the plane
+  const glm::vec2 offsets[2] = {{cameraRays_.pixelWidth(), 0.0f},
+                                {0.0f, -cameraRays_.pixelHeight()}};
+  for (int i = 0; i < 2; ++i) {
+    const glm::vec2 s = screen + offsets[i];
+    const Ray r = cameraRays_.camera().generateRay(s.x, s.y);
+    const float nd = glm::dot(n, r.direction);
+    if (!(std::abs(nd) > 1e-12f * glm::length(n))) return;
+    const glm::vec3 w = r.origin + (glm::dot(n, p0 - r.origin) / nd) * r.direction - p0;
+    const float we1 = glm::dot(w, e1), we2 = glm::dot(w, e2);
+    bary[i] = {(d11 * we1 - d01 * we2) / denom, (d00 * we2 - d01 * we1) / denom};
+  }
+  for (int set = 0; set < 2; ++set) {
+    const std::vector<glm::vec2>& uv = mesh.texcoords[set];
+    if (uv.empty()) continue;
+    const glm::vec2 du = uv[t.y] - uv[t.x], dv = uv[t.z] - uv[t.x];
+    in.duvdx[set] = (bary[0].x - u) * du + (bary[0].y - v) * dv;
+    in.duvdy[set] = (bary[1].x - u) * du + (bary[1].y - v) * dv;
   }
 }
 

@@ -5,6 +5,7 @@
 // illumination mode); the integrator lights it.
 #pragma once
 
+#include "render/camera_rays.h"
 #include "render/film.h"
 #include "shade/integrator.h"
 #include "trace/scene_accels.h"
@@ -33,6 +34,8 @@ class TileRenderer {
     std::span<const Illumination> meshIllumination;   // per Scene mesh, or empty
     bool deformedShadows = false;  // ShadowSource::Deformed with a moved deformation
     AovSet aovs;
+    // Filtered texture lookups over the pixel's footprint; nullptr: point lookups.
+    const io::TextureLookup* textures = nullptr;
   };
 
   TileRenderer(const Inputs& inputs, Film& film);
@@ -46,10 +49,13 @@ class TileRenderer {
   void tracePacket(const int px[8], const int py[8], int sample, const trace::Valid8& valid,
                    PixelAccum acc[8], shade::ShadePoint st[8], shade::RayCounts& c) const;
   void cameraRays(const int px[8], const int py[8], int sample, const trace::Valid8& valid,
-                  trace::Ray8& rays) const;
+                  trace::Ray8& rays, float x[8], float y[8]) const;
   void ghostHits(const trace::Valid8& active, trace::RayHit8& rh, bool ghost[8],
                  shade::RayCounts& c) const;
-  void surfaceAt(const trace::RayHit8& rh, int k, bool ghost, shade::ShadePoint& l) const;
+  void surfaceAt(const trace::RayHit8& rh, int k, bool ghost, const glm::vec2& screen,
+                 shade::ShadePoint& l) const;
+  void uvFootprint(const std::vector<glm::vec3>& seen, const Mesh& mesh, unsigned prim, float u,
+                   float v, const glm::vec2& screen, shade::SurfaceInputs& in) const;
   void ghostSurface(const GhostCopy& copy, unsigned g, const glm::uvec3& tri,
                     shade::ShadePoint& l) const;
   void deformedSurface(unsigned g, const glm::uvec3& tri, shade::ShadePoint& l) const;
@@ -60,8 +66,9 @@ class TileRenderer {
   Inputs in_;
   Film& film_;
   int strata_ = 1;
-  Bounds bounds_;        // of the undeformed scene (shadow-ray offsets)
-  Bounds cameraBounds_;  // of the scene camera rays trace, and of the ghosts
+  CameraRays cameraRays_;  // the packets' camera rays
+  Bounds bounds_;          // of the undeformed scene (shadow-ray offsets)
+  Bounds cameraBounds_;    // of the scene camera rays trace, and of the ghosts
 };
 
 }  // namespace ryan::render

@@ -117,7 +117,7 @@ trace::Valid8 Integrator::shadowRays(const PreparedLight& light, const trace::Va
   for (int i = 0; i < views; ++i) {
     for (int k = 0; k < 8; ++k)
       lanes.setView(k, facing[k] && i < points[k].views.count ? points[k].views.dir[i]
-                                                                : glm::vec3(0.0f, 0.0f, 1.0f));
+                                                              : glm::vec3(0.0f, 0.0f, 1.0f));
     bsdfCos8(lanes, r, g, b);
     for (int k = 0; k < 8; ++k)
       if (facing[k] && i < points[k].views.count && points[k].views.coef[i] > 0.0f)

@@ -2,6 +2,7 @@
 // The model, units and limits are written down in docs/rendering-model.md.
 #include "shade/shading.h"
 
+#include "io/texture_lookup.h"
 #include "shade/brdf.h"
 
 #include <algorithm>
@@ -102,6 +103,28 @@ glm::vec4 sampleTexture(const Scene& scene, const TextureRef& slot, const glm::v
   return glm::mix(top, bottom, ay);
 }
 
+glm::vec4 sampleTexture(const Scene& scene, const TextureRef& slot, const SurfaceInputs& in,
+                        bool srgb, const io::TextureLookup* textures) {
+  const int set = slot.texCoord == 1 ? 1 : 0;
+  const glm::vec2 dx = in.duvdx[set], dy = in.duvdy[set];
+  const bool footprint = dx != glm::vec2(0.0f) || dy != glm::vec2(0.0f);
+  if (!textures || !footprint) return sampleTexture(scene, slot, in.uv, srgb);
+  io::TextureLookup::Query q;
+  q.image = slot.image;
+  q.srgb = srgb;
+  q.wrapS = slot.wrapS;
+  q.wrapT = slot.wrapT;
+  q.nearest = slot.magFilter == Filter::Nearest;
+  // KHR_texture_transform is affine: the footprint takes its linear part.
+  const glm::vec2 st = glm::vec2(slot.transform * glm::vec3(in.uv[set], 1.0f));
+  q.st = {reduceCoordinate(st.x, slot.wrapS), reduceCoordinate(st.y, slot.wrapT)};
+  q.dstdx = glm::vec2(slot.transform * glm::vec3(dx, 0.0f));
+  q.dstdy = glm::vec2(slot.transform * glm::vec3(dy, 0.0f));
+  if (!std::isfinite(q.dstdx.x + q.dstdx.y + q.dstdy.x + q.dstdy.y))
+    return sampleTexture(scene, slot, in.uv, srgb);
+  return textures->lookup(q);
+}
+
 const Material& defaultMaterial() {
   // glTF 2.0 §3.9.6: base colour 1, metallic 1, roughness 1 (the struct's defaults). Metallic
   // 1 renders nearly black under direct light alone; kept, as viewers do (documented).
@@ -121,18 +144,20 @@ float evaluateAlpha(const Scene& scene, const Material& material, const SurfaceI
 }
 
 SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
-                               const SurfaceInputs& in, const glm::vec3& viewDir) {
+                               const SurfaceInputs& in, const glm::vec3& viewDir,
+                               const io::TextureLookup* textures) {
   SurfaceSample s;
   glm::vec4 base = material.baseColorFactor * in.color;
   if (material.baseColorTexture.valid())
-    base *= sampleTexture(scene, material.baseColorTexture, in.uv, true);
+    base *= sampleTexture(scene, material.baseColorTexture, in, true, textures);
   s.baseColor = glm::vec3(base);
   s.alpha = base.w;
 
   s.metallic = material.metallicFactor;
   s.roughness = material.roughnessFactor;
   if (material.metallicRoughnessTexture.valid()) {
-    const glm::vec4 mr = sampleTexture(scene, material.metallicRoughnessTexture, in.uv, false);
+    const glm::vec4 mr =
+        sampleTexture(scene, material.metallicRoughnessTexture, in, false, textures);
     s.metallic *= mr.z;
     s.roughness *= mr.y;
   }
@@ -140,13 +165,13 @@ SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
   s.roughness = std::clamp(s.roughness, 0.0f, 1.0f);
 
   if (material.occlusionTexture.valid()) {
-    const float ao = sampleTexture(scene, material.occlusionTexture, in.uv, false).x;
+    const float ao = sampleTexture(scene, material.occlusionTexture, in, false, textures).x;
     s.occlusion = 1.0f + material.occlusionTexture.scale * (ao - 1.0f);
   }
 
   s.emission = material.emissiveFactor * material.emissiveStrength;
   if (material.emissiveTexture.valid())
-    s.emission *= glm::vec3(sampleTexture(scene, material.emissiveTexture, in.uv, true));
+    s.emission *= glm::vec3(sampleTexture(scene, material.emissiveTexture, in, true, textures));
 
   // Normals. A double-sided surface seen from the back is shaded as its front: flip the whole
   // frame (N, T and B), so the back sees the mirror image of the normal-mapped relief.
@@ -158,7 +183,7 @@ SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
 
   const glm::vec3 tangent(in.tangent);
   if (material.normalTexture.valid() && glm::dot(tangent, tangent) > 0.0f) {
-    glm::vec3 tn = glm::vec3(sampleTexture(scene, material.normalTexture, in.uv, false));
+    glm::vec3 tn = glm::vec3(sampleTexture(scene, material.normalTexture, in, false, textures));
     tn = tn * 2.0f - 1.0f;
     tn.x *= material.normalTexture.scale;
     tn.y *= material.normalTexture.scale;

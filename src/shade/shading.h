@@ -7,6 +7,10 @@
 
 #include <glm/glm.hpp>
 
+namespace ryan::io {
+class TextureLookup;
+}
+
 namespace ryan::shade {
 
 // Bilinear (or nearest, per the sampler) lookup with the slot's wrap modes and
@@ -22,8 +26,17 @@ struct SurfaceInputs {
   glm::vec3 shadingNormal{0.0f, 0.0f, 1.0f};    // unit, interpolated vertex normal
   glm::vec4 tangent{0.0f};                      // xyz unit, w handedness; 0 when absent
   glm::vec2 uv[2]{};
+  // The footprint of the pixel in each TEXCOORD_n: its change per pixel step in x and y
+  // (the camera ray's differentials); zero where unknown (a point lookup).
+  glm::vec2 duvdx[2]{}, duvdy[2]{};
   glm::vec4 color{1.0f};  // COLOR_0 (1 when absent)
 };
+
+// The slot's texture at the surface point. With `textures` and a footprint: filtered over
+// it, MIP-mapped and anisotropic (OpenImageIO's TextureSystem, io/texture_lookup.h), so a
+// minified texture averages; else the point lookup of sampleTexture above.
+glm::vec4 sampleTexture(const Scene& scene, const TextureRef& slot, const SurfaceInputs& in,
+                        bool srgb, const io::TextureLookup* textures);
 
 // A material evaluated at one point.
 struct SurfaceSample {
@@ -41,8 +54,10 @@ const Material& defaultMaterial();
 
 // Evaluates `material` at the surface point. `viewDir` (unit, from the point to the viewer)
 // flips normals of double-sided materials seen from the back.
+// `textures`: filtered lookups where `in` has a footprint (sampleTexture).
 SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
-                               const SurfaceInputs& in, const glm::vec3& viewDir);
+                               const SurfaceInputs& in, const glm::vec3& viewDir,
+                               const io::TextureLookup* textures = nullptr);
 
 // Only the alpha (base colour factor * texture * COLOR_0 alpha); cheap, for filter callbacks.
 float evaluateAlpha(const Scene& scene, const Material& material, const SurfaceInputs& in);

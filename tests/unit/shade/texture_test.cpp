@@ -1,8 +1,10 @@
 // Texture sampling: texel centres, bilinear in linear space, wrap modes, KHR_texture_transform.
+#include "io/texture_lookup.h"
 #include "shade/shading.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ryan::shade {
@@ -199,6 +201,64 @@ TEST(Srgb, KnownValuesAndRoundTrip) {
   }
   // Continuous at the breakpoints.
   EXPECT_NEAR(linearToSrgb(0.0031308f), linearToSrgb(0.00313081f), 1e-6f);
+}
+
+// A 64 x 64 checker of single black and white texels, seen 16 texels to a pixel: what a
+// pixel covers averages to mid grey. The point lookup aliases (each sample lands on one
+// texel: black or white); the filtered lookup (TextureSystem, MIP-mapped) gives the grey.
+TEST(Texture, AMinifiedCheckerAveragesToGreyWhereThePointLookupAliases) {
+  const int n = 64;
+  const Scene scene = sceneWithImage(n, n, [](int x, int y) {
+    const std::uint8_t v = (x + y) % 2 ? 255 : 0;
+    return glm::u8vec4(v, v, v, 255);
+  });
+  const io::TextureLookup textures(scene.images);
+  TextureRef slot;
+  slot.image = 0;
+  const float texel = 1.0f / float(n), pixel = 16.0f * texel;
+  float pointMin = 1.0f, pointMax = 0.0f;
+  for (int i = 0; i < 16; ++i) {
+    SurfaceInputs in;
+    // Texel centres along a diagonal walk, off the MIP levels' texel grid.
+    in.uv[0] = glm::vec2((float(3 * i) + 0.5f) * texel, (float(2 * i) + 0.5f) * texel);
+    const float point = sampleTexture(scene, slot, in.uv, false).x;
+    pointMin = std::min(pointMin, point);
+    pointMax = std::max(pointMax, point);
+    EXPECT_EQ(sampleTexture(scene, slot, in, false, &textures),
+              sampleTexture(scene, slot, in.uv, false))
+        << "no footprint: the point lookup";
+    in.duvdx[0] = {pixel, 0.0f};
+    in.duvdy[0] = {0.0f, pixel};
+    for (bool srgb : {false, true}) {  // black and white decode to 0 and 1 either way
+      const glm::vec4 f = sampleTexture(scene, slot, in, srgb, &textures);
+      EXPECT_NEAR(f.x, 0.5f, 0.05f) << "lookup " << i << (srgb ? " srgb" : " linear");
+      EXPECT_NEAR(f.y, f.x, 1e-6f);
+      EXPECT_NEAR(f.w, 1.0f, 1e-6f);
+    }
+  }
+  EXPECT_EQ(pointMin, 0.0f);  // the point lookups alias: pure black and pure white
+  EXPECT_EQ(pointMax, 1.0f);
+}
+
+// Magnified (a footprint under a texel), the filtered lookup agrees with the bilinear one:
+// sRGB decoded before filtering, wrap modes as glTF's.
+TEST(Texture, AFilteredLookupUnderOneTexelMatchesTheBilinear) {
+  const Scene scene = sceneWithImage(4, 3, distinct);
+  const io::TextureLookup textures(scene.images);
+  for (Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat})
+    for (bool srgb : {false, true})
+      for (const glm::vec2 uv :
+           {glm::vec2(0.3f, 0.4f), glm::vec2(0.55f, 0.9f), glm::vec2(1.3f, -0.2f)}) {
+        TextureRef slot;
+        slot.image = 0;
+        slot.wrapS = slot.wrapT = wrap;
+        SurfaceInputs in;
+        in.uv[0] = uv;
+        in.duvdx[0] = {1e-4f, 0.0f};
+        in.duvdy[0] = {0.0f, 1e-4f};
+        expectNear(sampleTexture(scene, slot, in, srgb, &textures),
+                   sampleTexture(scene, slot, in.uv, srgb), 0.02f, "filtered vs bilinear");
+      }
 }
 
 }  // namespace
