@@ -4,6 +4,8 @@
 // (anisotropic, over the footprint of the query).
 #include "io/texture_lookup.h"
 
+#include <ryan/srgb.h>
+
 #include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/texture.h>
@@ -23,13 +25,10 @@ namespace {
 
 namespace OIIO = OIIO_NAMESPACE;
 
-// IEC 61966-2-1 decoding of the 256 8-bit codes.
+// The decoding of the 256 8-bit codes (ryan/srgb.h).
 const std::array<float, 256> kSrgbToLinear = [] {
   std::array<float, 256> lut{};
-  for (int i = 0; i < 256; ++i) {
-    const float v = float(i) / 255.0f;
-    lut[std::size_t(i)] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-  }
+  for (int i = 0; i < 256; ++i) lut[std::size_t(i)] = srgbToLinear(float(i) / 255.0f);
   return lut;
 }();
 

@@ -2,6 +2,8 @@
 #include "io/texture_lookup.h"
 #include "shade/shading.h"
 
+#include <ryan/srgb.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
