@@ -3,8 +3,18 @@ find_package(embree 3.13 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 find_package(OpenEXR 3.1 CONFIG REQUIRED)
+# The PNG preview's view transforms. Debian puts OpenColorIOConfig.cmake straight in
+# /usr/share/cmake, where find_package does not look: pkg-config finds it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenColorIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
+# stb_image, the decoder inside Debian's tinygltf: the loader reads image headers with it
+# before anything is decoded (a texture memory budget).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# libyaml: the shot parser's strict second reading of the YAML (src/shot/yaml_syntax.h).
+pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET yaml-0.1)
 find_package(OpenSubdiv 3.5 REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -21,6 +21,14 @@ bool parseInt(std::string_view s, int& out) {
   return ec == std::errc() && p == s.data() + s.size();
 }
 
+// Frame numbers have a range (docs/cli.md) so that no frame arithmetic (a range's length, a
+// frame plus its step) overflows an int.
+void checkFrameNumber(int n, const std::string& what, const std::string& text) {
+  if (n < kMinFrame || n > kMaxFrame)
+    throw InputError(fmt::format("{}: frame numbers are from {} to {}, got {} in '{}'", what,
+                                 kMinFrame, kMaxFrame, n, text));
+}
+
 }  // namespace
 
 FrameRange parseFrameRange(const std::string& text, const std::string& what) {
@@ -45,7 +53,26 @@ FrameRange parseFrameRange(const std::string& text, const std::string& what) {
     if (!parseInt(s.substr(0, dash), r.first) || !parseInt(s.substr(dash + 1), r.last)) throw bad();
   }
   if (r.last < r.first) throw bad();
+  for (const int n : {r.first, r.last}) checkFrameNumber(n, what, text);
+  if (r.step > kMaxFrame)
+    throw InputError(fmt::format("{}: a step is at most {}, got '{}'", what, kMaxFrame, text));
   return r;
+}
+
+FrameList parseFrameList(const std::string& text, const std::string& what) {
+  if (text.find(',') == std::string::npos) return FrameList(parseFrameRange(text, what));
+  const std::string inList = fmt::format("{}: in the list '{}'", what, text);
+  std::vector<FrameRange> ranges;
+  for (std::size_t start = 0; start <= text.size();) {
+    std::size_t end = std::min(text.find(',', start), text.size());
+    ranges.push_back(parseFrameRange(text.substr(start, end - start), inList));
+    start = end + 1;
+  }
+  try {
+    return FrameList(ranges);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: '{}' is {}", what, text, e.what()));
+  }
 }
 
 std::vector<Aov> parseAovList(const std::string& text, const std::string& what) {
@@ -68,10 +95,12 @@ std::vector<Aov> parseAovList(const std::string& text, const std::string& what) 
       a = Aov::Weights;
     else if (name == "displacement")
       a = Aov::Displacement;
+    else if (name == "cryptomatte")
+      a = Aov::Cryptomatte;
     else
       throw InputError(
           fmt::format("{}: unknown AOV '{}' (known: depth, normal, albedo, object_id, "
-                      "weights, displacement)",
+                      "weights, displacement, cryptomatte)",
                       what, name));
     if (std::find(aovs.begin(), aovs.end(), a) == aovs.end()) aovs.push_back(a);
     start = end + 1;

@@ -2,12 +2,18 @@
 // standard camera attributes, sRGB PNG previews, both written atomically.
 #include <ryan/error.h>
 #include <ryan/image_io.h>
-
 #include <ryan/srgb.h>
 
+#include "io/cryptomatte.h"
+#include "io/view_transform.h"
+
+#include <OpenEXR/ImfRational.h>
 #include <OpenImageIO/imageio.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,19 +21,24 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <stdexcept>
 #include <system_error>
+#include <tuple>
 
 namespace ryan {
 namespace {
 
 namespace fs = std::filesystem;
+using io::CryptoLayer;
 using OIIO::TypeDesc;
 
 // Reserves a unique temporary name beside `file` by creating it (O_EXCL), so a folder we
-// cannot write to fails here with the system's reason, before OIIO is involved.
-fs::path createTemp(const fs::path& file) {
+// cannot write to fails here with the system's reason, before OIIO is involved. The returned
+// descriptor holds an flock on it until the temporary is renamed or removed: a later job tells
+// a live writer's temporary from one a killed process left (isStaleTemporary).
+std::pair<fs::path, int> createTemp(const fs::path& file) {
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   std::random_device rd;
   std::mt19937_64 rng((std::uint64_t(rd()) << 32) ^ rd());
@@ -36,8 +47,8 @@ fs::path createTemp(const fs::path& file) {
                                             ::getpid(), std::uint32_t(rng()));
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd >= 0) {
-      ::close(fd);
-      return temp;
+      ::flock(fd, LOCK_EX | LOCK_NB);  // just created: nobody else holds it
+      return {temp, fd};
     }
     if (errno != EEXIST || attempt > 16) throw std::runtime_error(std::strerror(errno));
   }
@@ -71,8 +82,8 @@ void writeWithOiio(const char* format, const fs::path& file, const OIIO::ImageSp
   if (!out->close()) throw std::runtime_error(out->geterror());
 }
 
-// EXR channel names are free text, but compositors split layers on '.' and choke on spaces:
-// keep [A-Za-z0-9_], replace the rest with '_'.
+// EXR channel names are free text, but compositors split them on '.' into pass and channel,
+// and choke on spaces: keep [A-Za-z0-9_], replace the rest with '_'.
 std::string sanitizeChannel(const std::string& name) {
   std::string out = name.empty() ? std::string("_") : name;
   for (char& c : out)
@@ -81,18 +92,154 @@ std::string sanitizeChannel(const std::string& name) {
   return out;
 }
 
+// The Cryptomatte layers of the film, when asked for: objects, then materials.
+std::vector<CryptoLayer> cryptoLayers(const Film& film, const std::vector<Aov>& aovs) {
+  if (std::find(aovs.begin(), aovs.end(), Aov::Cryptomatte) == aovs.end()) return {};
+  const std::size_t ranks = film.color.size() * Film::kCryptoRanks;
+  if (film.cryptoObject.size() != ranks || film.cryptoMaterial.size() != ranks)
+    throw std::runtime_error("the cryptomatte AOV was asked for but the film has none");
+  return {{"CryptoObject", &film.cryptoObjectNames, &film.cryptoObject},
+          {"CryptoMaterial", &film.cryptoMaterialNames, &film.cryptoMaterial}};
+}
+
+// One channel of the file: its name and type, and where its value for pixel i sits in the
+// film (base[i * stride]).
+struct Channel {
+  std::string name;
+  TypeDesc type;
+  const float* base;
+  std::size_t stride;
+};
+
+// The channels of `film` for `aovs`, in the table of docs/output.md. Every AOV is a
+// `pass.channel` name: Blender's EXR reader takes the last '.'-token as the channel and
+// accepts only one letter (or R/G/B/A-style names) there, so a single-token name such as
+// `id` would be dropped ("unknown channel token"); single-value passes use `.V`. `Z` alone
+// is the depth channel every reader knows (Blender's Depth pass, Nuke's depth.Z).
+// `crypto`: the Cryptomatte layers' pixels, which the channels point into.
+std::vector<Channel> exrChannels(const Film& film, const std::vector<Aov>& aovs,
+                                 const std::vector<std::vector<float>>& crypto) {
+  auto wants = [&](Aov a) { return std::find(aovs.begin(), aovs.end(), a) != aovs.end(); };
+  std::vector<Channel> out;
+  auto add = [&](std::string name, TypeDesc type, const float* base, std::size_t stride) {
+    out.push_back({std::move(name), type, base, stride});
+  };
+  const float* color = &film.color.data()->x;
+  for (int c = 0; c < 4; ++c) add(std::string(1, "RGBA"[c]), TypeDesc::HALF, color + c, 4);
+  if (wants(Aov::Depth)) {
+    checkAov(film, film.depth, "depth");
+    add("Z", TypeDesc::FLOAT, film.depth.data(), 1);  // float: depth needs more than 11 bits
+  }
+  if (wants(Aov::Normal)) {
+    checkAov(film, film.normal, "normal");
+    for (int c = 0; c < 3; ++c)
+      add(std::string("N.") + "XYZ"[c], TypeDesc::HALF, &film.normal.data()->x + c, 3);
+  }
+  if (wants(Aov::Albedo)) {
+    checkAov(film, film.albedo, "albedo");
+    for (int c = 0; c < 3; ++c)
+      add(std::string("albedo.") + "RGB"[c], TypeDesc::HALF, &film.albedo.data()->x + c, 3);
+  }
+  if (wants(Aov::ObjectId)) {
+    checkAov(film, film.objectId, "object id");
+    add("id.V", TypeDesc::FLOAT, film.objectId.data(), 1);  // float: exact integers to 2^24
+  }
+  if (wants(Aov::Weights)) {
+    const std::size_t n = film.weightNames.size();
+    if (film.weights.size() != film.color.size() * n)
+      throw std::runtime_error("the weights AOV does not match the film's size and lackeys");
+    // Weights in [0, 1] would fit half, but float keeps w = 0 exact against tiny weights.
+    for (std::size_t j = 0; j < n; ++j) {
+      std::string pass = "weight_" + sanitizeChannel(film.weightNames[j]);
+      // Two lackeys whose names sanitise alike: suffix the later one with its index.
+      auto taken = [&](const std::string& p) {
+        return std::any_of(out.begin(), out.end(), [&](const Channel& c) { return c.name == p; });
+      };
+      if (taken(pass + ".V")) pass += fmt::format("_{}", j);
+      add(pass + ".V", TypeDesc::FLOAT, film.weights.data() + j, n);
+    }
+  }
+  if (wants(Aov::Displacement)) {
+    checkAov(film, film.displacement, "displacement");
+    add("displacement.V", TypeDesc::FLOAT, film.displacement.data(), 1);
+  }
+  // Cryptomatte: NAME00, NAME01, NAME02, each R, G, B, A = id, coverage, id, coverage.
+  const std::vector<CryptoLayer> layers = cryptoLayers(film, aovs);
+  for (std::size_t l = 0; l < layers.size(); ++l)
+    for (int part = 0; part < Film::kCryptoRanks / 2; ++part)
+      for (int c = 0; c < 4; ++c)
+        add(fmt::format("{}{:02}.{}", layers[l].name, part, "RGBA"[c]), TypeDesc::FLOAT,
+            crypto[l].data() + part * 4 + c, 2 * Film::kCryptoRanks);
+  return out;
+}
+
+// The header of each layer, as the Cryptomatte specification names it.
+void setCryptoAttributes(OIIO::ImageSpec& spec, const std::vector<CryptoLayer>& layers) {
+  for (const CryptoLayer& layer : layers) {
+    const std::string prefix = "cryptomatte/" + layer.key() + "/";
+    spec.attribute(prefix + "name", layer.name);
+    spec.attribute(prefix + "hash", "MurmurHash3_32");
+    spec.attribute(prefix + "conversion", "uint32_to_float32");
+    spec.attribute(prefix + "manifest", layer.manifest());
+  }
+}
+
+// OpenEXR's camera conventions (ImfStandardAttributes.h): camera space is left-handed, +z
+// forward (x right, y up); NDC has (0, 0) at the top-left corner of the display window and
+// (1, 1) at the bottom-right. Ours (OpenGL's) look down -z and put clip y up in [-1, 1].
+glm::mat4 exrWorldToCamera(const FrameMetadata& meta) {
+  return glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 1.0f, -1.0f)) * meta.view;
+}
+
+glm::mat4 exrWorldToNdc(const FrameMetadata& meta) {
+  // Columns of the clip -> NDC map (before the divide): x' = (x + w) / 2, y' = (w - y) / 2.
+  const glm::mat4 clipToNdc(glm::vec4(0.5f, 0.0f, 0.0f, 0.0f), glm::vec4(0.0f, -0.5f, 0.0f, 0.0f),
+                            glm::vec4(0.0f, 0.0f, 1.0f, 0.0f), glm::vec4(0.5f, 0.5f, 0.0f, 1.0f));
+  return clipToNdc * meta.worldToClip;
+}
+
+// OpenEXR matrices are row-vector (p' = p M); GLM is column-vector (p' = M p), so the file
+// holds M transposed. GLM's column-major storage read row by row is exactly that transpose,
+// hence the raw copy (docs/output.md "Matrix convention").
+void setMatrix(OIIO::ImageSpec& spec, const char* name, const glm::mat4& m) {
+  spec.attribute(name, OIIO::TypeMatrix44, &m[0][0]);
+}
+
+// The header: compression, the camera in OpenEXR's conventions (and in ours, under the
+// project's names), the frame rate and the colour space.
+void setExrAttributes(OIIO::ImageSpec& spec, const FrameMetadata& meta) {
+  spec.attribute("compression", "zip");
+  spec.attribute("Software", "ryanrender " RYAN_VERSION);
+  setMatrix(spec, "worldToCamera", exrWorldToCamera(meta));
+  setMatrix(spec, "worldToNDC", exrWorldToNdc(meta));
+  setMatrix(spec, "ryanrender:worldToEye", meta.view);
+  setMatrix(spec, "ryanrender:worldToClip", meta.worldToClip);
+  // framesPerSecond is a rational: the nearest fraction (24000/1001 for NTSC's 23.976...).
+  const Imf::Rational fps(meta.fps);
+  const int rational[2] = {fps.n, int(fps.d)};
+  spec.attribute("framesPerSecond", OIIO::TypeRational, rational);
+  // Linear Rec.709 / sRGB primaries with the D65 white point: red, green, blue, white (x, y).
+  const float chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+  spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), chromaticities);
+  spec.attribute("ryanrender:shot", meta.shot);
+  spec.attribute("ryanrender:frame", meta.frame);
+}
+
 }  // namespace
 
 void writeAtomically(const fs::path& file, const std::function<void(const fs::path&)>& write) {
   fs::path temp;
+  int lock = -1;
   try {
-    temp = createTemp(file);
+    std::tie(temp, lock) = createTemp(file);
     write(temp);
     fs::rename(temp, file);  // atomic: same folder, hence same filesystem
+    ::close(lock);
   } catch (const std::exception& e) {
     if (!temp.empty()) {
       std::error_code ignored;
       fs::remove(temp, ignored);
+      ::close(lock);
     }
     // std::filesystem_error's what() repeats the paths; its code's message is the reason.
     const auto* fsError = dynamic_cast<const fs::filesystem_error*>(&e);
@@ -101,104 +248,69 @@ void writeAtomically(const fs::path& file, const std::function<void(const fs::pa
   }
 }
 
+bool isStaleTemporary(const fs::path& temp) {
+  struct stat st {};
+  if (::lstat(temp.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  // Younger than this: maybe a writer between creating its temporary and locking it.
+  if (std::time(nullptr) - st.st_mtime < 5) return false;
+  const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return false;
+  const bool unlocked = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+  ::close(fd);
+  return unlocked;
+}
+
 void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& aovs,
               const FrameMetadata& meta) {
   writeAtomically(file, [&](const fs::path& temp) {
     checkFilm(film);
-    auto wants = [&](Aov a) { return std::find(aovs.begin(), aovs.end(), a) != aovs.end(); };
-    const bool depth = wants(Aov::Depth), normal = wants(Aov::Normal), albedo = wants(Aov::Albedo),
-               objectId = wants(Aov::ObjectId), weights = wants(Aov::Weights),
-               displacement = wants(Aov::Displacement);
-    if (depth) checkAov(film, film.depth, "depth");
-    if (normal) checkAov(film, film.normal, "normal");
-    if (albedo) checkAov(film, film.albedo, "albedo");
-    if (objectId) checkAov(film, film.objectId, "object id");
-    if (displacement) checkAov(film, film.displacement, "displacement");
-    const std::size_t nWeights = weights ? film.weightNames.size() : 0;
-    if (weights && film.weights.size() != film.color.size() * nWeights)
-      throw std::runtime_error("the weights AOV does not match the film's size and lackeys");
-
-    std::vector<std::string> names{"R", "G", "B", "A"};
-    std::vector<TypeDesc> formats(4, TypeDesc::HALF);
-    auto add = [&](const char* name, TypeDesc type) {
-      names.emplace_back(name);
-      formats.push_back(type);
-    };
-    int zChannel = -1;
-    if (depth) {
-      zChannel = int(names.size());
-      add("Z", TypeDesc::FLOAT);  // float: depth needs more than half's 11 bits
-    }
-    if (normal) {
-      add("N.x", TypeDesc::HALF);
-      add("N.y", TypeDesc::HALF);
-      add("N.z", TypeDesc::HALF);
-    }
-    if (albedo) {
-      add("albedo.R", TypeDesc::HALF);
-      add("albedo.G", TypeDesc::HALF);
-      add("albedo.B", TypeDesc::HALF);
-    }
-    if (objectId) add("id", TypeDesc::FLOAT);  // float: ids are exact integers up to 2^24
-    // Weights in [0, 1] would fit half, but float keeps w = 0 exact against tiny weights.
-    for (std::size_t j = 0; j < nWeights; ++j) {
-      std::string name = "weight." + sanitizeChannel(film.weightNames[j]);
-      // Two lackeys whose names sanitise alike: suffix the later one with its index.
-      if (std::find(names.begin(), names.end(), name) != names.end()) name += fmt::format("_{}", j);
-      names.push_back(name);
-      formats.push_back(TypeDesc::FLOAT);
-    }
-    if (displacement) add("displacement", TypeDesc::FLOAT);
-
-    const int nc = int(names.size());
+    const std::vector<CryptoLayer> layers = cryptoLayers(film, aovs);
+    std::vector<std::vector<float>> crypto;
+    for (const CryptoLayer& layer : layers) crypto.push_back(layer.pixels());
+    const std::vector<Channel> channels = exrChannels(film, aovs, crypto);
+    const int nc = int(channels.size());
     OIIO::ImageSpec spec(film.width, film.height, nc, TypeDesc::HALF);
-    spec.channelnames = names;
-    spec.channelformats = formats;
+    spec.channelnames.clear();
+    for (const Channel& c : channels) {
+      spec.channelnames.push_back(c.name);
+      spec.channelformats.push_back(c.type);
+    }
     spec.alpha_channel = 3;
-    spec.z_channel = zChannel;
-    spec.attribute("compression", "zip");
-    spec.attribute("Software", "ryanrender " RYAN_VERSION);
-    // OpenEXR matrices are row-vector (p' = p M); GLM is column-vector (p' = M p), so the
-    // file holds M transposed. GLM's column-major storage read row by row is exactly that
-    // transpose, hence the raw copy (docs/output.md "Matrix convention").
-    spec.attribute("worldToCamera", OIIO::TypeMatrix44, &meta.worldToCamera[0][0]);
-    spec.attribute("worldToNDC", OIIO::TypeMatrix44, &meta.worldToNDC[0][0]);
-    spec.attribute("ryanrender:shot", meta.shot);
-    spec.attribute("ryanrender:frame", meta.frame);
+    spec.z_channel = spec.channelindex("Z");
+    setExrAttributes(spec, meta);
+    setCryptoAttributes(spec, layers);
 
     std::vector<float> pixels(film.color.size() * nc);
-    for (std::size_t i = 0; i < film.color.size(); ++i) {
-      float* p = &pixels[i * nc];
-      for (int c = 0; c < 4; ++c) *p++ = film.color[i][c];
-      if (depth) *p++ = film.depth[i];
-      if (normal)
-        for (int c = 0; c < 3; ++c) *p++ = film.normal[i][c];
-      if (albedo)
-        for (int c = 0; c < 3; ++c) *p++ = film.albedo[i][c];
-      if (objectId) *p++ = film.objectId[i];
-      for (std::size_t j = 0; j < nWeights; ++j) *p++ = film.weights[i * nWeights + j];
-      if (displacement) *p++ = film.displacement[i];
-    }
+    for (std::size_t i = 0; i < film.color.size(); ++i)
+      for (int c = 0; c < nc; ++c) pixels[i * nc + c] = channels[c].base[i * channels[c].stride];
     writeWithOiio("openexr", temp, spec, TypeDesc::FLOAT, pixels.data());
   });
 }
 
-void writePng(const fs::path& file, const Film& film) {
+void writePng(const fs::path& file, const Film& film, bool keepAlpha, ViewTransform view) {
   writeAtomically(file, [&](const fs::path& temp) {
     checkFilm(film);
-    std::vector<std::uint8_t> pixels(film.color.size() * 4);
-    for (std::size_t i = 0; i < film.color.size(); ++i) {
+    const std::size_t n = film.color.size();
+    std::vector<float> rgb(n * 3);
+    for (std::size_t i = 0; i < n; ++i) {
       const glm::vec4 c = film.color[i];
-      // Straight alpha for PNG; where alpha is 0 the background colour is kept as is.
-      const float unpremultiply = c.w > 0.0f ? 1.0f / c.w : 1.0f;
-      for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = encodeSrgb8(c[k] * unpremultiply);
-      pixels[i * 4 + 3] = encodeLinear8(c.w);
+      // Opaque: RGB as it is (the background is in it). With alpha: straight alpha, as PNG
+      // wants; where alpha is 0 the background colour is kept as is.
+      const float unpremultiply = keepAlpha && c.w > 0.0f ? 1.0f / c.w : 1.0f;
+      for (int k = 0; k < 3; ++k) rgb[i * 3 + k] = c[k] * unpremultiply;
     }
-    OIIO::ImageSpec spec(film.width, film.height, 4, TypeDesc::UINT8);
-    spec.alpha_channel = 3;
+    io::toDisplay(view, rgb.data(), n);
+    const int nc = keepAlpha ? 4 : 3;
+    std::vector<std::uint8_t> pixels(n * nc);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) pixels[i * nc + k] = encodeLinear8(rgb[i * 3 + k]);
+      if (keepAlpha) pixels[i * nc + 3] = encodeLinear8(film.color[i].w);
+    }
+    OIIO::ImageSpec spec(film.width, film.height, nc, TypeDesc::UINT8);
+    spec.alpha_channel = keepAlpha ? 3 : -1;
     spec.attribute("oiio:ColorSpace", "sRGB");
     // The pixels are already straight-alpha: stop OIIO from un-premultiplying them again.
-    spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (keepAlpha) spec.attribute("oiio:UnassociatedAlpha", 1);
     spec.attribute("Software", "ryanrender " RYAN_VERSION);
     writeWithOiio("png", temp, spec, TypeDesc::UINT8, pixels.data());
   });

@@ -181,6 +181,7 @@ Film Renderer::render(const FrameInput& frame, RenderStats& stats) const {
   const render::AovSet aovs = render::AovSet::of(rs);
   Film film =
       render::makeFilm(rs, aovs, deformation ? deformation->lackeys : std::vector<std::string>{});
+  if (aovs.cryptomatte) render::setCryptoNames(film, im.scene);
   const bool deformedShadows =
       deformation && accels.moved() && options.shadows == ShadowSource::Deformed;
 
@@ -217,9 +218,10 @@ Film Renderer::render(const FrameInput& frame, RenderStats& stats) const {
 
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   const auto t0 = std::chrono::steady_clock::now();
-  const shade::RayCounts rays = tiles.renderTiles(threads, options.progress);
+  const shade::RayCounts rays = tiles.renderTiles(threads, options.progress, options.cancelled);
   stats.renderSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  render::applyExposure(film, rs.exposure);
   stats.primaryRays = rays.primary;
   stats.shadowRays = rays.shadow;
   stats.reflectionRays = rays.reflection;

@@ -22,8 +22,9 @@ class ScenePoser {
   };
 
   // Loads the shot's scene and keeps the animations the shot plays (all by default), posed at
-  // t = 0. Throws InputError naming the file (or the shot's `animation` key).
-  explicit ScenePoser(const Shot& shot);
+  // t = 0; `load` bounds what the glTF may make the loader read. Throws InputError naming the
+  // file (or the shot's `animation` key).
+  explicit ScenePoser(const Shot& shot, const LoadOptions& load = {});
   ScenePoser(const ScenePoser&) = delete;
   ScenePoser& operator=(const ScenePoser&) = delete;
 
@@ -38,6 +39,10 @@ class ScenePoser {
   // The scene as last posed (t = 0 until at() is called). The object stays the same for the
   // poser's lifetime: the renderer keeps a reference to it.
   const Scene& scene() const { return scene_; }
+
+  // What the loader kept for posing: skins (joint nodes), animations, per-mesh sources. Its
+  // `scene` is not the rendered one (use scene()).
+  const AnimatedScene& animation() const { return anim_; }
 
   // Poses the scene at `t` seconds in place and returns it; a static scene is returned as is.
   // `spent`, when given, gets the seconds of posing and of refining added.

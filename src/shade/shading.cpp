@@ -214,15 +214,45 @@ PreparedLight prepareLight(const Light& light) {
   PreparedLight p;
   p.light = light;
   p.axis = safeNormalize(light.direction, glm::vec3(0.0f, 0.0f, -1.0f));
-  p.directionalRadiance = light.color * light.intensity;  // lux
-  if (light.type == LightType::Spot) {
-    // The extension's reference cone: smooth between cos(outer) and cos(inner), squared.
-    const float cosOuter = std::cos(light.outerConeAngle);
+  p.directionalRadiance = light.color * light.intensity;  // W/m²
+  if (light.type != LightType::Spot) return p;
+  p.cosOuter = std::cos(light.outerConeAngle);
+  if (light.spotFalloff == SpotFalloff::Blender) {
+    // Cycles 3.4's spot_attenuation, with the spot Blender's glTF importer makes of the cone:
+    // spot_size = 2 outer, spot_blend = 1 - inner / outer (spotCone below).
+    const float blend =
+        light.outerConeAngle > 0.0f
+            ? std::clamp(1.0f - light.innerConeAngle / light.outerConeAngle, 0.0f, 1.0f)
+            : 0.0f;
+    p.coneSmooth = (1.0f - p.cosOuter) * blend;
+  } else {
+    // The extension's reference cone: linear in cos θ between cos(outer) and cos(inner).
     const float cosInner = std::cos(light.innerConeAngle);
-    p.coneScale = 1.0f / std::max(0.001f, cosInner - cosOuter);
-    p.coneOffset = -cosOuter * p.coneScale;
+    p.coneScale = 1.0f / std::max(0.001f, cosInner - p.cosOuter);
+    p.coneOffset = -p.cosOuter * p.coneScale;
   }
   return p;
+}
+
+float spotCone(const PreparedLight& p, float cosTheta) {
+  if (p.light.spotFalloff == SpotFalloff::Blender) {
+    // Inside the cone the light is cos θ, times a smoothstep over the last `blend` of the
+    // way from the axis (in 1 - cos θ).
+    if (!(cosTheta > p.cosOuter)) return 0.0f;
+    const float t = cosTheta - p.cosOuter;
+    if (p.coneSmooth > 0.0f && t < p.coneSmooth) {
+      const float x = t / p.coneSmooth;
+      return cosTheta * x * x * (3.0f - 2.0f * x);
+    }
+    return cosTheta;
+  }
+  // The reference cone, squared.
+  const float t = std::clamp(cosTheta * p.coneScale + p.coneOffset, 0.0f, 1.0f);
+  return t * t;
+}
+
+float spotCone(const Light& light, float cosTheta) {
+  return spotCone(prepareLight(light), cosTheta);
 }
 
 LightSample sampleLight(const Light& light, const glm::vec3& position) {
@@ -244,7 +274,7 @@ LightSample sampleLight(const PreparedLight& prepared, const glm::vec3& position
   const float dist = std::sqrt(d2);
   ls.toLight = d / dist;
   ls.distance = dist;
-  float atten = light.intensity / d2;  // candela -> lux at distance d
+  float atten = light.intensity / d2;  // W/sr -> W/m² at distance d
   if (light.range > 0.0f) {
     // KHR_lights_punctual's recommended smooth cut-off to zero at `range`.
     const float r = dist / light.range;
@@ -253,9 +283,7 @@ LightSample sampleLight(const PreparedLight& prepared, const glm::vec3& position
     atten *= w * w;
   }
   if (light.type == LightType::Spot) {
-    const float cd = glm::dot(prepared.axis, -ls.toLight);
-    const float t = std::clamp(cd * prepared.coneScale + prepared.coneOffset, 0.0f, 1.0f);
-    atten *= t * t;
+    atten *= spotCone(prepared, glm::dot(prepared.axis, -ls.toLight));
   }
   ls.radiance = light.color * atten;
   return ls;

@@ -66,23 +66,31 @@ float evaluateAlpha(const Scene& scene, const Material& material, const SurfaceI
 struct LightSample {
   glm::vec3 toLight{0.0f, 0.0f, 1.0f};  // unit direction from the point to the light
   float distance = 0.0f;                // to the light; +inf for directional
-  glm::vec3 radiance{0.0f};             // irradiance on a surface facing the light (glTF units:
-                                        // intensity / d^2 with range window, spot cone smoothstep)
+  glm::vec3 radiance{0.0f};             // irradiance on a surface facing the light, W/m²:
+                                        // intensity / d^2 with range window and spot cone
 };
 LightSample sampleLight(const Light& light, const glm::vec3& position);
 
 // A light with what sampleLight would otherwise recompute on every call (the unit axis, the
-// spot cone's smoothstep scale and offset from cos(inner), cos(outer); a directional
+// spot cone's constants from cos(inner) and cos(outer) for its falloff mode, a directional
 // light's colour x intensity), prepared once per frame. Sampling it gives bit for bit the
 // same LightSample as sampling `light`.
 struct PreparedLight {
   Light light;
   glm::vec3 axis{0.0f, 0.0f, -1.0f};  // unit, the way the light travels
   glm::vec3 directionalRadiance{0.0f};
-  float coneScale = 1.0f, coneOffset = 0.0f;  // spot: t = cos(angle to axis) scale + offset
+  float cosOuter = -1.0f;
+  float coneScale = 1.0f, coneOffset = 0.0f;  // Gltf: t = cos(angle to axis) scale + offset
+  float coneSmooth = 0.0f;  // Blender: the blend's width in cos θ, (1 - cos(outer)) blend
 };
 PreparedLight prepareLight(const Light& light);
 LightSample sampleLight(const PreparedLight& light, const glm::vec3& position);
+
+// The spot cone's attenuation at angle θ from the axis (cosTheta = cos θ), as
+// light.spotFalloff says: 1 on the axis for Gltf, cos θ inside the blend for Blender; 0
+// outside the outer cone (docs/rendering-model.md "Lights").
+float spotCone(const PreparedLight& light, float cosTheta);
+float spotCone(const Light& light, float cosTheta);
 
 // GGX (Trowbridge-Reitz) specular + Lambert diffuse, glTF 2.0 Appendix B model, times the
 // cosine term: returns the reflected radiance per unit incident irradiance, so

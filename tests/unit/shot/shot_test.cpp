@@ -151,6 +151,15 @@ TEST_F(ShotParse, FormatsAndAovsSubsets) {
   EXPECT_TRUE(exr.render.aovs.empty());
 }
 
+TEST_F(ShotParse, PngAlphaIsOffUnlessAskedFor) {
+  EXPECT_FALSE(load("scene: model.glb\n").render.pngAlpha);
+  EXPECT_TRUE(load("scene: model.glb\nrender:\n  png_alpha: true\n").render.pngAlpha);
+  EXPECT_FALSE(load("scene: model.glb\nrender:\n  png_alpha: false\n").render.pngAlpha);
+  EXPECT_NE(errorOf("scene: model.glb\nrender:\n  png_alpha: 1\n")
+                .find("key 'render.png_alpha': expected true or false, got 1"),
+            std::string::npos);
+}
+
 TEST_F(ShotParse, RangeBoundsAreInclusiveWhereDocumented) {
   const Shot lo = load(
       "scene: model.glb\nrender:\n  resolution: [1, 1]\n  samples: 1\n"
@@ -192,7 +201,7 @@ TEST_F(ShotParse, LightsOfEachType) {
   EXPECT_EQ(s.lights[0].name, "lights[0]");  // unnamed: named by its place
   EXPECT_EQ(s.lights[0].type, LightType::Point);
   expectVec(s.lights[0].position, {1.0f, 2.0f, 3.0f});
-  EXPECT_FLOAT_EQ(s.lights[0].intensity, 1.0f);
+  EXPECT_FLOAT_EQ(s.lights[0].intensity, 1.0f / 683.0f);  // glTF's default, 1 cd, in W/sr
   EXPECT_EQ(s.lights[1].type, LightType::Spot);
   expectVec(s.lights[1].direction, {0.0f, -1.0f, 0.0f});  // normalised
   EXPECT_FLOAT_EQ(s.lights[1].innerConeAngle, 0.0f);
