@@ -42,8 +42,8 @@ target_compile_definitions(ryan_headers INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE
                                                   RYAN_VERSION="${PROJECT_VERSION}")
 
 # One static library per pipeline stage (README.md "Layout"). Linking is the layering:
-# only ryan_trace sees Embree, only ryan_io sees OpenImageIO and OpenColorIO, only ryan_scene
-# tinygltf.
+# only ryan_trace sees Embree, only ryan_io sees OpenImageIO and OpenColorIO (in its module,
+# ryan_oiio), only ryan_scene tinygltf.
 function(ryan_stage name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
@@ -77,8 +77,25 @@ ryan_stage(shade DEPS ryan_scene ryan_trace ryan_io)
 # The 8-lane BRDF (src/shade/bsdf_lanes.cpp) vectorises on the same terms as the
 # deformation's loops above: no value changes.
 target_compile_options(ryan_shade PRIVATE -fno-math-errno -fno-trapping-math)
-ryan_stage(io DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXR PkgConfig::OpenColorIO
-                   nlohmann_json::nlohmann_json)
+ryan_stage(io DEPS OpenEXR::OpenEXR nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# OpenImageIO and OpenColorIO in a module loaded on first use (src/io/oiio_module.h,
+# docs/rendering.md "Start-up"): linking OpenImageIO would cost every process ~0.3 s of
+# relocations before main(), and only a PNG preview (or a texture lookup) calls them.
+file(GLOB _oiio_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/oiio/*.cpp)
+add_library(ryan_oiio MODULE ${_oiio_src})
+target_link_libraries(ryan_oiio PRIVATE OpenImageIO::OpenImageIO PkgConfig::OpenColorIO
+                                        ryan_warnings)
+target_include_directories(ryan_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(ryan_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                           LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+include(GNUInstallDirs)  # cmake/Install.cmake installs the module there
+file(RELATIVE_PATH _oiio_rel ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR}/ryanrender/libryan_oiio.so)
+target_compile_definitions(ryan_io PRIVATE RYAN_OIIO_MODULE_INSTALLED="${_oiio_rel}"
+                                           RYAN_OIIO_MODULE_BUILT="$<TARGET_FILE:ryan_oiio>")
+add_dependencies(ryan_io ryan_oiio)
+# Transitional: src/io/texture_lookup.cpp still calls the TextureSystem directly.
+target_link_libraries(ryan_io PRIVATE OpenImageIO::OpenImageIO)
 ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_trace ryan_shade
                        ryan_io OpenMP::OpenMP_CXX)
 # The packets' camera rays (src/render/camera_rays.h): as ryan_shade.

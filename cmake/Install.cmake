@@ -1,12 +1,15 @@
 # `cmake --install` (README "Install"): the binary, its man page, the documentation and the
 # farm templates, in the GNU layout under CMAKE_INSTALL_PREFIX (/usr/local by default):
 #   bin/ryanrender
+#   lib/ryanrender/libryan_oiio.so (OpenImageIO and OpenColorIO, loaded on first use)
 #   share/man/man1/ryanrender.1
 #   share/doc/ryanrender/{README.md,LICENSE,docs/*.md}
 #   share/ryanrender/farm/{ryanrender.openjd.yaml,ryanrender.slurm.sh}
 include(GNUInstallDirs)
 
 install(TARGETS ryanrender RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Where src/io/oiio_module.cpp looks for it first: RYAN_OIIO_MODULE_INSTALLED, relative to bin/.
+install(TARGETS ryan_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/ryanrender)
 
 # The man page is generated from `ryanrender --help` and `--version` by help2man (Debian's
 # help2man, which tools/install-deps.sh installs), so it cannot drift from the options; the

@@ -8,6 +8,7 @@ man page, so the install is not the documented one.
 """
 
 import argparse
+import glob
 import os
 import shutil
 import subprocess
@@ -48,6 +49,12 @@ def main():
         check(os.access(binary, os.X_OK), f"{binary}: not an executable")
         r = run([binary, "--version"])
         check(r.returncode == 0 and r.stdout.startswith("ryanrender "), f"--version:\n{r.stdout}")
+
+        # The OpenImageIO module the binary loads for a PNG (src/io/oiio_module.h), in
+        # LIBDIR/ryanrender/ (lib, lib64 or lib/<multiarch> by GNUInstallDirs).
+        modules = glob.glob(os.path.join(prefix, "lib*", "**", "ryanrender", "libryan_oiio.so"),
+                            recursive=True)
+        check(len(modules) == 1, f"expected one libryan_oiio.so under {prefix}, found {modules}")
 
         man = os.path.join(prefix, "share", "man", "man1", "ryanrender.1")
         check(os.path.isfile(man), f"no man page {man}")

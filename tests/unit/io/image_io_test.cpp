@@ -3,6 +3,7 @@
 
 #include <ryan/srgb.h>
 #include "io_test_util.h"
+#include "support/exr_values.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gmock/gmock.h>
@@ -61,6 +62,7 @@ ReadImage readBack(const std::filesystem::path& file, const OIIO::ImageSpec* con
   r.pixels.resize(std::size_t(r.spec.width) * r.spec.height * r.spec.nchannels);
   EXPECT_TRUE(in->read_image(0, 0, 0, r.spec.nchannels, OIIO::TypeDesc::FLOAT, r.pixels.data()))
       << in->geterror();
+  test::uintChannelsAsValues(r.spec, r.pixels.data(), std::size_t(r.spec.width) * r.spec.height);
   return r;
 }
 
@@ -85,7 +87,8 @@ TEST(WriteExr, ChannelsValuesAndTypesRoundTrip) {
   EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("N.Y")), OIIO::TypeDesc::HALF);
   EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("albedo.B")), OIIO::TypeDesc::HALF);
   EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("Z")), OIIO::TypeDesc::FLOAT);
-  EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("id.V")), OIIO::TypeDesc::FLOAT);
+  // UINT: the type the OpenEXR IDManifest's "id" encoding names (id_manifest_test.cpp).
+  EXPECT_EQ(img.spec.channelformat(img.spec.channelindex("id.V")), OIIO::TypeDesc::UINT);
 
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 16; ++x) {
