@@ -80,7 +80,7 @@ target_compile_options(ryan_shade PRIVATE -fno-math-errno -fno-trapping-math)
 ryan_stage(io DEPS OpenEXR::OpenEXR nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # OpenImageIO and OpenColorIO in a module loaded on first use (src/io/oiio_module.h,
 # docs/rendering.md "Start-up"): linking OpenImageIO would cost every process ~0.3 s of
-# relocations before main(), and only a PNG preview (or a texture lookup) calls them.
+# relocations before main(), and only a PNG preview or a textured material calls them.
 file(GLOB _oiio_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/oiio/*.cpp)
 add_library(ryan_oiio MODULE ${_oiio_src})
 target_link_libraries(ryan_oiio PRIVATE OpenImageIO::OpenImageIO PkgConfig::OpenColorIO
@@ -94,8 +94,6 @@ file(RELATIVE_PATH _oiio_rel ${CMAKE_INSTALL_FULL_BINDIR}
 target_compile_definitions(ryan_io PRIVATE RYAN_OIIO_MODULE_INSTALLED="${_oiio_rel}"
                                            RYAN_OIIO_MODULE_BUILT="$<TARGET_FILE:ryan_oiio>")
 add_dependencies(ryan_io ryan_oiio)
-# Transitional: src/io/texture_lookup.cpp still calls the TextureSystem directly.
-target_link_libraries(ryan_io PRIVATE OpenImageIO::OpenImageIO)
 ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_trace ryan_shade
                        ryan_io OpenMP::OpenMP_CXX)
 # The packets' camera rays (src/render/camera_rays.h): as ryan_shade.

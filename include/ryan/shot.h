@@ -73,10 +73,6 @@ struct RenderSettings {
   // Mirror bounces of metallic smooth surfaces (`render.max_bounces`, 0 turns reflections
   // off; at most RenderOptions::kMaxBounces).
   int maxBounces = 1;
-  // Textures filtered over each pixel's footprint (MIP-mapped, OpenImageIO's TextureSystem):
-  // a minified texture averages instead of aliasing. Off: the point lookup (bilinear or
-  // nearest at every scale), which the golden references were made with.
-  bool filteredTextures = false;
   // `render.png_alpha`: the PNG keeps alpha (straight); default opaque, background in.
   bool pngAlpha = false;
   // `render.exposure`, in stops: the film's colour is scaled by 2^exposure (EXR and PNG

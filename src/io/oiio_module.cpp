@@ -5,10 +5,12 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace ryan::io {
 
@@ -57,7 +59,9 @@ const OiioModule* open(const fs::path& path, std::string& tried) {
 
 const OiioModule& load() {
   std::string tried;
-  for (const fs::path& path : {installedPath(), fs::path(kBuildTreePath)})
+  std::vector<fs::path> paths = {installedPath(), fs::path(kBuildTreePath)};
+  if (const char* only = std::getenv("RYAN_OIIO_MODULE"); only && *only) paths = {fs::path(only)};
+  for (const fs::path& path : paths)
     if (const OiioModule* table = open(path, tried)) return *table;
   throw std::runtime_error("cannot load the OpenImageIO module (libryan_oiio.so); tried:" + tried);
 }

@@ -17,7 +17,6 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 
 namespace ryan {
 
@@ -76,26 +75,29 @@ struct Renderer::Impl {
   const Scene& scene;
   std::vector<const Material*> materials;  // per mesh
   std::unique_ptr<trace::SceneAccels> accels;
-  // Filtered lookups (RenderSettings::filteredTextures), made on the first render asking.
-  mutable std::once_flag texturesOnce;
-  mutable std::unique_ptr<io::TextureLookup> textures;
+  // The materials' textures (OpenImageIO's TextureSystem, through its module): the module is
+  // loaded by the first render of a scene with a textured material, never for the others.
+  io::TextureLookup textures;
+  bool textured = false;  // a material of a mesh has a texture
   // What the last updateBvh was given: render() checks its frame against them, and the
   // ghosts' alpha filter reads the copies.
   const Deformation* deformation = nullptr;
   const GhostSet* ghosts = nullptr;
 
-  explicit Impl(const Scene& s) : scene(s) {}
+  explicit Impl(const Scene& s) : scene(s), textures(s.images) {}
 
   static float alphaAt(const void* user, unsigned geom, unsigned prim, float u, float v) {
     const auto* im = static_cast<const Impl*>(user);
     const Mesh& m = im->scene.meshes[geom];
-    return shade::evaluateAlpha(im->scene, *im->materials[geom], shade::alphaInputs(m, prim, u, v));
+    return shade::evaluateAlpha(im->textures, *im->materials[geom],
+                                shade::alphaInputs(m, prim, u, v));
   }
   static float ghostAlphaAt(const void* user, unsigned geom, unsigned prim, float u, float v) {
     const auto* im = static_cast<const Impl*>(user);
     const Mesh& m = im->ghosts->scene.meshes[geom];
     const unsigned src = im->ghosts->copies[geom].source;
-    return shade::evaluateAlpha(im->scene, *im->materials[src], shade::alphaInputs(m, prim, u, v));
+    return shade::evaluateAlpha(im->textures, *im->materials[src],
+                                shade::alphaInputs(m, prim, u, v));
   }
 
   // The copies as the ghost scene is built from them: a hidden copy (opacity 0) keeps its
@@ -126,6 +128,7 @@ Renderer::Renderer(const Scene& scene, bool animated, bool singleFrame)
   for (const Mesh& m : scene.meshes) {
     const Material& mat = materialOf(scene, m);
     im.materials.push_back(&mat);
+    im.textured = im.textured || shade::hasTextures(mat);
     // MASK: cut out for camera and shadow rays alike. BLEND: composited for camera rays
     // (no filter), a binary shadow at alpha 0.5 (docs/rendering.md "Alpha").
     alpha.intersectCutoff.push_back(mat.alphaMode == AlphaMode::Mask ? mat.alphaCutoff : 0.0f);
@@ -187,9 +190,21 @@ Film Renderer::render(const FrameInput& frame, RenderStats& stats) const {
   const bool deformedShadows =
       deformation && accels.moved() && options.shadows == ShadowSource::Deformed;
 
+  // Before any ray (lookups run on the render threads and in Embree's filters): a missing
+  // module is this one error.
+  if (im.textured) {
+    try {
+      im.textures.prepare();
+    } catch (const std::exception& e) {
+      throw RenderError(
+          fmt::format("textured materials need OpenImageIO's TextureSystem: {}", e.what()));
+    }
+  }
+
   const shade::PreparedLights lights(frame.lights);
   shade::Integrator::Setup is;
   is.scene = &im.scene;
+  is.textures = &im.textures;
   is.materials = im.materials;
   is.undeformed = &accels.undeformed();
   is.deformedShadows = deformedShadows ? &accels.camera() : nullptr;
@@ -211,11 +226,7 @@ Film Renderer::render(const FrameInput& frame, RenderStats& stats) const {
   ti.meshIllumination = options.meshIllumination;
   ti.deformedShadows = deformedShadows;
   ti.aovs = aovs;
-  if (rs.filteredTextures && !im.scene.images.empty()) {
-    std::call_once(im.texturesOnce,
-                   [&im] { im.textures = std::make_unique<io::TextureLookup>(im.scene.images); });
-    ti.textures = im.textures.get();
-  }
+  ti.textures = &im.textures;
   const render::TileRenderer tiles(ti, film);
 
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();

@@ -20,11 +20,6 @@ constexpr int kMaxLayers = 16;           // BLEND layers a camera ray passes thr
 constexpr float kOpaque = 0.999f;        // accumulated alpha at which a ray stops
 constexpr int kBlockW = 4, kBlockH = 2;  // a packet: 4x2 pixels
 
-bool hasTextures(const Material& m) {
-  return m.baseColorTexture.valid() || m.metallicRoughnessTexture.valid() ||
-         m.occlusionTexture.valid() || m.emissiveTexture.valid() || m.normalTexture.valid();
-}
-
 }  // namespace
 
 // The per-ray helpers of tracePacket below are defined `inline`: GCC then inlines them into
@@ -155,8 +150,12 @@ void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
         active.lane[k] = 0;  // background from here on
     }
     if (hits.count() == 0) break;
+    shade::SurfaceInputs surface[8];
+    const Material* material[8] = {};
     for (int k = 0; k < 8; ++k)
-      if (hits.lane[k]) surfaceAt(rh, k, ghost[k], {sx[k], sy[k]}, st[k]);
+      if (hits.lane[k])
+        material[k] = &surfaceAt(rh, k, ghost[k], {sx[k], sy[k]}, st[k], surface[k]);
+    materialsAt(hits, material, surface, st);
     in_.integrator->shade(hits, st, c);
 
     // Front-to-back "over": this layer covers what the layers before it left uncovered.
@@ -222,11 +221,12 @@ inline Illumination TileRenderer::modeOf(unsigned g) const {
   return in_.illumination;
 }
 
-// Lane k's hit as a shading point: the undeformed surface at the hit's triangle and
-// barycentrics whatever scene the ray hit (same topology), the material seen along
-// views.dir[0], the layer's coverage.
-inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
-                                    const glm::vec2& screen, shade::ShadePoint& l) const {
+// Lane k's hit as a shading point but its material (materialsAt): the undeformed surface at
+// the hit's triangle and barycentrics whatever scene the ray hit (same topology) in `in`,
+// with the pixel's footprint where the material has textures. Returns the material.
+inline const Material& TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
+                                               const glm::vec2& screen, shade::ShadePoint& l,
+                                               shade::SurfaceInputs& in) const {
   const unsigned g = rh.geomID[k], prim = rh.primID[k];
   // A ghost lane hit copy g of the ghosts: shaded as its source mesh, at the copy's pose.
   const GhostCopy* copy = ghost ? &in_.ghosts->copies[g] : nullptr;
@@ -234,8 +234,8 @@ inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
   const Mesh& mesh = copy ? in_.ghosts->scene.meshes[g] : in_.scene->meshes[g];
   const Material& mat = *in_.materials[src];
   const float u = rh.u[k], v = rh.v[k];
-  shade::SurfaceInputs in = shade::surfaceInputs(mesh, prim, u, v);
-  if (in_.textures && hasTextures(mat)) {
+  in = shade::surfaceInputs(mesh, prim, u, v);
+  if (shade::hasTextures(mat)) {
     // The footprint on the triangle the ray hit: the deformed one where the view sees it.
     const std::vector<glm::vec3>* seen = &mesh.positions;
     if (copy && !in_.ghosts->deformed[g].empty())
@@ -259,25 +259,52 @@ inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
     ghostSurface(*copy, g, mesh.triangles[prim], l);
   else if (in_.deformation)
     deformedSurface(g, mesh.triangles[prim], l);
-  // The material once, seen from the boss (or virtual eye); the BRDF per view (integrator).
-  l.s = shade::evaluateMaterial(*in_.scene, mat, in, l.views.dir[0], in_.textures);
-  if (l.views.count > 1) fadeBackFacingViews(l.s.normal, l.views);
   l.geometricNormal = in.geometricNormal;
   l.eps = trace::rayEpsilon(bounds_, l.position, l.t);
   if (!in_.deformation && !copy) l.seenEps = l.eps;
-  l.blend = mat.alphaMode == AlphaMode::Blend;
-  l.alpha = l.blend ? std::clamp(l.s.alpha, 0.0f, 1.0f) : 1.0f;
-  if (copy) {  // a ghost is a BLEND layer of its opacity times the material's coverage
-    l.blend = true;
-    l.alpha *= std::clamp(copy->opacity, 0.0f, 1.0f);
+  // A ghost is a BLEND layer of its opacity times the material's coverage (materialsAt).
+  l.blend = copy || mat.alphaMode == AlphaMode::Blend;
+  l.alpha = copy ? std::clamp(copy->opacity, 0.0f, 1.0f) : 1.0f;
+  return mat;
+}
+
+// The materials of a layer's hits, seen from the boss (or virtual eye), the BRDF per view
+// being the integrator's: the texture lookups of all the lanes in one call, then each
+// lane's material and coverage.
+inline void TileRenderer::materialsAt(const trace::Valid8& hits, const Material* const mat[8],
+                                      const shade::SurfaceInputs in[8],
+                                      shade::ShadePoint st[8]) const {
+  constexpr int kMax = 8 * shade::kMaterialTextures;
+  io::TextureLookup::Query queries[kMax];
+  shade::MaterialTexture slots[kMax];
+  int lane[kMax];
+  int n = 0;
+  for (int k = 0; k < 8; ++k) {
+    if (!hits.lane[k]) continue;
+    const int m = shade::materialQueries(*mat[k], in[k], queries + n, slots + n);
+    for (int i = 0; i < m; ++i) lane[n + i] = k;
+    n += m;
+  }
+  shade::MaterialTexels texels[8];
+  if (n > 0) {
+    glm::vec4 rgba[kMax];
+    in_.textures->lookup(std::span(queries, std::size_t(n)), std::span(rgba, std::size_t(n)));
+    for (int i = 0; i < n; ++i) texels[lane[i]].texel[slots[i]] = rgba[i];
+  }
+  for (int k = 0; k < 8; ++k) {
+    if (!hits.lane[k]) continue;
+    shade::ShadePoint& l = st[k];
+    l.s = shade::evaluateMaterial(*mat[k], in[k], texels[k], l.views.dir[0]);
+    if (l.views.count > 1) fadeBackFacingViews(l.s.normal, l.views);
+    l.alpha *= mat[k]->alphaMode == AlphaMode::Blend ? std::clamp(l.s.alpha, 0.0f, 1.0f) : 1.0f;
   }
 }
 
-// The pixel's footprint in texture space (pbrt's ray differentials): the camera rays one
-// pixel step right and down meet the plane of the triangle hit (positions `seen`); the
-// change of their barycentrics there times the triangle's texture coordinates is each
-// TEXCOORD_n's change per pixel ((u, v): the hit's own barycentrics). Left zero (a point lookup)
-// where a ray runs along the plane.
+// The sample's footprint in texture space (pbrt's ray differentials): the camera rays a
+// step right and down (a pixel, shrunk by the samples per pixel) meet the plane of the
+// triangle hit (positions `seen`); the change of their barycentrics there times the
+// triangle's texture coordinates is each TEXCOORD_n's change per step ((u, v): the hit's own
+// barycentrics). Left zero (a point lookup) where a ray runs along the plane.
 void TileRenderer::uvFootprint(const std::vector<glm::vec3>& seen, const Mesh& mesh, unsigned prim,
                                float u, float v, const glm::vec2& screen,
                                shade::SurfaceInputs& in) const {
@@ -288,8 +315,12 @@ void TileRenderer::uvFootprint(const std::vector<glm::vec3>& seen, const Mesh& m
   const float denom = d00 * d11 - d01 * d01;
   if (!(std::abs(denom) > 0.0f)) return;
   glm::vec2 bary[2];  // (u, v) where the offset rays meet the plane
-  const glm::vec2 offsets[2] = {{cameraRays_.pixelWidth(), 0.0f},
-                                {0.0f, -cameraRays_.pixelHeight()}};
+  // A sample stands for 1/spp of the pixel: the offsets shrink by 1/sqrt(spp), at least 1/8
+  // of a pixel (pbrt-v4's camera-ray differential scale), so the pixel's samples together
+  // filter over about one pixel.
+  const float scale = std::max(0.125f, 1.0f / std::sqrt(float(in_.settings->samples)));
+  const glm::vec2 offsets[2] = {{scale * cameraRays_.pixelWidth(), 0.0f},
+                                {0.0f, -scale * cameraRays_.pixelHeight()}};
   for (int i = 0; i < 2; ++i) {
     const glm::vec2 s = screen + offsets[i];
     const Ray r = cameraRays_.camera().generateRay(s.x, s.y);

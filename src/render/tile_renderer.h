@@ -34,8 +34,7 @@ class TileRenderer {
     std::span<const Illumination> meshIllumination;   // per Scene mesh, or empty
     bool deformedShadows = false;  // ShadowSource::Deformed with a moved deformation
     AovSet aovs;
-    // Filtered texture lookups over the pixel's footprint; nullptr: point lookups.
-    const io::TextureLookup* textures = nullptr;
+    const io::TextureLookup* textures = nullptr;  // over scene->images
   };
 
   TileRenderer(const Inputs& inputs, Film& film);
@@ -54,8 +53,10 @@ class TileRenderer {
                   trace::Ray8& rays, float x[8], float y[8]) const;
   void ghostHits(const trace::Valid8& active, trace::RayHit8& rh, bool ghost[8],
                  shade::RayCounts& c) const;
-  void surfaceAt(const trace::RayHit8& rh, int k, bool ghost, const glm::vec2& screen,
-                 shade::ShadePoint& l) const;
+  const Material& surfaceAt(const trace::RayHit8& rh, int k, bool ghost, const glm::vec2& screen,
+                            shade::ShadePoint& l, shade::SurfaceInputs& in) const;
+  void materialsAt(const trace::Valid8& hits, const Material* const mat[8],
+                   const shade::SurfaceInputs in[8], shade::ShadePoint st[8]) const;
   void uvFootprint(const std::vector<glm::vec3>& seen, const Mesh& mesh, unsigned prim, float u,
                    float v, const glm::vec2& screen, shade::SurfaceInputs& in) const;
   void ghostSurface(const GhostCopy& copy, unsigned g, const glm::uvec3& tri,

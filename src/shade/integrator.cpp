@@ -176,7 +176,7 @@ glm::vec3 Integrator::traceReflection(const glm::vec3& org, const glm::vec3& dir
     if (!accel.intersect1(org, dir, tnear, trace::kInfinity, h)) break;
     const Material& mat = *setup_.materials[h.geomID];
     const SurfaceInputs in = surfaceInputs(scene.meshes[h.geomID], h.primID, h.u, h.v);
-    const SurfaceSample s = evaluateMaterial(scene, mat, in, toViewer);
+    const SurfaceSample s = evaluateMaterial(*setup_.textures, mat, in, toViewer);
     const float eps = trace::rayEpsilon(bounds_, in.position, h.t);
     const bool blend = mat.alphaMode == AlphaMode::Blend;
     const float alpha = blend ? std::clamp(s.alpha, 0.0f, 1.0f) : 1.0f;

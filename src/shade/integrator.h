@@ -66,7 +66,8 @@ class Integrator {
  public:
   struct Setup {
     const Scene* scene = nullptr;
-    std::span<const Material* const> materials;  // per Scene mesh
+    const io::TextureLookup* textures = nullptr;  // over scene->images
+    std::span<const Material* const> materials;   // per Scene mesh
     // Reflection rays, and shadow rays unless deformedShadows is set: the undeformed scene.
     const trace::Accel* undeformed = nullptr;
     // Paper Fig. 9's wrong shadows (ShadowSource::Deformed with a deformation): shadow rays

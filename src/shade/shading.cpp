@@ -2,50 +2,18 @@
 // The model, units and limits are written down in docs/rendering-model.md.
 #include "shade/shading.h"
 
-#include "io/texture_lookup.h"
 #include "shade/brdf.h"
 
-#include <ryan/srgb.h>
-
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdint>
 #include <limits>
+#include <span>
 
 namespace ryan::shade {
 namespace {
 
-// 8-bit sRGB -> linear, decoded before filtering so that bilinear blends happen in linear space.
-const std::array<float, 256> kSrgbToLinear = [] {
-  std::array<float, 256> lut{};
-  for (int i = 0; i < 256; ++i) lut[i] = srgbToLinear(static_cast<float>(i) / 255.0f);
-  return lut;
-}();
-
-constexpr float kInv255 = 1.0f / 255.0f;
-
-// Texel index wrapping (glTF sampler wrapS / wrapT). n > 0.
-inline int wrapIndex(int i, int n, Wrap mode) {
-  switch (mode) {
-    case Wrap::ClampToEdge:
-      return std::clamp(i, 0, n - 1);
-    case Wrap::MirroredRepeat: {
-      const int period = 2 * n;
-      int m = i % period;
-      if (m < 0) m += period;
-      return m < n ? m : period - 1 - m;
-    }
-    case Wrap::Repeat:
-    default: {
-      int m = i % n;
-      return m < 0 ? m + n : m;
-    }
-  }
-}
-
-// Brings a coordinate into a small range with the same wrapped result, so that float -> int
-// conversions cannot overflow (uv may be huge or non-finite in bad files).
+// Brings a coordinate into a small range with the same wrapped result, so that the filter's
+// float -> int conversions cannot overflow (uv may be huge or non-finite in bad files).
 inline float reduceCoordinate(float u, Wrap mode) {
   if (!std::isfinite(u)) return 0.0f;
   switch (mode) {
@@ -59,12 +27,6 @@ inline float reduceCoordinate(float u, Wrap mode) {
   }
 }
 
-inline glm::vec4 fetch(const Image& img, int x, int y, bool srgb) {
-  const std::uint8_t* p = img.rgba.data() + (static_cast<std::size_t>(y) * img.width + x) * 4;
-  if (srgb) return {kSrgbToLinear[p[0]], kSrgbToLinear[p[1]], kSrgbToLinear[p[2]], p[3] * kInv255};
-  return glm::vec4(p[0], p[1], p[2], p[3]) * kInv255;
-}
-
 inline glm::vec3 safeNormalize(const glm::vec3& v, const glm::vec3& fallback) {
   const float l2 = glm::dot(v, v);
   return l2 > 1e-20f ? v / std::sqrt(l2) : fallback;
@@ -72,59 +34,56 @@ inline glm::vec3 safeNormalize(const glm::vec3& v, const glm::vec3& fallback) {
 
 }  // namespace
 
-glm::vec4 sampleTexture(const Scene& scene, const TextureRef& slot, const glm::vec2 uv[2],
-                        bool srgb) {
-  if (slot.image < 0 || slot.image >= static_cast<int>(scene.images.size())) return glm::vec4(1.0f);
-  const Image& img = scene.images[slot.image];
-  if (img.width <= 0 || img.height <= 0 ||
-      img.rgba.size() < static_cast<std::size_t>(img.width) * img.height * 4)
-    return glm::vec4(1.0f);
-
-  // KHR_texture_transform, then texel space. UV (0,0) is the top-left corner of the image
-  // and row 0 is its top row, so v maps straight to rows.
-  const glm::vec2 t = glm::vec2(slot.transform * glm::vec3(uv[slot.texCoord == 1 ? 1 : 0], 1.0f));
-  const float u = reduceCoordinate(t.x, slot.wrapS) * static_cast<float>(img.width);
-  const float v = reduceCoordinate(t.y, slot.wrapT) * static_cast<float>(img.height);
-
-  // No mip-maps: the magnification filter is used at every scale (docs/rendering-model.md).
-  if (slot.magFilter == Filter::Nearest) {
-    const int x = wrapIndex(static_cast<int>(std::floor(u)), img.width, slot.wrapS);
-    const int y = wrapIndex(static_cast<int>(std::floor(v)), img.height, slot.wrapT);
-    return fetch(img, x, y, srgb);
-  }
-  const float fx = u - 0.5f, fy = v - 0.5f;  // texel centres at half-integers
-  const float x0f = std::floor(fx), y0f = std::floor(fy);
-  const float ax = fx - x0f, ay = fy - y0f;
-  const int xi = static_cast<int>(x0f), yi = static_cast<int>(y0f);
-  const int x0 = wrapIndex(xi, img.width, slot.wrapS);
-  const int x1 = wrapIndex(xi + 1, img.width, slot.wrapS);
-  const int y0 = wrapIndex(yi, img.height, slot.wrapT);
-  const int y1 = wrapIndex(yi + 1, img.height, slot.wrapT);
-  const glm::vec4 top = glm::mix(fetch(img, x0, y0, srgb), fetch(img, x1, y0, srgb), ax);
-  const glm::vec4 bottom = glm::mix(fetch(img, x0, y1, srgb), fetch(img, x1, y1, srgb), ax);
-  return glm::mix(top, bottom, ay);
-}
-
-glm::vec4 sampleTexture(const Scene& scene, const TextureRef& slot, const SurfaceInputs& in,
-                        bool srgb, const io::TextureLookup* textures) {
+io::TextureLookup::Query textureQuery(const TextureRef& slot, const SurfaceInputs& in, bool srgb) {
   const int set = slot.texCoord == 1 ? 1 : 0;
-  const glm::vec2 dx = in.duvdx[set], dy = in.duvdy[set];
-  const bool footprint = dx != glm::vec2(0.0f) || dy != glm::vec2(0.0f);
-  if (!textures || !footprint) return sampleTexture(scene, slot, in.uv, srgb);
   io::TextureLookup::Query q;
   q.image = slot.image;
   q.srgb = srgb;
   q.wrapS = slot.wrapS;
   q.wrapT = slot.wrapT;
   q.nearest = slot.magFilter == Filter::Nearest;
-  // KHR_texture_transform is affine: the footprint takes its linear part.
+  // KHR_texture_transform, then the image's coordinates: (0, 0) is its top-left corner and
+  // row 0 its top row, so v maps straight to t.
   const glm::vec2 st = glm::vec2(slot.transform * glm::vec3(in.uv[set], 1.0f));
   q.st = {reduceCoordinate(st.x, slot.wrapS), reduceCoordinate(st.y, slot.wrapT)};
-  q.dstdx = glm::vec2(slot.transform * glm::vec3(dx, 0.0f));
-  q.dstdy = glm::vec2(slot.transform * glm::vec3(dy, 0.0f));
+  q.dstdx = glm::vec2(slot.transform * glm::vec3(in.duvdx[set], 0.0f));
+  q.dstdy = glm::vec2(slot.transform * glm::vec3(in.duvdy[set], 0.0f));
   if (!std::isfinite(q.dstdx.x + q.dstdx.y + q.dstdy.x + q.dstdy.y))
-    return sampleTexture(scene, slot, in.uv, srgb);
-  return textures->lookup(q);
+    q.dstdx = q.dstdy = glm::vec2(0.0f);
+  return q;
+}
+
+glm::vec4 sampleTexture(const io::TextureLookup& textures, const TextureRef& slot,
+                        const SurfaceInputs& in, bool srgb) {
+  if (!slot.valid()) return glm::vec4(1.0f);
+  return textures.lookup(textureQuery(slot, in, srgb));
+}
+
+bool hasTextures(const Material& m) {
+  return m.baseColorTexture.valid() || m.metallicRoughnessTexture.valid() ||
+         m.occlusionTexture.valid() || m.emissiveTexture.valid() || m.normalTexture.valid();
+}
+
+int materialQueries(const Material& material, const SurfaceInputs& in,
+                    io::TextureLookup::Query queries[kMaterialTextures],
+                    MaterialTexture slots[kMaterialTextures]) {
+  // glTF 2.0 §3.9: base colour and emission are sRGB-encoded, the others linear data.
+  const struct {
+    const TextureRef& ref;
+    MaterialTexture slot;
+    bool srgb;
+  } all[kMaterialTextures] = {{material.baseColorTexture, kBaseColorTexture, true},
+                              {material.metallicRoughnessTexture, kMetallicRoughnessTexture, false},
+                              {material.occlusionTexture, kOcclusionTexture, false},
+                              {material.emissiveTexture, kEmissiveTexture, true},
+                              {material.normalTexture, kNormalTexture, false}};
+  int n = 0;
+  for (const auto& t : all)
+    if (t.ref.valid()) {
+      queries[n] = textureQuery(t.ref, in, t.srgb);
+      slots[n++] = t.slot;
+    }
+  return n;
 }
 
 const Material& defaultMaterial() {
@@ -138,28 +97,40 @@ const Material& defaultMaterial() {
   return m;
 }
 
-float evaluateAlpha(const Scene& scene, const Material& material, const SurfaceInputs& in) {
+float evaluateAlpha(const io::TextureLookup& textures, const Material& material,
+                    const SurfaceInputs& in) {
   float a = material.baseColorFactor.w * in.color.w;
   if (material.baseColorTexture.valid())
-    a *= sampleTexture(scene, material.baseColorTexture, in.uv, true).w;
+    a *= sampleTexture(textures, material.baseColorTexture, in, true).w;
   return a;
 }
 
-SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
-                               const SurfaceInputs& in, const glm::vec3& viewDir,
-                               const io::TextureLookup* textures) {
+SurfaceSample evaluateMaterial(const io::TextureLookup& textures, const Material& material,
+                               const SurfaceInputs& in, const glm::vec3& viewDir) {
+  io::TextureLookup::Query queries[kMaterialTextures];
+  MaterialTexture slots[kMaterialTextures];
+  const int n = materialQueries(material, in, queries, slots);
+  glm::vec4 rgba[kMaterialTextures];
+  MaterialTexels texels;
+  if (n > 0) {
+    textures.lookup(std::span(queries, std::size_t(n)), std::span(rgba, std::size_t(n)));
+    for (int i = 0; i < n; ++i) texels.texel[slots[i]] = rgba[i];
+  }
+  return evaluateMaterial(material, in, texels, viewDir);
+}
+
+SurfaceSample evaluateMaterial(const Material& material, const SurfaceInputs& in,
+                               const MaterialTexels& texels, const glm::vec3& viewDir) {
   SurfaceSample s;
   glm::vec4 base = material.baseColorFactor * in.color;
-  if (material.baseColorTexture.valid())
-    base *= sampleTexture(scene, material.baseColorTexture, in, true, textures);
+  if (material.baseColorTexture.valid()) base *= texels.texel[kBaseColorTexture];
   s.baseColor = glm::vec3(base);
   s.alpha = base.w;
 
   s.metallic = material.metallicFactor;
   s.roughness = material.roughnessFactor;
   if (material.metallicRoughnessTexture.valid()) {
-    const glm::vec4 mr =
-        sampleTexture(scene, material.metallicRoughnessTexture, in, false, textures);
+    const glm::vec4& mr = texels.texel[kMetallicRoughnessTexture];
     s.metallic *= mr.z;
     s.roughness *= mr.y;
   }
@@ -167,13 +138,12 @@ SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
   s.roughness = std::clamp(s.roughness, 0.0f, 1.0f);
 
   if (material.occlusionTexture.valid()) {
-    const float ao = sampleTexture(scene, material.occlusionTexture, in, false, textures).x;
+    const float ao = texels.texel[kOcclusionTexture].x;
     s.occlusion = 1.0f + material.occlusionTexture.scale * (ao - 1.0f);
   }
 
   s.emission = material.emissiveFactor * material.emissiveStrength;
-  if (material.emissiveTexture.valid())
-    s.emission *= glm::vec3(sampleTexture(scene, material.emissiveTexture, in, true, textures));
+  if (material.emissiveTexture.valid()) s.emission *= glm::vec3(texels.texel[kEmissiveTexture]);
 
   // Normals. A double-sided surface seen from the back is shaded as its front: flip the whole
   // frame (N, T and B), so the back sees the mirror image of the normal-mapped relief.
@@ -185,7 +155,7 @@ SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
 
   const glm::vec3 tangent(in.tangent);
   if (material.normalTexture.valid() && glm::dot(tangent, tangent) > 0.0f) {
-    glm::vec3 tn = glm::vec3(sampleTexture(scene, material.normalTexture, in, false, textures));
+    glm::vec3 tn = glm::vec3(texels.texel[kNormalTexture]);
     tn = tn * 2.0f - 1.0f;
     tn.x *= material.normalTexture.scale;
     tn.y *= material.normalTexture.scale;

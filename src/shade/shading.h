@@ -3,21 +3,13 @@
 // renderer (src/render/) gathers the inputs from hits and traces the shadow rays.
 #pragma once
 
+#include "io/texture_lookup.h"
+
 #include <ryan/scene.h>
 
 #include <glm/glm.hpp>
 
-namespace ryan::io {
-class TextureLookup;
-}
-
 namespace ryan::shade {
-
-// Bilinear (or nearest, per the sampler) lookup with the slot's wrap modes and
-// KHR_texture_transform. `srgb`: decode the RGB channels from sRGB to linear (alpha stays).
-// Returns (1,1,1,1) for an invalid slot.
-glm::vec4 sampleTexture(const Scene& scene, const TextureRef& slot, const glm::vec2 uv[2],
-                        bool srgb);
 
 // Everything interpolated at a hit, in world space, from the *undeformed* mesh.
 struct SurfaceInputs {
@@ -26,17 +18,49 @@ struct SurfaceInputs {
   glm::vec3 shadingNormal{0.0f, 0.0f, 1.0f};    // unit, interpolated vertex normal
   glm::vec4 tangent{0.0f};                      // xyz unit, w handedness; 0 when absent
   glm::vec2 uv[2]{};
-  // The footprint of the pixel in each TEXCOORD_n: its change per pixel step in x and y
-  // (the camera ray's differentials); zero where unknown (a point lookup).
+  // The footprint of the camera-ray sample in each TEXCOORD_n: its change per step in x and
+  // y (the ray's differentials, TileRenderer::uvFootprint); zero where unknown (a point).
   glm::vec2 duvdx[2]{}, duvdy[2]{};
   glm::vec4 color{1.0f};  // COLOR_0 (1 when absent)
 };
 
-// The slot's texture at the surface point. With `textures` and a footprint: filtered over
-// it, MIP-mapped and anisotropic (OpenImageIO's TextureSystem, io/texture_lookup.h), so a
-// minified texture averages; else the point lookup of sampleTexture above.
-glm::vec4 sampleTexture(const Scene& scene, const TextureRef& slot, const SurfaceInputs& in,
-                        bool srgb, const io::TextureLookup* textures);
+// The lookup of the slot's texture at the surface point: its TEXCOORD_n and footprint
+// through KHR_texture_transform (affine: the footprint takes its linear part), the
+// sampler's wrap modes and magnification filter. `srgb`: decode RGB from sRGB to linear
+// before filtering (alpha stays). A non-finite coordinate reads texel (0, 0), a non-finite
+// footprint is a point.
+io::TextureLookup::Query textureQuery(const TextureRef& slot, const SurfaceInputs& in, bool srgb);
+
+// The slot's texture at the surface point, filtered over its footprint (MIP-mapped and
+// anisotropic, io/texture_lookup.h); (1, 1, 1, 1) for an invalid slot.
+glm::vec4 sampleTexture(const io::TextureLookup& textures, const TextureRef& slot,
+                        const SurfaceInputs& in, bool srgb);
+
+// The textures a material reads, in the order of MaterialTexels.
+enum MaterialTexture : int {
+  kBaseColorTexture,
+  kMetallicRoughnessTexture,
+  kOcclusionTexture,
+  kEmissiveTexture,
+  kNormalTexture,
+  kMaterialTextures
+};
+
+// What a material's textures read at one point ((1, 1, 1, 1) where it has none).
+struct MaterialTexels {
+  glm::vec4 texel[kMaterialTextures]{glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f),
+                                     glm::vec4(1.0f), glm::vec4(1.0f)};
+};
+
+// Whether the material reads a texture.
+bool hasTextures(const Material& material);
+
+// The lookups of `material`'s valid texture slots at `in`, so that a caller can make those
+// of several points in one TextureLookup call: writes them to `queries` and the texel each
+// fills to `slots`, and returns how many (at most kMaterialTextures).
+int materialQueries(const Material& material, const SurfaceInputs& in,
+                    io::TextureLookup::Query queries[kMaterialTextures],
+                    MaterialTexture slots[kMaterialTextures]);
 
 // A material evaluated at one point.
 struct SurfaceSample {
@@ -52,15 +76,19 @@ struct SurfaceSample {
 // The default material when a primitive has none (glTF 2.0 spec §3.9.6).
 const Material& defaultMaterial();
 
-// Evaluates `material` at the surface point. `viewDir` (unit, from the point to the viewer)
-// flips normals of double-sided materials seen from the back.
-// `textures`: filtered lookups where `in` has a footprint (sampleTexture).
-SurfaceSample evaluateMaterial(const Scene& scene, const Material& material,
-                               const SurfaceInputs& in, const glm::vec3& viewDir,
-                               const io::TextureLookup* textures = nullptr);
+// Evaluates `material` at the surface point, its textures having read `texels`
+// (materialQueries). `viewDir` (unit, from the point to the viewer) flips normals of
+// double-sided materials seen from the back.
+SurfaceSample evaluateMaterial(const Material& material, const SurfaceInputs& in,
+                               const MaterialTexels& texels, const glm::vec3& viewDir);
+// The same with the point's texture lookups made here, in one call.
+SurfaceSample evaluateMaterial(const io::TextureLookup& textures, const Material& material,
+                               const SurfaceInputs& in, const glm::vec3& viewDir);
 
-// Only the alpha (base colour factor * texture * COLOR_0 alpha); cheap, for filter callbacks.
-float evaluateAlpha(const Scene& scene, const Material& material, const SurfaceInputs& in);
+// Only the alpha (base colour factor * texture * COLOR_0 alpha); cheap, for filter callbacks
+// (a point lookup: they have no footprint).
+float evaluateAlpha(const io::TextureLookup& textures, const Material& material,
+                    const SurfaceInputs& in);
 
 // Light arriving at `position` from one punctual light, ignoring occlusion.
 struct LightSample {

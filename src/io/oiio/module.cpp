@@ -22,7 +22,9 @@ int fail(const std::string& message, char* error, std::size_t errorSize) {
 }  // namespace ryan::io::oiio
 
 extern "C" __attribute__((visibility("default"))) const ryan::io::OiioModule* ryan_oiio_module() {
-  static const ryan::io::OiioModule table = {ryan::io::kOiioModuleAbi, &ryan::io::oiio::writePng,
-                                             &ryan::io::oiio::displayView};
+  namespace m = ryan::io::oiio;
+  static const ryan::io::OiioModule table = {ryan::io::kOiioModuleAbi, &m::writePng,
+                                             &m::displayView,          &m::textureCreate,
+                                             &m::textureLookup,        &m::textureDestroy};
   return &table;
 }

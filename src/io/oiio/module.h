@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "io/oiio_module.h"
+
 namespace ryan::io::oiio {
 
 // Copies `message` into `error` (truncated, NUL-terminated) and returns 1: every entry's
@@ -16,5 +18,11 @@ int writePng(const char* file, int width, int height, int channels, const std::u
 
 int displayView(const char* configYaml, const char* from, const char* display, const char* view,
                 float* rgb, std::size_t pixels, char* error, std::size_t errorSize);
+
+int textureCreate(const OiioTextureImage* images, std::size_t count, void** system, char* error,
+                  std::size_t errorSize);
+int textureLookup(void* system, const OiioTextureQuery* queries, std::size_t count, float* rgba,
+                  char* error, std::size_t errorSize);
+void textureDestroy(void* system);
 
 }  // namespace ryan::io::oiio

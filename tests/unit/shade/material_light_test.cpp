@@ -38,7 +38,7 @@ TEST(Material, FactorsTimesTextures) {
   m.emissiveTexture.image = 0;
   SurfaceInputs in;
   in.color = {1.0f, 0.5f, 1.0f, 0.5f};
-  const SurfaceSample s = evaluateMaterial(scene, m, in, {0, 0, 1});
+  const SurfaceSample s = evaluateMaterial(io::TextureLookup(scene.images), m, in, {0, 0, 1});
 
   const glm::vec3 srgbTexel(srgbToLinear(128 / 255.0f), srgbToLinear(64 / 255.0f),
                             srgbToLinear(200 / 255.0f));
@@ -48,7 +48,7 @@ TEST(Material, FactorsTimesTextures) {
   EXPECT_NEAR(s.roughness, 0.75f * 64 / 255.0f, 1e-6f);                  // G
   EXPECT_NEAR(s.occlusion, 1.0f + 0.5f * (128 / 255.0f - 1.0f), 1e-6f);  // R
   expectVec(s.emission, glm::vec3(4.0f, 2.0f, 0.0f) * srgbTexel, 1e-5f, "emission");
-  EXPECT_NEAR(evaluateAlpha(scene, m, in), s.alpha, 1e-7f);
+  EXPECT_NEAR(evaluateAlpha(io::TextureLookup(scene.images), m, in), s.alpha, 1e-7f);
 }
 
 TEST(Material, DefaultIsTheGltfDefault) {
@@ -57,7 +57,8 @@ TEST(Material, DefaultIsTheGltfDefault) {
   EXPECT_EQ(m.metallicFactor, 1.0f);
   EXPECT_EQ(m.roughnessFactor, 1.0f);
   EXPECT_FALSE(m.doubleSided);
-  const SurfaceSample s = evaluateMaterial(Scene{}, m, SurfaceInputs{}, {0, 0, 1});
+  const SurfaceSample s =
+      evaluateMaterial(io::TextureLookup(Scene{}.images), m, SurfaceInputs{}, {0, 0, 1});
   EXPECT_EQ(s.baseColor, glm::vec3(1.0f));
   EXPECT_EQ(s.metallic, 1.0f);
 }
@@ -75,7 +76,8 @@ TEST(Material, FlatNormalMapKeepsTheNormal) {
   m.normalTexture.image = 0;
   SurfaceInputs in = tangentFrame();
   in.shadingNormal = glm::normalize(glm::vec3(0.1f, 0.2f, 1.0f));
-  const SurfaceSample s = evaluateMaterial(scene, m, in, glm::normalize(glm::vec3(0, 0.3f, 1)));
+  const SurfaceSample s = evaluateMaterial(io::TextureLookup(scene.images), m, in,
+                                           glm::normalize(glm::vec3(0, 0.3f, 1)));
   // 128/255 is 0.502, not exactly 0.5: the perturbation is ~0.004 radians.
   expectVec(s.normal, in.shadingNormal, 1e-2f, "flat normal map");
 }
@@ -87,25 +89,27 @@ TEST(Material, TiltedNormalMapTiltsTowardTangent) {
   m.normalTexture.image = 0;
   const SurfaceInputs in = tangentFrame();
   const glm::vec3 v(0, 0, 1);
-  const SurfaceSample s = evaluateMaterial(scene, m, in, v);
+  const SurfaceSample s = evaluateMaterial(io::TextureLookup(scene.images), m, in, v);
   const glm::vec3 expected =
       glm::normalize(glm::vec3(204 / 255.0f * 2 - 1, 128 / 255.0f * 2 - 1, 230 / 255.0f * 2 - 1));
   expectVec(s.normal, expected, 1e-5f, "tilted");
   EXPECT_GT(s.normal.x, 0.5f);
   // scale multiplies the xy tilt.
   m.normalTexture.scale = 0.0f;
-  expectVec(evaluateMaterial(scene, m, in, v).normal, {0, 0, 1}, 1e-6f, "scale 0");
+  expectVec(evaluateMaterial(io::TextureLookup(scene.images), m, in, v).normal, {0, 0, 1}, 1e-6f,
+            "scale 0");
   // Handedness w = -1 flips the bitangent: a +y tilt becomes -y.
   const Scene ySceneTex = sceneWithTexel({128, 204, 230, 255});
   m.normalTexture.scale = 1.0f;
   SurfaceInputs flipped = in;
-  EXPECT_GT(evaluateMaterial(ySceneTex, m, flipped, v).normal.y, 0.5f);
+  EXPECT_GT(evaluateMaterial(io::TextureLookup(ySceneTex.images), m, flipped, v).normal.y, 0.5f);
   flipped.tangent.w = -1.0f;
-  EXPECT_LT(evaluateMaterial(ySceneTex, m, flipped, v).normal.y, -0.5f);
+  EXPECT_LT(evaluateMaterial(io::TextureLookup(ySceneTex.images), m, flipped, v).normal.y, -0.5f);
   // Without a tangent the normal map is skipped.
   SurfaceInputs noTangent = in;
   noTangent.tangent = glm::vec4(0.0f);
-  expectVec(evaluateMaterial(scene, m, noTangent, v).normal, {0, 0, 1}, 0.0f, "no tangent");
+  expectVec(evaluateMaterial(io::TextureLookup(scene.images), m, noTangent, v).normal, {0, 0, 1},
+            0.0f, "no tangent");
 }
 
 TEST(Material, DoubleSidedFlipsFromBehind) {
@@ -114,12 +118,15 @@ TEST(Material, DoubleSidedFlipsFromBehind) {
   in.geometricNormal = in.shadingNormal = {0, 0, 1};
   const glm::vec3 behind(0, 0.2f, -1);
   m.doubleSided = true;
-  expectVec(evaluateMaterial(Scene{}, m, in, glm::normalize(behind)).normal, {0, 0, -1}, 1e-6f,
-            "double-sided back");
-  expectVec(evaluateMaterial(Scene{}, m, in, {0, 0, 1}).normal, {0, 0, 1}, 1e-6f, "front");
+  expectVec(
+      evaluateMaterial(io::TextureLookup(Scene{}.images), m, in, glm::normalize(behind)).normal,
+      {0, 0, -1}, 1e-6f, "double-sided back");
+  expectVec(evaluateMaterial(io::TextureLookup(Scene{}.images), m, in, {0, 0, 1}).normal, {0, 0, 1},
+            1e-6f, "front");
   m.doubleSided = false;
-  expectVec(evaluateMaterial(Scene{}, m, in, glm::normalize(behind)).normal, {0, 0, 1}, 1e-6f,
-            "single-sided back");
+  expectVec(
+      evaluateMaterial(io::TextureLookup(Scene{}.images), m, in, glm::normalize(behind)).normal,
+      {0, 0, 1}, 1e-6f, "single-sided back");
 }
 
 TEST(Material, ShadingNormalBentTowardsTheViewer) {
@@ -130,7 +137,7 @@ TEST(Material, ShadingNormalBentTowardsTheViewer) {
   in.shadingNormal = glm::normalize(glm::vec3(1, 0, 0.2f));
   const glm::vec3 v = glm::normalize(glm::vec3(-1, 0, 0.3f));
   ASSERT_LT(glm::dot(in.shadingNormal, v), 0.0f);
-  const SurfaceSample s = evaluateMaterial(Scene{}, m, in, v);
+  const SurfaceSample s = evaluateMaterial(io::TextureLookup(Scene{}.images), m, in, v);
   EXPECT_GT(glm::dot(s.normal, v), 0.0f);
   EXPECT_LT(glm::dot(s.normal, v), 0.01f);
   EXPECT_NEAR(glm::length(s.normal), 1.0f, 1e-5f);

@@ -1,4 +1,6 @@
-// Texture sampling: texel centres, bilinear in linear space, wrap modes, KHR_texture_transform.
+// Texture sampling through OpenImageIO's TextureSystem (io/texture_lookup.h, in the module):
+// texel centres, bilinear magnification in linear space, wrap modes, Filter::Nearest,
+// KHR_texture_transform, and minification averaging over the footprint.
 #include "io/texture_lookup.h"
 #include "shade/shading.h"
 
@@ -44,9 +46,38 @@ void expectNear(const glm::vec4& a, const glm::vec4& b, float tol, const std::st
   for (int c = 0; c < 4; ++c) EXPECT_NEAR(a[c], b[c], tol) << what << " channel " << c;
 }
 
+// A point lookup (no footprint: the finest level's filter, as at magnification).
 glm::vec4 sample(const Scene& s, const TextureRef& slot, glm::vec2 uv, bool srgb) {
-  const glm::vec2 uvs[2] = {uv, glm::vec2(-7.0f)};
-  return sampleTexture(s, slot, uvs, srgb);
+  SurfaceInputs in;
+  in.uv[0] = uv;
+  in.uv[1] = glm::vec2(-7.0f);
+  return sampleTexture(io::TextureLookup(s.images), slot, in, srgb);
+}
+
+// The reference the magnified lookups are checked against: glTF's bilinear filter by hand
+// (texel centres at half-integers, wrapped per glTF's sampler, sRGB decoded first).
+int wrapped(int i, int n, Wrap mode) {
+  if (mode == Wrap::ClampToEdge) return std::clamp(i, 0, n - 1);
+  if (mode == Wrap::MirroredRepeat) {
+    const int m = ((i % (2 * n)) + 2 * n) % (2 * n);
+    return m < n ? m : 2 * n - 1 - m;
+  }
+  return ((i % n) + n) % n;
+}
+glm::vec4 bilinear(const Image& img, const TextureRef& slot, glm::vec2 uv, bool srgb) {
+  const float fx = uv.x * float(img.width) - 0.5f, fy = uv.y * float(img.height) - 0.5f;
+  const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+  const float ax = fx - std::floor(fx), ay = fy - std::floor(fy);
+  auto texel = [&](int x, int y) {
+    const std::uint8_t* p =
+        &img.rgba[(std::size_t(wrapped(y, img.height, slot.wrapT)) * std::size_t(img.width) +
+                   std::size_t(wrapped(x, img.width, slot.wrapS))) *
+                  4];
+    const glm::u8vec4 v(p[0], p[1], p[2], p[3]);
+    return srgb ? decoded(v) : linear(v);
+  };
+  return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), ax),
+                  glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), ax), ay);
 }
 
 TEST(Texture, ExactTexelsAtCentres) {
@@ -176,10 +207,13 @@ TEST(Texture, TexCoordPicksTheSet) {
   TextureRef slot;
   slot.image = 0;
   slot.magFilter = Filter::Nearest;
-  const glm::vec2 uvs[2] = {glm::vec2(0.25f, 0.5f), glm::vec2(0.75f, 0.5f)};
-  expectNear(sampleTexture(scene, slot, uvs, false), linear(distinct(0, 0)), 1e-6f, "set 0");
+  SurfaceInputs in;
+  in.uv[0] = glm::vec2(0.25f, 0.5f);
+  in.uv[1] = glm::vec2(0.75f, 0.5f);
+  const io::TextureLookup textures(scene.images);
+  expectNear(sampleTexture(textures, slot, in, false), linear(distinct(0, 0)), 1e-6f, "set 0");
   slot.texCoord = 1;
-  expectNear(sampleTexture(scene, slot, uvs, false), linear(distinct(1, 0)), 1e-6f, "set 1");
+  expectNear(sampleTexture(textures, slot, in, false), linear(distinct(1, 0)), 1e-6f, "set 1");
 }
 
 TEST(Texture, InvalidSlotIsWhite) {
@@ -206,9 +240,11 @@ TEST(Srgb, KnownValuesAndRoundTrip) {
 }
 
 // A 64 x 64 checker of single black and white texels, seen 16 texels to a pixel: what a
-// pixel covers averages to mid grey. The point lookup aliases (each sample lands on one
-// texel: black or white); the filtered lookup (TextureSystem, MIP-mapped) gives the grey.
-TEST(Texture, AMinifiedCheckerAveragesToGreyWhereThePointLookupAliases) {
+// pixel covers averages to mid grey (in linear values, sRGB decoded first: black and white
+// decode to 0 and 1). Without the footprint each lookup lands on one texel (black or white:
+// the aliasing of the former bilinear lookup at every scale); with it, the TextureSystem's
+// MIP-mapped filter gives the grey.
+TEST(Texture, AMinifiedCheckerAveragesToItsMeanWhereAPointLookupAliases) {
   const int n = 64;
   const Scene scene = sceneWithImage(n, n, [](int x, int y) {
     const std::uint8_t v = (x + y) % 2 ? 255 : 0;
@@ -223,43 +259,51 @@ TEST(Texture, AMinifiedCheckerAveragesToGreyWhereThePointLookupAliases) {
     SurfaceInputs in;
     // Texel centres along a diagonal walk, off the MIP levels' texel grid.
     in.uv[0] = glm::vec2((float(3 * i) + 0.5f) * texel, (float(2 * i) + 0.5f) * texel);
-    const float point = sampleTexture(scene, slot, in.uv, false).x;
+    const float point = sampleTexture(textures, slot, in, false).x;
     pointMin = std::min(pointMin, point);
     pointMax = std::max(pointMax, point);
-    EXPECT_EQ(sampleTexture(scene, slot, in, false, &textures),
-              sampleTexture(scene, slot, in.uv, false))
-        << "no footprint: the point lookup";
     in.duvdx[0] = {pixel, 0.0f};
     in.duvdy[0] = {0.0f, pixel};
-    for (bool srgb : {false, true}) {  // black and white decode to 0 and 1 either way
-      const glm::vec4 f = sampleTexture(scene, slot, in, srgb, &textures);
-      EXPECT_NEAR(f.x, 0.5f, 0.05f) << "lookup " << i << (srgb ? " srgb" : " linear");
+    for (bool srgb : {false, true}) {
+      const glm::vec4 f = sampleTexture(textures, slot, in, srgb);
+      EXPECT_NEAR(f.x, 0.5f, 0.02f) << "lookup " << i << (srgb ? " srgb" : " linear");
       EXPECT_NEAR(f.y, f.x, 1e-6f);
       EXPECT_NEAR(f.w, 1.0f, 1e-6f);
     }
+    // Anisotropic: 16 texels across, one along, still the mean.
+    in.duvdy[0] = {0.0f, texel};
+    EXPECT_NEAR(sampleTexture(textures, slot, in, false).x, 0.5f, 0.05f) << "aniso " << i;
   }
   EXPECT_EQ(pointMin, 0.0f);  // the point lookups alias: pure black and pure white
   EXPECT_EQ(pointMax, 1.0f);
 }
 
-// Magnified (a footprint under a texel), the filtered lookup agrees with the bilinear one:
-// sRGB decoded before filtering, wrap modes as glTF's.
-TEST(Texture, AFilteredLookupUnderOneTexelMatchesTheBilinear) {
+// Magnified (a footprint under a texel: the finest level), the lookup is glTF's bilinear
+// filter within 1e-4 (OIIO filters in float; 8-bit texels), for every wrap mode, sRGB
+// decoded before filtering; Filter::Nearest is the closest texel.
+TEST(Texture, MagnificationIsBilinearWithinATenThousandth) {
   const Scene scene = sceneWithImage(4, 3, distinct);
   const io::TextureLookup textures(scene.images);
   for (Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat})
     for (bool srgb : {false, true})
-      for (const glm::vec2 uv :
-           {glm::vec2(0.3f, 0.4f), glm::vec2(0.55f, 0.9f), glm::vec2(1.3f, -0.2f)}) {
+      for (const glm::vec2 uv : {glm::vec2(0.3f, 0.4f), glm::vec2(0.55f, 0.9f),
+                                 glm::vec2(1.3f, -0.2f), glm::vec2(-0.6f, 1.7f)}) {
         TextureRef slot;
         slot.image = 0;
         slot.wrapS = slot.wrapT = wrap;
         SurfaceInputs in;
         in.uv[0] = uv;
-        in.duvdx[0] = {1e-4f, 0.0f};
-        in.duvdy[0] = {0.0f, 1e-4f};
-        expectNear(sampleTexture(scene, slot, in, srgb, &textures),
-                   sampleTexture(scene, slot, in.uv, srgb), 0.02f, "filtered vs bilinear");
+        in.duvdx[0] = {1e-3f, 0.0f};
+        in.duvdy[0] = {0.0f, 1e-3f};
+        const std::string what = "wrap " + std::to_string(int(wrap)) + (srgb ? " srgb" : "");
+        expectNear(sampleTexture(textures, slot, in, srgb),
+                   bilinear(scene.images[0], slot, uv, srgb), 1e-4f, what);
+        slot.magFilter = Filter::Nearest;
+        const int x = wrapped(int(std::floor(uv.x * 4.0f)), 4, wrap);
+        const int y = wrapped(int(std::floor(uv.y * 3.0f)), 3, wrap);
+        expectNear(sampleTexture(textures, slot, in, srgb),
+                   srgb ? decoded(distinct(x, y)) : linear(distinct(x, y)), 1e-6f,
+                   what + " nearest");
       }
 }
 
