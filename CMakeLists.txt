@@ -73,11 +73,14 @@ target_compile_options(ryan_projection PRIVATE -fno-math-errno -fno-trapping-mat
 ryan_stage(geometry DEPS ryan_scene OpenSubdiv::osdCPU OpenMP::OpenMP_CXX)
 ryan_stage(shot DEPS ryan_scene ryan_projection ryan_geometry yaml-cpp PkgConfig::LIBYAML)
 ryan_stage(trace DEPS ryan_scene embree TBB::tbb)
-ryan_stage(shade DEPS ryan_scene ryan_trace)
+ryan_stage(shade DEPS ryan_scene ryan_trace ryan_io)
+# The 8-lane BRDF (src/shade/bsdf_lanes.cpp) vectorises on the same terms as the
+# deformation's loops above: no value changes.
+target_compile_options(ryan_shade PRIVATE -fno-math-errno -fno-trapping-math)
 ryan_stage(io DEPS OpenEXR::OpenEXR nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # OpenImageIO and OpenColorIO in a module loaded on first use (src/io/oiio_module.h,
 # docs/rendering.md "Start-up"): linking OpenImageIO would cost every process ~0.3 s of
-# relocations before main(), and only a PNG preview (or a texture lookup) calls them.
+# relocations before main(), and only a PNG preview or a textured material calls them.
 file(GLOB _oiio_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/oiio/*.cpp)
 add_library(ryan_oiio MODULE ${_oiio_src})
 target_link_libraries(ryan_oiio PRIVATE OpenImageIO::OpenImageIO PkgConfig::OpenColorIO
@@ -93,6 +96,8 @@ target_compile_definitions(ryan_io PRIVATE RYAN_OIIO_MODULE_INSTALLED="${_oiio_r
 add_dependencies(ryan_io ryan_oiio)
 ryan_stage(render DEPS ryan_scene ryan_shot ryan_projection ryan_geometry ryan_trace ryan_shade
                        ryan_io OpenMP::OpenMP_CXX)
+# The packets' camera rays (src/render/camera_rays.h): as ryan_shade.
+target_compile_options(ryan_render PRIVATE -fno-math-errno -fno-trapping-math)
 
 # The command line: its string parsers in ryan_cli (the tests link them), main() beside them.
 add_library(ryan_cli STATIC src/cli/arguments.cpp)

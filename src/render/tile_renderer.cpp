@@ -30,6 +30,7 @@ TileRenderer::TileRenderer(const Inputs& inputs, Film& film)
     : in_(inputs),
       film_(film),
       strata_(strataPerSide(inputs.settings->samples)),
+      cameraRays_(*inputs.camera, film.width, film.height, strata_),
       bounds_(inputs.accels->undeformed().bounds()),
       cameraBounds_(inputs.accels->camera().bounds()) {
   if (in_.ghosts) cameraBounds_.extend(in_.accels->ghosts()->bounds());
@@ -90,18 +91,9 @@ void TileRenderer::renderTile(int x0, int y0, int x1, int y1, shade::RayCounts& 
 }
 
 inline void TileRenderer::cameraRays(const int px[8], const int py[8], int sample,
-                                     const trace::Valid8& valid, trace::Ray8& rays) const {
-  for (int k = 0; k < 8; ++k) {
-    if (!valid.lane[k]) {
-      rays.set(k, glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, -1.0f), 0.0f, -1.0f);
-      continue;
-    }
-    const glm::vec2 o = pixelSample(px[k], py[k], sample, strata_);
-    // Row 0 is the top of the image; screen y goes up.
-    const Ray r = in_.camera->generateRay((float(px[k]) + o.x) / float(film_.width),
-                                          1.0f - (float(py[k]) + o.y) / float(film_.height));
-    rays.set(k, r.origin, r.direction, r.tnear, r.tfar);
-  }
+                                     const trace::Valid8& valid, trace::Ray8& rays, float x[8],
+                                     float y[8]) const {
+  cameraRays_.generate(px, py, sample, valid, rays, x, y);
 }
 
 // The same rays against the ghost copies, up to the scene's hit: a nearer copy is this layer
@@ -130,7 +122,8 @@ void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
                                const trace::Valid8& valid, PixelAccum acc[8],
                                shade::ShadePoint st[8], shade::RayCounts& c) const {
   trace::RayHit8 rh;
-  cameraRays(px, py, sample, valid, rh.ray);
+  float sx[8], sy[8];
+  cameraRays(px, py, sample, valid, rh.ray, sx, sy);
   float tfar0[8];
   for (int k = 0; k < 8; ++k) tfar0[k] = rh.ray.tfar[k];
   glm::vec3 color[8];
@@ -157,8 +150,12 @@ void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
         active.lane[k] = 0;  // background from here on
     }
     if (hits.count() == 0) break;
+    shade::SurfaceInputs surface[8];
+    const Material* material[8] = {};
     for (int k = 0; k < 8; ++k)
-      if (hits.lane[k]) surfaceAt(rh, k, ghost[k], st[k]);
+      if (hits.lane[k])
+        material[k] = &surfaceAt(rh, k, ghost[k], {sx[k], sy[k]}, st[k], surface[k]);
+    materialsAt(hits, material, surface, st);
     in_.integrator->shade(hits, st, c);
 
     // Front-to-back "over": this layer covers what the layers before it left uncovered.
@@ -224,11 +221,12 @@ inline Illumination TileRenderer::modeOf(unsigned g) const {
   return in_.illumination;
 }
 
-// Lane k's hit as a shading point: the undeformed surface at the hit's triangle and
-// barycentrics whatever scene the ray hit (same topology), the material seen along
-// views.dir[0], the layer's coverage.
-inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
-                                    shade::ShadePoint& l) const {
+// Lane k's hit as a shading point but its material (materialsAt): the undeformed surface at
+// the hit's triangle and barycentrics whatever scene the ray hit (same topology) in `in`,
+// with the pixel's footprint where the material has textures. Returns the material.
+inline const Material& TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
+                                               const glm::vec2& screen, shade::ShadePoint& l,
+                                               shade::SurfaceInputs& in) const {
   const unsigned g = rh.geomID[k], prim = rh.primID[k];
   // A ghost lane hit copy g of the ghosts: shaded as its source mesh, at the copy's pose.
   const GhostCopy* copy = ghost ? &in_.ghosts->copies[g] : nullptr;
@@ -236,7 +234,17 @@ inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
   const Mesh& mesh = copy ? in_.ghosts->scene.meshes[g] : in_.scene->meshes[g];
   const Material& mat = *in_.materials[src];
   const float u = rh.u[k], v = rh.v[k];
-  const shade::SurfaceInputs in = shade::surfaceInputs(mesh, prim, u, v);
+  in = shade::surfaceInputs(mesh, prim, u, v);
+  if (shade::hasTextures(mat)) {
+    // The footprint on the triangle the ray hit: the deformed one where the view sees it.
+    const std::vector<glm::vec3>* seen = &mesh.positions;
+    if (copy && !in_.ghosts->deformed[g].empty())
+      seen = &in_.ghosts->deformed[g];
+    else if (!copy && in_.deformation && g < in_.deformation->positions.size() &&
+             !in_.deformation->positions[g].empty())
+      seen = &in_.deformation->positions[g];
+    uvFootprint(*seen, mesh, prim, u, v, screen, in);
+  }
   l.mesh = src;
   l.ghost = ghost;
   l.prim = prim, l.u = u, l.v = v;
@@ -251,17 +259,83 @@ inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
     ghostSurface(*copy, g, mesh.triangles[prim], l);
   else if (in_.deformation)
     deformedSurface(g, mesh.triangles[prim], l);
-  // The material once, seen from the boss (or virtual eye); the BRDF per view (integrator).
-  l.s = shade::evaluateMaterial(*in_.scene, mat, in, l.views.dir[0]);
-  if (l.views.count > 1) fadeBackFacingViews(l.s.normal, l.views);
   l.geometricNormal = in.geometricNormal;
   l.eps = trace::rayEpsilon(bounds_, l.position, l.t);
   if (!in_.deformation && !copy) l.seenEps = l.eps;
-  l.blend = mat.alphaMode == AlphaMode::Blend;
-  l.alpha = l.blend ? std::clamp(l.s.alpha, 0.0f, 1.0f) : 1.0f;
-  if (copy) {  // a ghost is a BLEND layer of its opacity times the material's coverage
-    l.blend = true;
-    l.alpha *= std::clamp(copy->opacity, 0.0f, 1.0f);
+  // A ghost is a BLEND layer of its opacity times the material's coverage (materialsAt).
+  l.blend = copy || mat.alphaMode == AlphaMode::Blend;
+  l.alpha = copy ? std::clamp(copy->opacity, 0.0f, 1.0f) : 1.0f;
+  return mat;
+}
+
+// The materials of a layer's hits, seen from the boss (or virtual eye), the BRDF per view
+// being the integrator's: the texture lookups of all the lanes in one call, then each
+// lane's material and coverage.
+inline void TileRenderer::materialsAt(const trace::Valid8& hits, const Material* const mat[8],
+                                      const shade::SurfaceInputs in[8],
+                                      shade::ShadePoint st[8]) const {
+  constexpr int kMax = 8 * shade::kMaterialTextures;
+  io::TextureLookup::Query queries[kMax];
+  shade::MaterialTexture slots[kMax];
+  int lane[kMax];
+  int n = 0;
+  for (int k = 0; k < 8; ++k) {
+    if (!hits.lane[k]) continue;
+    const int m = shade::materialQueries(*mat[k], in[k], queries + n, slots + n);
+    for (int i = 0; i < m; ++i) lane[n + i] = k;
+    n += m;
+  }
+  shade::MaterialTexels texels[8];
+  if (n > 0) {
+    glm::vec4 rgba[kMax];
+    in_.textures->lookup(std::span(queries, std::size_t(n)), std::span(rgba, std::size_t(n)));
+    for (int i = 0; i < n; ++i) texels[lane[i]].texel[slots[i]] = rgba[i];
+  }
+  for (int k = 0; k < 8; ++k) {
+    if (!hits.lane[k]) continue;
+    shade::ShadePoint& l = st[k];
+    l.s = shade::evaluateMaterial(*mat[k], in[k], texels[k], l.views.dir[0]);
+    if (l.views.count > 1) fadeBackFacingViews(l.s.normal, l.views);
+    l.alpha *= mat[k]->alphaMode == AlphaMode::Blend ? std::clamp(l.s.alpha, 0.0f, 1.0f) : 1.0f;
+  }
+}
+
+// The sample's footprint in texture space (pbrt's ray differentials): the camera rays a
+// step right and down (a pixel, shrunk by the samples per pixel) meet the plane of the
+// triangle hit (positions `seen`); the change of their barycentrics there times the
+// triangle's texture coordinates is each TEXCOORD_n's change per step ((u, v): the hit's own
+// barycentrics). Left zero (a point lookup) where a ray runs along the plane.
+void TileRenderer::uvFootprint(const std::vector<glm::vec3>& seen, const Mesh& mesh, unsigned prim,
+                               float u, float v, const glm::vec2& screen,
+                               shade::SurfaceInputs& in) const {
+  const glm::uvec3 t = mesh.triangles[prim];
+  const glm::vec3 p0 = seen[t.x], e1 = seen[t.y] - p0, e2 = seen[t.z] - p0;
+  const glm::vec3 n = glm::cross(e1, e2);
+  const float d00 = glm::dot(e1, e1), d01 = glm::dot(e1, e2), d11 = glm::dot(e2, e2);
+  const float denom = d00 * d11 - d01 * d01;
+  if (!(std::abs(denom) > 0.0f)) return;
+  glm::vec2 bary[2];  // (u, v) where the offset rays meet the plane
+  // A sample stands for 1/spp of the pixel: the offsets shrink by 1/sqrt(spp), at least 1/8
+  // of a pixel (pbrt-v4's camera-ray differential scale), so the pixel's samples together
+  // filter over about one pixel.
+  const float scale = std::max(0.125f, 1.0f / std::sqrt(float(in_.settings->samples)));
+  const glm::vec2 offsets[2] = {{scale * cameraRays_.pixelWidth(), 0.0f},
+                                {0.0f, -scale * cameraRays_.pixelHeight()}};
+  for (int i = 0; i < 2; ++i) {
+    const glm::vec2 s = screen + offsets[i];
+    const Ray r = cameraRays_.camera().generateRay(s.x, s.y);
+    const float nd = glm::dot(n, r.direction);
+    if (!(std::abs(nd) > 1e-12f * glm::length(n))) return;
+    const glm::vec3 w = r.origin + (glm::dot(n, p0 - r.origin) / nd) * r.direction - p0;
+    const float we1 = glm::dot(w, e1), we2 = glm::dot(w, e2);
+    bary[i] = {(d11 * we1 - d01 * we2) / denom, (d00 * we2 - d01 * we1) / denom};
+  }
+  for (int set = 0; set < 2; ++set) {
+    const std::vector<glm::vec2>& uv = mesh.texcoords[set];
+    if (uv.empty()) continue;
+    const glm::vec2 du = uv[t.y] - uv[t.x], dv = uv[t.z] - uv[t.x];
+    in.duvdx[set] = (bary[0].x - u) * du + (bary[0].y - v) * dv;
+    in.duvdy[set] = (bary[1].x - u) * du + (bary[1].y - v) * dv;
   }
 }
 
