@@ -6,6 +6,7 @@
 #include "projection/views.h"
 #include "render/sampling.h"
 #include "shade/surface.h"
+#include "shade/surface_lanes.h"
 
 #include <omp.h>
 
@@ -77,7 +78,7 @@ shade::RayCounts TileRenderer::renderTiles(int threads, const ProgressFn& progre
 void TileRenderer::renderTile(int x0, int y0, int x1, int y1, shade::RayCounts& c) const {
   const int spp = in_.settings->samples;
   const float inv = 1.0f / float(spp);
-  shade::ShadePoint st[8];  // scratch, reused by every packet of the tile
+  Scratch st;  // reused by every packet of the tile
   for (int by = y0; by < y1; by += kBlockH) {
     for (int bx = x0; bx < x1; bx += kBlockW) {
       int px[8], py[8];
@@ -124,8 +125,9 @@ inline void TileRenderer::ghostHits(const trace::Valid8& active, trace::RayHit8&
 }
 
 void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
-                               const trace::Valid8& valid, PixelAccum acc[8],
-                               shade::ShadePoint st[8], shade::RayCounts& c) const {
+                               const trace::Valid8& valid, PixelAccum acc[8], Scratch& scratch,
+                               shade::RayCounts& c) const {
+  shade::ShadePoint* st = scratch.points;
   trace::RayHit8 rh;
   float sx[8], sy[8];
   cameraRays(px, py, sample, valid, rh.ray, sx, sy);
@@ -155,8 +157,17 @@ void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
         active.lane[k] = 0;  // background from here on
     }
     if (hits.count() == 0) break;
+    // The lanes' triangles interpolated together (their mesh loads overlap), then each lane's
+    // material and views.
+    shade::HitLanes lanes;
+    lanes.on = hits;
+    for (int k = 0; k < 8; ++k) {
+      lanes.mesh[k] = hits.lane[k] ? &hitMesh(rh.geomID[k], ghost[k]) : nullptr;
+      lanes.prim[k] = rh.primID[k], lanes.u[k] = rh.u[k], lanes.v[k] = rh.v[k];
+    }
+    shade::surfaceInputs8(lanes, scratch.inputs);
     for (int k = 0; k < 8; ++k)
-      if (hits.lane[k]) surfaceAt(rh, k, ghost[k], {sx[k], sy[k]}, st[k]);
+      if (hits.lane[k]) surfaceAt(rh, k, ghost[k], {sx[k], sy[k]}, scratch.inputs[k], st[k]);
     in_.integrator->shade(hits, st, c);
 
     // Front-to-back "over": this layer covers what the layers before it left uncovered.
@@ -222,19 +233,25 @@ inline Illumination TileRenderer::modeOf(unsigned g) const {
   return in_.illumination;
 }
 
+// The undeformed mesh a hit on geometry g shades: a ghost lane hit copy g of the ghosts, at
+// the copy's pose.
+inline const Mesh& TileRenderer::hitMesh(unsigned g, bool ghost) const {
+  return ghost ? in_.ghosts->scene.meshes[g] : in_.scene->meshes[g];
+}
+
 // Lane k's hit as a shading point: the undeformed surface at the hit's triangle and
-// barycentrics whatever scene the ray hit (same topology), the material seen along
-// views.dir[0], the layer's coverage.
+// barycentrics whatever scene the ray hit (same topology; `in`, interpolated there), the
+// material seen along views.dir[0], the layer's coverage.
 inline void TileRenderer::surfaceAt(const trace::RayHit8& rh, int k, bool ghost,
-                                    const glm::vec2& screen, shade::ShadePoint& l) const {
+                                    const glm::vec2& screen, shade::SurfaceInputs& in,
+                                    shade::ShadePoint& l) const {
   const unsigned g = rh.geomID[k], prim = rh.primID[k];
-  // A ghost lane hit copy g of the ghosts: shaded as its source mesh, at the copy's pose.
+  // A ghost copy is shaded as its source mesh.
   const GhostCopy* copy = ghost ? &in_.ghosts->copies[g] : nullptr;
   const unsigned src = copy ? copy->source : g;
-  const Mesh& mesh = copy ? in_.ghosts->scene.meshes[g] : in_.scene->meshes[g];
+  const Mesh& mesh = hitMesh(g, ghost);
   const Material& mat = *in_.materials[src];
   const float u = rh.u[k], v = rh.v[k];
-  shade::SurfaceInputs in = shade::surfaceInputs(mesh, prim, u, v);
   if (in_.textures && hasTextures(mat)) {
     // The footprint on the triangle the ray hit: the deformed one where the view sees it.
     const std::vector<glm::vec3>* seen = &mesh.positions;
