@@ -1,7 +1,8 @@
-// The surface inputs of the 8 hits of a packet at once (structure of arrays): the triangles'
-// corners are gathered for all lanes first, so that their cache misses overlap, then position,
-// normals, tangent, texture coordinates and colour are interpolated in loops over the lanes'
-// float arrays that the compiler vectorises (docs/rendering.md "Shading a hit").
+// The surface inputs of the 8 hits of a packet at once: every lane's triangle is loaded and
+// its corners' cache lines requested before any lane is interpolated, so that the lanes' cache
+// misses overlap (docs/rendering.md "Shading a hit"). Interpolating in structure-of-arrays
+// form instead (the corners transposed into float arrays, loops over the lanes) measured
+// slower on the bench scene: the transposition costs more than the vectorised arithmetic saves.
 #pragma once
 
 #include "shade/bsdf_lanes.h"
@@ -21,8 +22,8 @@ struct HitLanes {
   trace::Valid8 on;
 };
 
-// out[k] = surfaceInputs(*mesh[k], prim[k], u[k], v[k]) for each lane on, bit for bit (the
-// same arithmetic in the same order per lane); lanes off are left as they were.
+// out[k] = surfaceInputs(*mesh[k], prim[k], u[k], v[k]) for each lane on (every field
+// written); lanes off are left as they were.
 void surfaceInputs8(const HitLanes& hits, SurfaceInputs out[kLanes]);
 
 }  // namespace ryan::shade

@@ -1,4 +1,5 @@
-// The 8-lane surface inputs (shade/surface_lanes.h) are surfaceInputs's, bit for bit.
+// The 8-lane surface inputs (shade/surface_lanes.h) are surfaceInputs's, bit for bit, in
+// storage reused from lane to lane and packet to packet (every field overwritten).
 #include "shade/surface.h"
 #include "shade/surface_lanes.h"
 
@@ -61,6 +62,7 @@ TEST(SurfaceLanes, EightLanesEqualTheScalarSurfaceInputsBitForBit) {
   std::uniform_int_distribution<int> pick(0, 3);
   std::uniform_real_distribution<float> bary(0.0f, 1.0f);
   int compared = 0, degenerate = 0;
+  SurfaceInputs out[kLanes];  // reused: what a lane had must not leak into the next
   for (int round = 0; round < 300; ++round) {
     HitLanes h;
     for (int k = 0; k < kLanes; ++k) {
@@ -70,7 +72,7 @@ TEST(SurfaceLanes, EightLanesEqualTheScalarSurfaceInputsBitForBit) {
       h.u[k] = bary(rng);
       h.v[k] = (1.0f - h.u[k]) * bary(rng);
     }
-    SurfaceInputs out[kLanes];
+    for (int k = 0; k < kLanes; ++k) out[k].duvdx[1] = glm::vec2(float(round));  // a footprint
     out[0].position = glm::vec3(42.0f);  // a lane off keeps what it had
     surfaceInputs8(h, out);
     for (int k = 0; k < kLanes; ++k) {
