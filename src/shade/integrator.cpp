@@ -99,17 +99,22 @@ inline bool Integrator::shadowRayOf(const PreparedLight& light, const LightSampl
 trace::Valid8 Integrator::shadowRays(const PreparedLight& light, const trace::Valid8& lit,
                                      ShadePoint points[8], BsdfLanes& lanes, int views,
                                      glm::vec3 contribution[8], trace::Ray8& rays) const {
-  LightSample ls[8];
+  // The lanes' light samples, set where lit only (an array of LightSample would be cleared
+  // on every call, which measured as much as sampling).
+  glm::vec3 toLight[8], radiance[8];
+  float distance[8];
   bool facing[8];
   for (int k = 0; k < 8; ++k) {
     facing[k] = false;
+    toLight[k] = glm::vec3(0.0f, 0.0f, 1.0f);
     if (lit.lane[k]) {
-      ls[k] = sampleLight(light, points[k].position);
-      const glm::vec3& e = ls[k].radiance;
-      facing[k] = glm::dot(points[k].s.normal, ls[k].toLight) > 0.0f &&
+      const LightSample ls = sampleLight(light, points[k].position);
+      toLight[k] = ls.toLight, radiance[k] = ls.radiance, distance[k] = ls.distance;
+      const glm::vec3& e = ls.radiance;
+      facing[k] = glm::dot(points[k].s.normal, ls.toLight) > 0.0f &&
                   !(e.x <= 0.0f && e.y <= 0.0f && e.z <= 0.0f);
     }
-    lanes.setLight(k, ls[k].toLight);
+    lanes.setLight(k, toLight[k]);
   }
   glm::vec3 brdf[8];
   for (int k = 0; k < 8; ++k) brdf[k] = glm::vec3(0.0f);
@@ -125,7 +130,8 @@ trace::Valid8 Integrator::shadowRays(const PreparedLight& light, const trace::Va
   }
   trace::Valid8 valid;
   for (int k = 0; k < 8; ++k)
-    if (facing[k] && shadowRayOf(light, ls[k], points[k], brdf[k], contribution[k], rays, k))
+    if (facing[k] && shadowRayOf(light, LightSample{toLight[k], distance[k], radiance[k]},
+                                 points[k], brdf[k], contribution[k], rays, k))
       valid.lane[k] = -1;
   return valid;
 }
