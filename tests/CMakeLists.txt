@@ -12,7 +12,9 @@ target_compile_definitions(ryan_test_support INTERFACE
   RYAN_GLTF_SAMPLES="${RYAN_GLTF_SAMPLES}"
   RYAN_BINARY_DIR="${CMAKE_BINARY_DIR}"
   RYAN_CLI="$<TARGET_FILE:ryanrender>")
-target_link_libraries(ryan_test_support INTERFACE GTest::gtest_main GTest::gmock)
+# The tests read images back with OpenImageIO (the renderer itself only loads it to write PNG).
+target_link_libraries(ryan_test_support INTERFACE GTest::gtest_main GTest::gmock
+                                                  OpenImageIO::OpenImageIO)
 
 # One unit-test binary per stage: tests/unit/<stage>/*.cpp, labelled "unit".
 function(ryan_unit_tests stage)
@@ -32,7 +34,7 @@ ryan_unit_tests(projection)
 ryan_unit_tests(trace)
 ryan_unit_tests(shade)
 ryan_unit_tests(geometry)
-ryan_unit_tests(io)
+ryan_unit_tests(io PkgConfig::OpenColorIO)  # view_transform_test validates the config
 ryan_unit_tests(render ryan_cli)  # overview_test parses --view
 ryan_unit_tests(cli)
 
@@ -52,6 +54,11 @@ foreach(_kind golden e2e)
     gtest_discover_tests(ryan_${_kind}_tests PROPERTIES LABELS ${_kind} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+# The authoring walkthrough's character (tools/make_character.cpp): the bare-glTF and
+# docs/authoring.md tests generate it.
+target_compile_definitions(ryan_e2e_tests PRIVATE
+  RYAN_MAKE_CHARACTER="$<TARGET_FILE:make_character>")
+add_dependencies(ryan_e2e_tests make_character)
 
 # Farm templates and preview tools, driven from Python (tests/farm/).
 add_subdirectory(farm)

@@ -42,7 +42,8 @@ struct Film {
   // objects (cryptoObject[index * kCryptoRanks + r]) and of the materials it sees, most
   // coverage first. Coverage counts every sample and every BLEND layer (the layer's share of
   // the sample), so it sums to the pixel's alpha. Names are indexed by id: objects by
-  // Mesh::objectId, materials by Mesh::material + 1 (0: the default material).
+  // Mesh::objectId, materials by Mesh::material + 1 (0: the default material). The object
+  // names are also set for Aov::ObjectId: the EXR's IDManifest of the id channel names them.
   std::vector<std::string> cryptoObjectNames, cryptoMaterialNames;
   std::vector<CryptoRank> cryptoObject, cryptoMaterial;
 

@@ -16,12 +16,26 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <new>
 #include <string_view>
 
 namespace {
+
+// OpenMP threads that sleep when they wait (docs/rendering.md "Threads on a busy machine").
+// libgomp's default spins a waiting thread for ~300 000 iterations at every barrier and
+// region end; on a machine whose cores other processes share, the spinning thread takes the
+// core from the one it waits for, and 2 threads ran a sequence slower than 1. libgomp reads
+// its settings in its constructor, before main(), so they are set here, in the executable's
+// .preinit_array, which the dynamic loader runs before any library's constructor. A policy
+// the user set (OMP_WAIT_POLICY, GOMP_SPINCOUNT) is kept.
+void passiveOpenMpWait(int, char**, char**) {
+  if (!std::getenv("GOMP_SPINCOUNT")) ::setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
+}
+[[gnu::section(".preinit_array"),
+  gnu::used]] void (*const kPassiveOpenMpWait)(int, char**, char**) = passiveOpenMpWait;
 
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
@@ -158,9 +172,10 @@ struct Arguments {
                    "AOVs for the EXR: depth,normal,albedo,object_id,weights,displacement,"
                    "cryptomatte");
     app.add_option("--view", view,
-                   "boss (the non-linear projection), linear (projection off), lackey:NAME "
-                   "(that lackey's camera alone) or overview (a third-person view of every "
-                   "camera's frustum and filmbox)");
+                   "boss (the non-linear projection), weights (the boss view coloured by "
+                   "each lackey's weight), linear (projection off), lackey:NAME (that "
+                   "lackey's camera alone), overview (a third-person view of every camera's "
+                   "frustum and filmbox) or overview:weights (its geometry coloured so)");
     app.add_option("--export-deformed", exportDir,
                    "Write each frame's deformed scene as DIR/NAME.glb (positions, weights)");
     app.add_flag("--skip-existing", skipExisting, "Skip frames whose every output file exists");

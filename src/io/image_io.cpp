@@ -1,14 +1,25 @@
-// Frame output through OpenImageIO (docs/output.md): EXR with AOV channels and the
-// standard camera attributes, sRGB PNG previews, both written atomically.
+// Frame output (docs/output.md), every file written atomically: EXR with AOV channels, the
+// standard camera attributes and the object ids' manifest through OpenEXR's own API; the PNG
+// preview through the view transform and OpenImageIO (loaded on first use: io/oiio_module.h).
 #include <ryan/error.h>
 #include <ryan/image_io.h>
 #include <ryan/srgb.h>
 
 #include "io/cryptomatte.h"
+#include "io/oiio_module.h"
 #include "io/view_transform.h"
 
-#include <OpenEXR/ImfRational.h>
-#include <OpenImageIO/imageio.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfChromaticities.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIDManifest.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <fcntl.h>
@@ -25,6 +36,7 @@
 #include <random>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 #include <tuple>
 
 namespace ryan {
@@ -32,12 +44,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using io::CryptoLayer;
-using OIIO::TypeDesc;
 
 // Reserves a unique temporary name beside `file` by creating it (O_EXCL), so a folder we
-// cannot write to fails here with the system's reason, before OIIO is involved. The returned
-// descriptor holds an flock on it until the temporary is renamed or removed: a later job tells
-// a live writer's temporary from one a killed process left (isStaleTemporary).
+// cannot write to fails here with the system's reason, before any library is involved. The
+// returned descriptor holds an flock on it until the temporary is renamed or removed: a later job
+// tells a live writer's temporary from one a killed process left (isStaleTemporary).
 std::pair<fs::path, int> createTemp(const fs::path& file) {
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   std::random_device rd;
@@ -67,21 +78,6 @@ void checkAov(const Film& film, const std::vector<T>& buffer, const char* name) 
     throw std::runtime_error(fmt::format("the {} AOV was asked for but the film has none", name));
 }
 
-// Writes interleaved float pixels with `spec` through the named OIIO plugin; the plugin is
-// named explicitly because the temporary name's extension is not the final one.
-void writeWithOiio(const char* format, const fs::path& file, const OIIO::ImageSpec& spec,
-                   TypeDesc dataType, const void* pixels) {
-  auto out = OIIO::ImageOutput::create(format);
-  if (!out) throw std::runtime_error(OIIO::geterror());
-  if (!out->open(file.string(), spec)) throw std::runtime_error(out->geterror());
-  if (!out->write_image(dataType, pixels)) {
-    const std::string error = out->geterror();
-    out->close();
-    throw std::runtime_error(error);
-  }
-  if (!out->close()) throw std::runtime_error(out->geterror());
-}
-
 // EXR channel names are free text, but compositors split them on '.' into pass and channel,
 // and choke on spaces: keep [A-Za-z0-9_], replace the rest with '_'.
 std::string sanitizeChannel(const std::string& name) {
@@ -106,10 +102,13 @@ std::vector<CryptoLayer> cryptoLayers(const Film& film, const std::vector<Aov>& 
 // film (base[i * stride]).
 struct Channel {
   std::string name;
-  TypeDesc type;
+  Imf::PixelType type;
   const float* base;
   std::size_t stride;
 };
+
+// The channel of the object id AOV (its IDManifest names it).
+constexpr const char* kObjectIdChannel = "id.V";
 
 // The channels of `film` for `aovs`, in the table of docs/output.md. Every AOV is a
 // `pass.channel` name: Blender's EXR reader takes the last '.'-token as the channel and
@@ -121,28 +120,29 @@ std::vector<Channel> exrChannels(const Film& film, const std::vector<Aov>& aovs,
                                  const std::vector<std::vector<float>>& crypto) {
   auto wants = [&](Aov a) { return std::find(aovs.begin(), aovs.end(), a) != aovs.end(); };
   std::vector<Channel> out;
-  auto add = [&](std::string name, TypeDesc type, const float* base, std::size_t stride) {
+  auto add = [&](std::string name, Imf::PixelType type, const float* base, std::size_t stride) {
     out.push_back({std::move(name), type, base, stride});
   };
   const float* color = &film.color.data()->x;
-  for (int c = 0; c < 4; ++c) add(std::string(1, "RGBA"[c]), TypeDesc::HALF, color + c, 4);
+  for (int c = 0; c < 4; ++c) add(std::string(1, "RGBA"[c]), Imf::HALF, color + c, 4);
   if (wants(Aov::Depth)) {
     checkAov(film, film.depth, "depth");
-    add("Z", TypeDesc::FLOAT, film.depth.data(), 1);  // float: depth needs more than 11 bits
+    add("Z", Imf::FLOAT, film.depth.data(), 1);  // float: depth needs more than 11 bits
   }
   if (wants(Aov::Normal)) {
     checkAov(film, film.normal, "normal");
     for (int c = 0; c < 3; ++c)
-      add(std::string("N.") + "XYZ"[c], TypeDesc::HALF, &film.normal.data()->x + c, 3);
+      add(std::string("N.") + "XYZ"[c], Imf::HALF, &film.normal.data()->x + c, 3);
   }
   if (wants(Aov::Albedo)) {
     checkAov(film, film.albedo, "albedo");
     for (int c = 0; c < 3; ++c)
-      add(std::string("albedo.") + "RGB"[c], TypeDesc::HALF, &film.albedo.data()->x + c, 3);
+      add(std::string("albedo.") + "RGB"[c], Imf::HALF, &film.albedo.data()->x + c, 3);
   }
   if (wants(Aov::ObjectId)) {
     checkAov(film, film.objectId, "object id");
-    add("id.V", TypeDesc::FLOAT, film.objectId.data(), 1);  // float: exact integers to 2^24
+    // UINT: the IDManifest's "id" encoding stores ids in a UINT channel (ImfIDManifest.h).
+    add(kObjectIdChannel, Imf::UINT, film.objectId.data(), 1);
   }
   if (wants(Aov::Weights)) {
     const std::size_t n = film.weightNames.size();
@@ -156,32 +156,48 @@ std::vector<Channel> exrChannels(const Film& film, const std::vector<Aov>& aovs,
         return std::any_of(out.begin(), out.end(), [&](const Channel& c) { return c.name == p; });
       };
       if (taken(pass + ".V")) pass += fmt::format("_{}", j);
-      add(pass + ".V", TypeDesc::FLOAT, film.weights.data() + j, n);
+      add(pass + ".V", Imf::FLOAT, film.weights.data() + j, n);
     }
   }
   if (wants(Aov::Displacement)) {
     checkAov(film, film.displacement, "displacement");
-    add("displacement.V", TypeDesc::FLOAT, film.displacement.data(), 1);
+    add("displacement.V", Imf::FLOAT, film.displacement.data(), 1);
   }
   // Cryptomatte: NAME00, NAME01, NAME02, each R, G, B, A = id, coverage, id, coverage.
   const std::vector<CryptoLayer> layers = cryptoLayers(film, aovs);
   for (std::size_t l = 0; l < layers.size(); ++l)
     for (int part = 0; part < Film::kCryptoRanks / 2; ++part)
       for (int c = 0; c < 4; ++c)
-        add(fmt::format("{}{:02}.{}", layers[l].name, part, "RGBA"[c]), TypeDesc::FLOAT,
+        add(fmt::format("{}{:02}.{}", layers[l].name, part, "RGBA"[c]), Imf::FLOAT,
             crypto[l].data() + part * 4 + c, 2 * Film::kCryptoRanks);
   return out;
 }
 
 // The header of each layer, as the Cryptomatte specification names it.
-void setCryptoAttributes(OIIO::ImageSpec& spec, const std::vector<CryptoLayer>& layers) {
+void setCryptoAttributes(Imf::Header& header, const std::vector<CryptoLayer>& layers) {
   for (const CryptoLayer& layer : layers) {
     const std::string prefix = "cryptomatte/" + layer.key() + "/";
-    spec.attribute(prefix + "name", layer.name);
-    spec.attribute(prefix + "hash", "MurmurHash3_32");
-    spec.attribute(prefix + "conversion", "uint32_to_float32");
-    spec.attribute(prefix + "manifest", layer.manifest());
+    header.insert(prefix + "name", Imf::StringAttribute(layer.name));
+    header.insert(prefix + "hash", Imf::StringAttribute("MurmurHash3_32"));
+    header.insert(prefix + "conversion", Imf::StringAttribute("uint32_to_float32"));
+    header.insert(prefix + "manifest", Imf::StringAttribute(layer.manifest()));
   }
+}
+
+// OpenEXR's IDManifest (ImfIDManifest.h) of the object id channel: every object id of the
+// scene and its name (Film::cryptoObjectNames), so that a compositor maps the id under the
+// cursor to the object. Ids are assigned per node instance when the scene loads, so the
+// mapping holds for the whole shot.
+void setIdManifest(Imf::Header& header, const Film& film) {
+  Imf::IDManifest manifest;
+  Imf::IDManifest::ChannelGroupManifest& group = manifest.add(kObjectIdChannel);
+  group.setLifetime(Imf::IDManifest::LIFETIME_SHOT);
+  group.setHashScheme(Imf::IDManifest::NOTHASHED);
+  group.setEncodingScheme(Imf::IDManifest::ID_SCHEME);
+  group.setComponent("object");
+  for (std::size_t id = 1; id < film.cryptoObjectNames.size(); ++id)
+    if (!film.cryptoObjectNames[id].empty()) group.insert(id, film.cryptoObjectNames[id]);
+  Imf::addIDManifest(header, Imf::CompressedIDManifest(manifest));
 }
 
 // OpenEXR's camera conventions (ImfStandardAttributes.h): camera space is left-handed, +z
@@ -201,28 +217,81 @@ glm::mat4 exrWorldToNdc(const FrameMetadata& meta) {
 // OpenEXR matrices are row-vector (p' = p M); GLM is column-vector (p' = M p), so the file
 // holds M transposed. GLM's column-major storage read row by row is exactly that transpose,
 // hence the raw copy (docs/output.md "Matrix convention").
-void setMatrix(OIIO::ImageSpec& spec, const char* name, const glm::mat4& m) {
-  spec.attribute(name, OIIO::TypeMatrix44, &m[0][0]);
+Imf::M44fAttribute matrix(const glm::mat4& m) {
+  Imath::M44f x;
+  std::memcpy(&x[0][0], &m[0][0], sizeof x);
+  return Imf::M44fAttribute(x);
+}
+
+// The capture date as EXR's capDate wants it ("YYYY:MM:DD hh:mm:ss", local time), as
+// OpenImageIO wrote it before the renderer wrote EXR itself.
+std::string captureDate() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &local);
+  return text;
 }
 
 // The header: compression, the camera in OpenEXR's conventions (and in ours, under the
 // project's names), the frame rate and the colour space.
-void setExrAttributes(OIIO::ImageSpec& spec, const FrameMetadata& meta) {
-  spec.attribute("compression", "zip");
-  spec.attribute("Software", "ryanrender " RYAN_VERSION);
-  setMatrix(spec, "worldToCamera", exrWorldToCamera(meta));
-  setMatrix(spec, "worldToNDC", exrWorldToNdc(meta));
-  setMatrix(spec, "ryanrender:worldToEye", meta.view);
-  setMatrix(spec, "ryanrender:worldToClip", meta.worldToClip);
+Imf::Header exrHeader(const Film& film, const FrameMetadata& meta) {
+  Imf::Header header(film.width, film.height);  // increasing Y, square pixels
+  header.compression() = Imf::ZIP_COMPRESSION;
+  header.insert("Software", Imf::StringAttribute("ryanrender " RYAN_VERSION));
+  Imf::addCapDate(header, captureDate());
+  header.insert("worldToCamera", matrix(exrWorldToCamera(meta)));
+  header.insert("worldToNDC", matrix(exrWorldToNdc(meta)));
+  header.insert("ryanrender:worldToEye", matrix(meta.view));
+  header.insert("ryanrender:worldToClip", matrix(meta.worldToClip));
   // framesPerSecond is a rational: the nearest fraction (24000/1001 for NTSC's 23.976...).
-  const Imf::Rational fps(meta.fps);
-  const int rational[2] = {fps.n, int(fps.d)};
-  spec.attribute("framesPerSecond", OIIO::TypeRational, rational);
-  // Linear Rec.709 / sRGB primaries with the D65 white point: red, green, blue, white (x, y).
-  const float chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
-  spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), chromaticities);
-  spec.attribute("ryanrender:shot", meta.shot);
-  spec.attribute("ryanrender:frame", meta.frame);
+  Imf::addFramesPerSecond(header, Imf::Rational(meta.fps));
+  // Linear Rec.709 / sRGB primaries with the D65 white point.
+  Imf::addChromaticities(header, Imf::Chromaticities({0.64f, 0.33f}, {0.30f, 0.60f}, {0.15f, 0.06f},
+                                                     {0.3127f, 0.3290f}));
+  header.insert("ryanrender:shot", Imf::StringAttribute(meta.shot));
+  header.insert("ryanrender:frame", Imf::IntAttribute(meta.frame));
+  if (!meta.weightLegend.empty())
+    header.insert("ryanrender:weightLegend", Imf::StringAttribute(meta.weightLegend));
+  return header;
+}
+
+// The channels' pixels into a scanline EXR. Float channels are read straight from the film
+// (OpenEXR's slices take a stride); half and UINT ones are converted into planes first, half
+// rounded to nearest as Imath's half(float) does.
+void writeExrPixels(const fs::path& file, Imf::Header& header, const std::vector<Channel>& channels,
+                    int width) {
+  // OpenEXR compresses scanline blocks on its own thread pool; size it once, like the cores.
+  static const bool pool = [] {
+    Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
+    return true;
+  }();
+  (void)pool;
+  const std::size_t count = std::size_t(width) * std::size_t(header.dataWindow().max.y + 1);
+  std::vector<std::vector<Imath::half>> halves;
+  std::vector<std::vector<std::uint32_t>> uints;
+  Imf::FrameBuffer frame;
+  for (const Channel& c : channels) {
+    header.channels().insert(c.name, Imf::Channel(c.type));
+    char* base = nullptr;
+    std::size_t xStride = c.stride * sizeof(float);
+    if (c.type == Imf::FLOAT) {
+      base = const_cast<char*>(reinterpret_cast<const char*>(c.base));  // only read
+    } else if (c.type == Imf::HALF) {
+      auto& plane = halves.emplace_back(count);
+      for (std::size_t i = 0; i < count; ++i) plane[i] = Imath::half(c.base[i * c.stride]);
+      base = reinterpret_cast<char*>(plane.data()), xStride = sizeof(Imath::half);
+    } else {
+      auto& plane = uints.emplace_back(count);
+      for (std::size_t i = 0; i < count; ++i) plane[i] = std::uint32_t(c.base[i * c.stride]);
+      base = reinterpret_cast<char*>(plane.data()), xStride = sizeof(std::uint32_t);
+    }
+    frame.insert(c.name, Imf::Slice(c.type, base, xStride, xStride * std::size_t(width)));
+  }
+  Imf::OutputFile out(file.c_str(), header);
+  out.setFrameBuffer(frame);
+  out.writePixels(header.dataWindow().max.y - header.dataWindow().min.y + 1);
 }
 
 }  // namespace
@@ -268,22 +337,11 @@ void writeExr(const fs::path& file, const Film& film, const std::vector<Aov>& ao
     std::vector<std::vector<float>> crypto;
     for (const CryptoLayer& layer : layers) crypto.push_back(layer.pixels());
     const std::vector<Channel> channels = exrChannels(film, aovs, crypto);
-    const int nc = int(channels.size());
-    OIIO::ImageSpec spec(film.width, film.height, nc, TypeDesc::HALF);
-    spec.channelnames.clear();
-    for (const Channel& c : channels) {
-      spec.channelnames.push_back(c.name);
-      spec.channelformats.push_back(c.type);
-    }
-    spec.alpha_channel = 3;
-    spec.z_channel = spec.channelindex("Z");
-    setExrAttributes(spec, meta);
-    setCryptoAttributes(spec, layers);
-
-    std::vector<float> pixels(film.color.size() * nc);
-    for (std::size_t i = 0; i < film.color.size(); ++i)
-      for (int c = 0; c < nc; ++c) pixels[i * nc + c] = channels[c].base[i * channels[c].stride];
-    writeWithOiio("openexr", temp, spec, TypeDesc::FLOAT, pixels.data());
+    Imf::Header header = exrHeader(film, meta);
+    setCryptoAttributes(header, layers);
+    if (std::find(aovs.begin(), aovs.end(), Aov::ObjectId) != aovs.end())
+      setIdManifest(header, film);
+    writeExrPixels(temp, header, channels, film.width);
   });
 }
 
@@ -306,13 +364,10 @@ void writePng(const fs::path& file, const Film& film, bool keepAlpha, ViewTransf
       for (int k = 0; k < 3; ++k) pixels[i * nc + k] = encodeLinear8(rgb[i * 3 + k]);
       if (keepAlpha) pixels[i * nc + 3] = encodeLinear8(film.color[i].w);
     }
-    OIIO::ImageSpec spec(film.width, film.height, nc, TypeDesc::UINT8);
-    spec.alpha_channel = keepAlpha ? 3 : -1;
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    // The pixels are already straight-alpha: stop OIIO from un-premultiplying them again.
-    if (keepAlpha) spec.attribute("oiio:UnassociatedAlpha", 1);
-    spec.attribute("Software", "ryanrender " RYAN_VERSION);
-    writeWithOiio("png", temp, spec, TypeDesc::UINT8, pixels.data());
+    io::callOiio([&](const io::OiioModule& m, char* error, std::size_t size) {
+      return m.writePng(temp.c_str(), film.width, film.height, nc, pixels.data(),
+                        "ryanrender " RYAN_VERSION, error, size);
+    });
   });
 }
 

@@ -1,12 +1,12 @@
+// The PNG preview's view transforms (view_transform.h). Standard is computed here; Filmic
+// runs OpenColorIO in the module that also holds OpenImageIO (io/oiio_module.h), so that a
+// process that writes no Filmic PNG never loads OpenColorIO.
 #include "io/view_transform.h"
 
-#include <OpenColorIO/OpenColorIO.h>
 #include <ryan/error.h>
 #include <ryan/srgb.h>
 
-#include <sstream>
-
-namespace OCIO = OCIO_NAMESPACE;
+#include "io/oiio_module.h"
 
 namespace ryan::io {
 
@@ -68,21 +68,6 @@ colorspaces:
         - !<ExponentWithLinearTransform> {gamma: 2.4, offset: 0.055, direction: inverse}
 )";
 
-// The Filmic view's processor, made once: OpenColorIO's processors are thread-safe.
-OCIO::ConstCPUProcessorRcPtr filmicProcessor() {
-  static const OCIO::ConstCPUProcessorRcPtr processor = [] {
-    try {
-      std::istringstream in(kConfig);
-      const OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromStream(in);
-      return config->getProcessor("Linear Rec.709", "sRGB", "Filmic", OCIO::TRANSFORM_DIR_FORWARD)
-          ->getDefaultCPUProcessor();
-    } catch (const OCIO::Exception& e) {
-      throw RenderError(std::string("OpenColorIO: the Filmic view: ") + e.what());
-    }
-  }();
-  return processor;
-}
-
 }  // namespace
 
 const std::string& ocioConfigText() {
@@ -95,8 +80,13 @@ void toDisplay(ViewTransform view, float* rgb, std::size_t pixels) {
     for (std::size_t i = 0; i < pixels * 3; ++i) rgb[i] = linearToSrgb(rgb[i]);
     return;
   }
-  OCIO::PackedImageDesc image(rgb, long(pixels), 1, 3);
-  filmicProcessor()->apply(image);
+  try {
+    callOiio([&](const OiioModule& m, char* error, std::size_t size) {
+      return m.displayView(kConfig, "Linear Rec.709", "sRGB", "Filmic", rgb, pixels, error, size);
+    });
+  } catch (const std::exception& e) {
+    throw RenderError(std::string("OpenColorIO: the Filmic view: ") + e.what());
+  }
 }
 
 }  // namespace ryan::io

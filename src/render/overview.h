@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include <iterator>
 #include <span>
 #include <vector>
 
@@ -26,19 +27,31 @@ struct OverviewLine {
 // The legend of docs/views.md (linear RGB).
 namespace overview_colors {
 inline constexpr glm::vec3 kBoss{1.0f, 0.8f, 0.0f};  // yellow
-// Lackeys, by term (the shot's lackey order, path-only lackeys skipped), cycling.
+// Lackeys, by term (the shot's lackey order, path-only lackeys skipped), cycling; the weights
+// view tints each lackey's surfaces with the same colour (render/weight_view.h). Eight hues at
+// least 30° apart (HSV hue 192, 308, 128, 251, 27, 160, 346, 78), the first four the most
+// distinct; the names are the legend's (docs/views.md).
 inline constexpr glm::vec3 kLackeys[] = {
-    {0.0f, 0.8f, 1.0f},   // cyan
-    {1.0f, 0.2f, 0.9f},   // magenta
-    {0.2f, 1.0f, 0.3f},   // green
-    {0.55f, 0.45f, 1.0f}  // violet
+    {0.0f, 0.8f, 1.0f},    // cyan
+    {1.0f, 0.2f, 0.9f},    // magenta
+    {0.2f, 1.0f, 0.3f},    // green
+    {0.55f, 0.45f, 1.0f},  // violet
+    {1.0f, 0.45f, 0.0f},   // orange
+    {0.0f, 1.0f, 0.67f},   // teal
+    {1.0f, 0.15f, 0.35f},  // rose
+    {0.7f, 1.0f, 0.0f},    // lime
 };
+inline constexpr const char* kLackeyNames[] = {"cyan",   "magenta", "green", "violet",
+                                               "orange", "teal",    "rose",  "lime"};
+static_assert(std::size(kLackeys) == std::size(kLackeyNames));
 inline constexpr float kInbetween = 0.4f;      // chain in-betweens: the lackey's colour times this
 inline constexpr float kFromAxesScale = 0.5f;  // F_f axes: RGB times this (F_t: full RGB)
 }  // namespace overview_colors
 
-// How far a camera's frustum is drawn along its axis: min(far, 1.2 x the axis distance of the
-// bounds' far side), and at least 2 x near (a far plane fitted to the scene is often huge).
+// How far a camera's frustum is drawn along its axis: to its subject, the middle of the part of
+// its optical axis inside the bounds (the axis distance of the bounds' centre when the axis
+// misses them); at least 2 x near and at most far (a far plane fitted to the scene is often
+// huge, and a frustum drawn past its subject only widens the overview).
 float frustumDisplayDistance(const Camera& camera, const Bounds& bounds);
 
 // The point of screen position (x, y) of `camera` (its S, so inside its filmbox) at eye-space
@@ -73,8 +86,10 @@ float frameAxisLength(const Bounds& bounds);
 // applies to would show it without the constraint (its axes through that term's A, Con = I).
 std::vector<OverviewLine> bossFrameLines(const FrameProjection& projection, const Bounds& bounds);
 
-// The shot's `overview:` camera (node or eye/target), else one framed on the union of the
-// scene bounds and every camera's eye (frameBounds).
+// The shot's `overview:` camera (node or eye/target), else the tightest view from the front
+// above (framePoints, framing::kFrontAbove) of the scene bounds' corners, every camera's eye
+// and every line overviewLines draws for the setup's frame (frusta to their subjects,
+// filmboxes, constraint frames).
 Camera overviewCamera(const Shot& shot, const Scene& scene, const ProjectionSetup& setup);
 
 // Draws anti-aliased one-pixel lines into film.color through `camera`'s S, clipped to its

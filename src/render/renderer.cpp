@@ -117,7 +117,8 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const Scene& scene, bool animated) : impl_(std::make_unique<Impl>(scene)) {
+Renderer::Renderer(const Scene& scene, bool animated, bool singleFrame)
+    : impl_(std::make_unique<Impl>(scene)) {
   auto& im = *impl_;
   trace::AlphaFilter alpha;
   alpha.alpha = &Impl::alphaAt;
@@ -133,7 +134,7 @@ Renderer::Renderer(const Scene& scene, bool animated) : impl_(std::make_unique<I
                                                                       : 0.0f);
   }
   // A MASK cutoff of 0 keeps everything (glTF): no filter needed, which the 0 above means.
-  im.accels = std::make_unique<trace::SceneAccels>(scene, std::move(alpha), animated);
+  im.accels = std::make_unique<trace::SceneAccels>(scene, std::move(alpha), animated, singleFrame);
 }
 
 Renderer::~Renderer() = default;
@@ -181,7 +182,8 @@ Film Renderer::render(const FrameInput& frame, RenderStats& stats) const {
   const render::AovSet aovs = render::AovSet::of(rs);
   Film film =
       render::makeFilm(rs, aovs, deformation ? deformation->lackeys : std::vector<std::string>{});
-  if (aovs.cryptomatte) render::setCryptoNames(film, im.scene);
+  // The object names: Cryptomatte's manifest, and the object id channel's IDManifest.
+  if (aovs.cryptomatte || aovs.objectId) render::setCryptoNames(film, im.scene);
   const bool deformedShadows =
       deformation && accels.moved() && options.shadows == ShadowSource::Deformed;
 

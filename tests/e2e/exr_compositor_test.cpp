@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "support/cli.h"
+#include "support/exr_values.h"
 #include "support/files.h"
 
 namespace fs = std::filesystem;
@@ -60,6 +61,7 @@ Frame readFrame(const fs::path& file) {
     ADD_FAILURE() << file << ": " << buf.geterror();
     return f;
   }
+  ryan::test::uintChannelsAsValues(buf);
   f.spec = buf.spec();
   f.w = f.spec.width;
   f.h = f.spec.height;

@@ -6,6 +6,8 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "support/exr_values.h"
+
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
@@ -39,6 +41,7 @@ inline ExrFrame readExrFrame(const std::string& file) {
     ADD_FAILURE() << file << ": " << buf.geterror();
     return f;
   }
+  uintChannelsAsValues(buf);
   const auto& spec = buf.spec();
   f.w = spec.width;
   f.h = spec.height;
