@@ -34,8 +34,7 @@ class TileRenderer {
     std::span<const Illumination> meshIllumination;   // per Scene mesh, or empty
     bool deformedShadows = false;  // ShadowSource::Deformed with a moved deformation
     AovSet aovs;
-    // Filtered texture lookups over the pixel's footprint; nullptr: point lookups.
-    const io::TextureLookup* textures = nullptr;
+    const io::TextureLookup* textures = nullptr;  // over scene->images
   };
 
   TileRenderer(const Inputs& inputs, Film& film);
@@ -47,13 +46,13 @@ class TileRenderer {
                                const std::function<bool()>& cancelled = {}) const;
 
  private:
+  void renderTile(int x0, int y0, int x1, int y1, shade::RayCounts& c) const;
   // A packet's lanes: their interpolated surfaces, then their shading points.
   struct Scratch {
     shade::SurfaceInputs inputs[8];
     shade::ShadePoint points[8];
   };
 
-  void renderTile(int x0, int y0, int x1, int y1, shade::RayCounts& c) const;
   void tracePacket(const int px[8], const int py[8], int sample, const trace::Valid8& valid,
                    PixelAccum acc[8], Scratch& scratch, shade::RayCounts& c) const;
   void cameraRays(const int px[8], const int py[8], int sample, const trace::Valid8& valid,
@@ -61,8 +60,10 @@ class TileRenderer {
   void ghostHits(const trace::Valid8& active, trace::RayHit8& rh, bool ghost[8],
                  shade::RayCounts& c) const;
   const Mesh& hitMesh(unsigned g, bool ghost) const;
-  void surfaceAt(const trace::RayHit8& rh, int k, bool ghost, const glm::vec2& screen,
-                 shade::SurfaceInputs& in, shade::ShadePoint& l) const;
+  const Material& surfaceAt(const trace::RayHit8& rh, int k, bool ghost, const glm::vec2& screen,
+                            shade::ShadePoint& l, shade::SurfaceInputs& in) const;
+  void materialsAt(const trace::Valid8& hits, const Material* const mat[8],
+                   const shade::SurfaceInputs in[8], shade::ShadePoint st[8]) const;
   void uvFootprint(const std::vector<glm::vec3>& seen, const Mesh& mesh, unsigned prim, float u,
                    float v, const glm::vec2& screen, shade::SurfaceInputs& in) const;
   void ghostSurface(const GhostCopy& copy, unsigned g, const glm::uvec3& tri,
