@@ -120,8 +120,8 @@ inline void TileRenderer::ghostHits(const trace::Valid8& active, trace::RayHit8&
 }
 
 void TileRenderer::tracePacket(const int px[8], const int py[8], int sample,
-                               const trace::Valid8& valid, PixelAccum acc[8],
-                               Scratch& scratch, shade::RayCounts& c) const {
+                               const trace::Valid8& valid, PixelAccum acc[8], Scratch& scratch,
+                               shade::RayCounts& c) const {
   shade::ShadePoint* st = scratch.points;
   trace::RayHit8 rh;
   float sx[8], sy[8];

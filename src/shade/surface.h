@@ -37,9 +37,9 @@ inline void surfaceInputsAt(const Mesh& m, const glm::uvec3& t, float u, float v
                             SurfaceInputs& in) {
   const float w = 1.0f - u - v;
   for (int k = 0; k < 2; ++k) {
-    in.uv[k] = m.texcoords[k].empty() ? glm::vec2(0.0f)
-                                      : w * m.texcoords[k][t.x] + u * m.texcoords[k][t.y] +
-                                            v * m.texcoords[k][t.z];
+    in.uv[k] = m.texcoords[k].empty()
+                   ? glm::vec2(0.0f)
+                   : w * m.texcoords[k][t.x] + u * m.texcoords[k][t.y] + v * m.texcoords[k][t.z];
     in.duvdx[k] = in.duvdy[k] = glm::vec2(0.0f);
   }
   in.color = m.colors.empty() ? glm::vec4(1.0f)

@@ -1,7 +1,7 @@
 // The 8-lane surface inputs (shade/surface_lanes.h) are surfaceInputs's, bit for bit, in
 // storage reused from lane to lane and packet to packet (every field overwritten).
-#include "shade/surface.h"
 #include "shade/surface_lanes.h"
+#include "shade/surface.h"
 
 #include <gtest/gtest.h>
 
