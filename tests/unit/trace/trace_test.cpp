@@ -115,6 +115,25 @@ TEST(Accel, GeometryIdIsTheMeshIndexEvenWithEmptyMeshes) {
   EXPECT_FLOAT_EQ(accel.bounds().max.z, -1.0f);
 }
 
+// Rays down -z on a 0.1 grid over x in (-0.05, xMax), y in (-0.05, 1.1): each must hit the
+// same triangle at the same t, u, v in `a` and `b`; returns the hits per mesh (of 3).
+std::array<int, 3> sameHitsPerMesh(const Accel& a, const Accel& b, float xMax) {
+  std::array<int, 3> hits{};
+  for (float y = -0.05f; y < 1.1f; y += 0.1f)
+    for (float x = -0.05f; x < xMax; x += 0.1f) {
+      Hit ha, hb;
+      a.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, ha);
+      b.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, hb);
+      EXPECT_EQ(ha.geomID, hb.geomID) << x << ", " << y;
+      EXPECT_EQ(ha.primID, hb.primID) << x << ", " << y;
+      EXPECT_EQ(ha.t, hb.t);
+      EXPECT_EQ(ha.u, hb.u);
+      EXPECT_EQ(ha.v, hb.v);
+      if (ha.valid() && ha.geomID < hits.size()) ++hits[ha.geomID];
+    }
+  return hits;
+}
+
 // Shared buffers (the Scene's own indices and, with a vertex of slack, positions) trace
 // exactly as Embree's copies do; without the slack the positions are copied.
 TEST(Accel, SharedBuffersTraceAsCopiesDo) {
@@ -126,20 +145,9 @@ TEST(Accel, SharedBuffersTraceAsCopiesDo) {
   AccelOptions shared;
   shared.shareIndices = shared.sharePositions = true;
   const Accel a(scene, shared), b(scene);
-  int hits = 0;
-  for (float y = -0.05f; y < 1.1f; y += 0.1f)
-    for (float x = -0.05f; x < 1.1f; x += 0.1f) {
-      Hit ha, hb;
-      a.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, ha);
-      b.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, hb);
-      ASSERT_EQ(ha.geomID, hb.geomID) << x << ", " << y;
-      ASSERT_EQ(ha.primID, hb.primID);
-      EXPECT_EQ(ha.t, hb.t);
-      EXPECT_EQ(ha.u, hb.u);
-      EXPECT_EQ(ha.v, hb.v);
-      hits += ha.valid();
-    }
-  EXPECT_EQ(hits, 100);  // the 10 x 10 rays inside the quad, all on the nearer one
+  const auto hits = sameHitsPerMesh(a, b, 1.1f);
+  EXPECT_EQ(hits[0], 100);  // the 10 x 10 rays inside the quad, all on the nearer one
+  EXPECT_EQ(hits[1], 0);
 }
 
 // Deformed positions given to the constructor are shared the same way (a single frame's
@@ -161,18 +169,7 @@ TEST(Accel, SharedDeformedPositionsTraceAsCopiesDo) {
   AccelOptions shared;
   shared.shareIndices = shared.sharePositions = true;
   const Accel a(scene, deformed, shared), b(scene, deformed, AccelOptions{});
-  std::array<int, 3> hits{};
-  for (float y = -0.05f; y < 1.1f; y += 0.1f)
-    for (float x = -0.05f; x < 2.6f; x += 0.1f) {
-      Hit ha, hb;
-      a.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, ha);
-      b.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, hb);
-      ASSERT_EQ(ha.geomID, hb.geomID) << x << ", " << y;
-      ASSERT_EQ(ha.primID, hb.primID);
-      EXPECT_EQ(ha.t, hb.t);
-      EXPECT_EQ(ha.u, hb.u);
-      if (ha.valid()) ++hits[ha.geomID];
-    }
+  const auto hits = sameHitsPerMesh(a, b, 2.6f);
   // Rays at x < 2 hit the stretched quad 0; those at 2 < x < 2.5 the shifted quad 1.
   EXPECT_EQ(hits[0], 200);
   EXPECT_EQ(hits[1], 50);
