@@ -126,10 +126,11 @@ std::array<int, 3> sameHitsPerMesh(const Accel& a, const Accel& b, float xMax) {
       b.intersect1({x, y, 0.0f}, {0, 0, -1}, 0.0f, kInfinity, hb);
       EXPECT_EQ(ha.geomID, hb.geomID) << x << ", " << y;
       EXPECT_EQ(ha.primID, hb.primID) << x << ", " << y;
+      if (!ha.valid()) continue;  // a miss's t, u, v are not defined
       EXPECT_EQ(ha.t, hb.t);
       EXPECT_EQ(ha.u, hb.u);
       EXPECT_EQ(ha.v, hb.v);
-      if (ha.valid() && ha.geomID < hits.size()) ++hits[ha.geomID];
+      if (ha.geomID < hits.size()) ++hits[ha.geomID];
     }
   return hits;
 }
