@@ -108,17 +108,32 @@ bool usable(const OiioTextureImage& img) {
          img.size / std::size_t(img.channels) / std::size_t(img.width) >= std::size_t(img.height);
 }
 
+// One texture system and image cache for the process, made on first use and never destroyed:
+// Debian's OpenImageIO 2.4 frees a TextureSystem through the wrong type in
+// TextureSystem::destroy (AddressSanitizer: new-delete-type-mismatch inside the library), and
+// one cache keeps the memory bound (max_memory_MB) however many scenes a process renders.
+OIIO::TextureSystem& textureSystem() {
+  static OIIO::TextureSystem* const ts = [] {
+    OIIO::ImageCache* cache = OIIO::ImageCache::create(false);  // ours, not the shared one
+    OIIO::TextureSystem* t = OIIO::TextureSystem::create(false, cache);
+    t->attribute("automip", 1);
+    t->attribute("autotile", 64);
+    t->attribute("max_memory_MB", 512.0f);
+    return t;
+  }();
+  return *ts;
+}
+
 // A system's images, each registered twice (linear and sRGB-decoded): handles[2 i + srgb].
+// Destroying it drops its images from the cache and the registry.
 struct System {
   std::vector<OiioTextureImage> images;
-  OIIO::ImageCache* cache = nullptr;
   OIIO::TextureSystem* ts = nullptr;
   std::vector<std::string> names;
   std::vector<OIIO::TextureSystem::TextureHandle*> handles;
 
   ~System() {
-    if (ts) OIIO::TextureSystem::destroy(ts);
-    if (cache) OIIO::ImageCache::destroy(cache);
+    for (const std::string& n : names) ts->imagecache()->invalidate(OIIO::ustring(n));
     const std::lock_guard<std::mutex> lock(registryMutex);
     for (const std::string& n : names) registry().erase(n);
   }
@@ -159,12 +174,7 @@ int textureCreate(const OiioTextureImage* images, std::size_t count, void** syst
     const unsigned id = instances++;
     auto sys = std::make_unique<System>();
     sys->images.assign(images, images + count);
-    // A private cache (not the process-wide one): its images are this system's.
-    sys->cache = OIIO::ImageCache::create(false);
-    sys->ts = OIIO::TextureSystem::create(false, sys->cache);
-    sys->ts->attribute("automip", 1);
-    sys->ts->attribute("autotile", 64);
-    sys->ts->attribute("max_memory_MB", 512.0f);
+    sys->ts = &textureSystem();
     for (std::size_t i = 0; i < count; ++i)
       for (int srgb = 0; srgb < 2; ++srgb) {
         const std::string name = "ryan-texture:" + std::to_string(id) + ":" + std::to_string(i) +
@@ -175,7 +185,8 @@ int textureCreate(const OiioTextureImage* images, std::size_t count, void** syst
         }
         sys->names.push_back(name);
         OIIO::TextureSystem::TextureHandle* h = nullptr;
-        if (usable(images[i]) && sys->cache->add_file(OIIO::ustring(name), createMemoryInput))
+        if (usable(images[i]) &&
+            sys->ts->imagecache()->add_file(OIIO::ustring(name), createMemoryInput))
           h = sys->ts->get_texture_handle(OIIO::ustring(name));
         sys->handles.push_back(h);
       }
