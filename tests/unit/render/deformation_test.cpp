@@ -39,7 +39,9 @@ Deformation identity(const Scene& scene, const std::vector<std::string>& lackeys
 
 template <class T>
 bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+  // memcmp must not see an empty vector's null data() (UBSan: null argument).
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 void expectSameImage(const Film& a, const Film& b) {
